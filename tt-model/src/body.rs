@@ -1,0 +1,74 @@
+//! The trait every generated body implements: a uniform, slice-based view of
+//! the derived equations, used by the CLI, the integrators and the benchmarks.
+
+use std::fmt;
+
+/// A rigid body in contact with a horizontal plane whose equations of motion
+/// were derived by `#[derive(ContactBody)]`.
+///
+/// The first-order state `y` has the coordinates [`ContactBody::STATE`] (for
+/// a body in space: `theta, theta_dot, phi_dot, omega3, nu_x, nu_y`; for a
+/// planar body: `theta, theta_dot, nu_x`), SI units and radians. The methods
+/// take slices of exactly that length.
+pub trait ContactBody: Sized {
+    /// The parameter names, the struct's fields in declaration order.
+    const PARAMETERS: &'static [&'static str];
+    /// The coordinates of the first-order state vector.
+    const STATE: &'static [&'static str];
+    /// The names of the components of `dy/dt`, in the order of [`ContactBody::STATE`].
+    const RATES: &'static [&'static str];
+    /// The quantities [`ContactBody::outputs`] writes: the highest derivatives,
+    /// `g_n`, `energy` and the body's further functions (such as `jellett`).
+    const OUTPUTS: &'static [&'static str];
+
+    /// Builds the body from parameter values given in the order of
+    /// [`ContactBody::PARAMETERS`].
+    fn from_parameters(values: &[f64]) -> Result<Self, ParameterError>;
+
+    /// The parameter values in the order of [`ContactBody::PARAMETERS`].
+    fn parameters(&self) -> Vec<f64>;
+
+    /// The explicit first-order right-hand side: writes `dy/dt` at `y`.
+    fn rhs(&self, y: &[f64], dydt: &mut [f64]);
+
+    /// Writes the quantities named by [`ContactBody::OUTPUTS`] at `y`.
+    fn outputs(&self, y: &[f64], out: &mut [f64]);
+
+    /// The normal force `g_n` at `y`, from the twice-differentiated contact constraint.
+    fn normal_force(&self, y: &[f64]) -> f64;
+
+    /// The denominator of `g_n` (the determinant of the block of the linear
+    /// system that determines `g_n`): where it vanishes the model is not defined.
+    fn normal_force_denominator(&self, y: &[f64]) -> f64;
+
+    /// The total energy `E = 1/2 m |s'|^2 + 1/2 omega . L + m g s . ez` at `y`.
+    fn total_energy(&self, y: &[f64]) -> f64;
+
+    /// The body description the equations were derived from, in the textual
+    /// form that `tt_symbolic::Description::parse` reads.
+    fn description() -> &'static str;
+}
+
+/// A parameter set that cannot make a body.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParameterError {
+    /// The number of values does not match the number of parameters.
+    WrongCount {
+        /// How many parameters the body has.
+        expected: usize,
+        /// How many values were given.
+        got: usize,
+    },
+}
+
+impl fmt::Display for ParameterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParameterError::WrongCount { expected, got } => {
+                write!(f, "expected {expected} parameter values, got {got}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ParameterError {}
