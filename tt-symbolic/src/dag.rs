@@ -1,0 +1,477 @@
+//! A hash-consed expression DAG (children before parents, equal subexpressions
+//! one node) and the straight-line programs the macro turns into Rust.
+//!
+//! Polynomials enter the DAG in a greedy multivariate Horner form; the blocks
+//! of the solution enter through their matrix entries, cofactors and
+//! right-hand sides, so the emitted code keeps the block structure instead of
+//! expanding it. Hash-consing makes common subexpressions shared: a `let` each.
+
+use crate::mechanics::Derivation;
+use crate::poly::{coeff_to_f64, Coeff, Monomial, Poly};
+use crate::var::Var;
+use std::collections::HashMap;
+
+/// A node index.
+pub type NodeId = usize;
+
+/// An operation of the DAG.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Op {
+    /// `a + b`
+    Add,
+    /// `a - b`
+    Sub,
+    /// `a * b`
+    Mul,
+    /// `a / b`
+    Div,
+}
+
+/// A node.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A floating-point constant, by its bits.
+    Const(u64),
+    /// An input: a state coordinate, sin/cos(theta), theta, or a parameter.
+    Input(Var),
+    /// A binary operation.
+    Binary(Op, NodeId, NodeId),
+    /// `-a`
+    Neg(NodeId),
+    /// `1 / sqrt(a)`
+    InvSqrt(NodeId),
+}
+
+impl Node {
+    /// The constant's value, if this is a constant.
+    pub fn as_const(&self) -> Option<f64> {
+        match self {
+            Node::Const(bits) => Some(f64::from_bits(*bits)),
+            _ => None,
+        }
+    }
+}
+
+/// A hash-consed DAG.
+#[derive(Debug, Clone, Default)]
+pub struct Dag {
+    nodes: Vec<Node>,
+    index: HashMap<Node, NodeId>,
+}
+
+impl Dag {
+    /// The nodes, children before parents.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    fn intern(&mut self, n: Node) -> NodeId {
+        if let Some(&id) = self.index.get(&n) {
+            return id;
+        }
+        let id = self.nodes.len();
+        self.nodes.push(n.clone());
+        self.index.insert(n, id);
+        id
+    }
+
+    /// A constant node.
+    pub fn constant(&mut self, x: f64) -> NodeId {
+        // +0.0 and -0.0 are one constant
+        let x = if x == 0.0 { 0.0 } else { x };
+        self.intern(Node::Const(x.to_bits()))
+    }
+
+    /// An input node.
+    pub fn input(&mut self, v: Var) -> NodeId {
+        self.intern(Node::Input(v))
+    }
+
+    fn value(&self, id: NodeId) -> Option<f64> {
+        self.nodes[id].as_const()
+    }
+
+    /// `a op b`, folded and canonicalised (commutative operands sorted).
+    pub fn binary(&mut self, op: Op, a: NodeId, b: NodeId) -> NodeId {
+        let (va, vb) = (self.value(a), self.value(b));
+        if let (Some(x), Some(y)) = (va, vb) {
+            let r = match op {
+                Op::Add => x + y,
+                Op::Sub => x - y,
+                Op::Mul => x * y,
+                Op::Div => x / y,
+            };
+            return self.constant(r);
+        }
+        match op {
+            Op::Add => {
+                if va == Some(0.0) {
+                    return b;
+                }
+                if vb == Some(0.0) {
+                    return a;
+                }
+                if let Node::Neg(y) = self.nodes[b] {
+                    return self.binary(Op::Sub, a, y);
+                }
+                if let Node::Neg(x) = self.nodes[a] {
+                    return self.binary(Op::Sub, b, x);
+                }
+            }
+            Op::Sub => {
+                if vb == Some(0.0) {
+                    return a;
+                }
+                if va == Some(0.0) {
+                    return self.neg(b);
+                }
+                if let Node::Neg(y) = self.nodes[b] {
+                    return self.binary(Op::Add, a, y);
+                }
+            }
+            Op::Mul => {
+                if va == Some(0.0) || vb == Some(0.0) {
+                    return self.constant(0.0);
+                }
+                if va == Some(1.0) {
+                    return b;
+                }
+                if vb == Some(1.0) {
+                    return a;
+                }
+                if va == Some(-1.0) {
+                    return self.neg(b);
+                }
+                if vb == Some(-1.0) {
+                    return self.neg(a);
+                }
+            }
+            Op::Div => {
+                if vb == Some(1.0) {
+                    return a;
+                }
+            }
+        }
+        let (a, b) = if matches!(op, Op::Add | Op::Mul) && a > b { (b, a) } else { (a, b) };
+        self.intern(Node::Binary(op, a, b))
+    }
+
+    /// `-a`
+    pub fn neg(&mut self, a: NodeId) -> NodeId {
+        if let Some(x) = self.value(a) {
+            return self.constant(-x);
+        }
+        if let Node::Neg(x) = self.nodes[a] {
+            return x;
+        }
+        self.intern(Node::Neg(a))
+    }
+
+    /// `a + b`
+    pub fn add(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        self.binary(Op::Add, a, b)
+    }
+    /// `a - b`
+    pub fn sub(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        self.binary(Op::Sub, a, b)
+    }
+    /// `a * b`
+    pub fn mul(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        self.binary(Op::Mul, a, b)
+    }
+    /// `a / b`
+    pub fn div(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        self.binary(Op::Div, a, b)
+    }
+
+    /// A polynomial in greedy multivariate Horner form; variables found in
+    /// `bound` stand for the nodes given there (solved unknowns, auxiliaries).
+    pub fn poly(&mut self, p: &Poly, bound: &HashMap<Var, NodeId>) -> NodeId {
+        let terms: Vec<(Monomial, Coeff)> = p.terms().map(|(m, c)| (m.clone(), c.clone())).collect();
+        self.horner(terms, bound)
+    }
+
+    fn horner(&mut self, terms: Vec<(Monomial, Coeff)>, bound: &HashMap<Var, NodeId>) -> NodeId {
+        if terms.is_empty() {
+            return self.constant(0.0);
+        }
+        // A common constant factor: pull out a negative sign to keep subtractions.
+        if terms.iter().all(|(_, c)| c < &num_traits::Zero::zero()) {
+            let neg: Vec<(Monomial, Coeff)> = terms.into_iter().map(|(m, c)| (m, -c)).collect();
+            let inner = self.horner(neg, bound);
+            return self.neg(inner);
+        }
+        // The variable occurring in the most terms.
+        let mut counts: HashMap<&Var, usize> = HashMap::new();
+        for (m, _) in &terms {
+            for (v, _) in m.factors() {
+                *counts.entry(v).or_default() += 1;
+            }
+        }
+        let best = counts
+            .iter()
+            .max_by(|(va, na), (vb, nb)| na.cmp(nb).then_with(|| vb.cmp(va)))
+            .map(|(v, _)| (*v).clone());
+        let Some(v) = best else {
+            // only the constant term
+            let c: f64 = terms.iter().map(|(_, c)| coeff_to_f64(c)).sum();
+            return self.constant(c);
+        };
+        let mut with = Vec::new();
+        let mut without = Vec::new();
+        for (m, c) in terms {
+            let e = m.degree_in(&v);
+            if e > 0 {
+                with.push((m.with_degree(&v, e - 1), c));
+            } else {
+                without.push((m, c));
+            }
+        }
+        let x = match bound.get(&v) {
+            Some(&id) => id,
+            None => self.input(v),
+        };
+        let q = self.horner(with, bound);
+        let head = self.mul(x, q);
+        if without.is_empty() {
+            return head;
+        }
+        let rest = self.horner(without, bound);
+        self.add(head, rest)
+    }
+
+    /// The determinant of a matrix of nodes, by cofactor expansion.
+    pub fn determinant(&mut self, m: &[Vec<NodeId>]) -> NodeId {
+        match m.len() {
+            0 => self.constant(1.0),
+            1 => m[0][0],
+            n => {
+                let mut det = self.constant(0.0);
+                for j in 0..n {
+                    if self.value(m[0][j]) == Some(0.0) {
+                        continue;
+                    }
+                    let minor: Vec<Vec<NodeId>> = m[1..]
+                        .iter()
+                        .map(|r| r.iter().enumerate().filter(|(k, _)| *k != j).map(|(_, &x)| x).collect())
+                        .collect();
+                    let d = self.determinant(&minor);
+                    let t = self.mul(m[0][j], d);
+                    det = if j % 2 == 0 { self.add(det, t) } else { self.sub(det, t) };
+                }
+                det
+            }
+        }
+    }
+
+    /// Evaluates node `id` with `env` giving the inputs (an interpreter for
+    /// tests and benchmarks).
+    pub fn eval(&self, id: NodeId, env: &dyn Fn(&Var) -> f64) -> f64 {
+        let mut values = vec![0.0; id + 1];
+        for (k, n) in self.nodes[..=id].iter().enumerate() {
+            values[k] = match n {
+                Node::Const(b) => f64::from_bits(*b),
+                Node::Input(v) => env(v),
+                Node::Binary(op, a, b) => {
+                    let (x, y) = (values[*a], values[*b]);
+                    match op {
+                        Op::Add => x + y,
+                        Op::Sub => x - y,
+                        Op::Mul => x * y,
+                        Op::Div => x / y,
+                    }
+                }
+                Node::Neg(a) => -values[*a],
+                Node::InvSqrt(a) => 1.0 / values[*a].sqrt(),
+            };
+        }
+        values[id]
+    }
+}
+
+/// A straight-line program: a DAG and its named outputs.
+#[derive(Debug, Clone, Default)]
+pub struct Program {
+    /// The nodes.
+    pub dag: Dag,
+    /// The outputs, by name.
+    pub outputs: Vec<(String, NodeId)>,
+}
+
+impl Program {
+    fn bind_aux(&mut self, d: &Derivation, bound: &mut HashMap<Var, NodeId>) {
+        for (k, aux) in d.model.aux.iter().enumerate() {
+            let base = self.dag.poly(&aux.base, bound);
+            let id = self.dag.intern(Node::InvSqrt(base));
+            bound.insert(Var::Aux(k as u16), id);
+        }
+    }
+
+    /// The solved unknowns (outputs named `theta_ddot`, ..., `g_n`) and the
+    /// determinant of the block that determines g_n (output `g_n_denominator`).
+    pub fn rates(d: &Derivation) -> Program {
+        let mut p = Program::default();
+        let mut bound = HashMap::new();
+        p.bind_aux(d, &mut bound);
+        let sol = &d.solution;
+        let mut solved: HashMap<usize, NodeId> = HashMap::new();
+        let mut g_n_den = None;
+        for block in &sol.blocks {
+            let matrix: Vec<Vec<NodeId>> = block
+                .matrix
+                .iter()
+                .map(|row| row.iter().map(|e| p.dag.poly(e, &bound)).collect())
+                .collect();
+            let rhs: Vec<NodeId> = block.rhs.iter().map(|r| p.dag.poly(r, &bound)).collect();
+            let det = p.dag.determinant(&matrix);
+            if block.unknowns.iter().any(|&u| sol.unknowns[u] == Var::NormalForce) {
+                g_n_den = Some(det);
+            }
+            let n = block.unknowns.len();
+            if n == 1 {
+                let u = p.dag.div(rhs[0], det);
+                solved.insert(block.unknowns[0], u);
+            } else {
+                let one = p.dag.constant(1.0);
+                let inv = p.dag.div(one, det);
+                for (j, &uj) in block.unknowns.iter().enumerate() {
+                    let mut num = p.dag.constant(0.0);
+                    for (i, &r) in rhs.iter().enumerate() {
+                        let minor: Vec<Vec<NodeId>> = matrix
+                            .iter()
+                            .enumerate()
+                            .filter(|(k, _)| *k != i)
+                            .map(|(_, row)| {
+                                row.iter().enumerate().filter(|(l, _)| *l != j).map(|(_, &x)| x).collect()
+                            })
+                            .collect();
+                        let c = p.dag.determinant(&minor);
+                        let t = p.dag.mul(r, c);
+                        num = if (i + j) % 2 == 0 { p.dag.add(num, t) } else { p.dag.sub(num, t) };
+                    }
+                    let u = p.dag.mul(num, inv);
+                    solved.insert(uj, u);
+                }
+            }
+            for &u in &block.unknowns {
+                bound.insert(sol.unknowns[u].clone(), solved[&u]);
+            }
+        }
+        for (i, u) in sol.unknowns.iter().enumerate() {
+            let name = match u {
+                Var::Rate(c) => c.rate_name().to_string(),
+                Var::NormalForce => "g_n".to_string(),
+                other => other.to_string(),
+            };
+            p.outputs.push((name, solved[&i]));
+        }
+        if let Some(den) = g_n_den {
+            p.outputs.push(("g_n_denominator".to_string(), den));
+        }
+        p
+    }
+
+    /// Programs for scalar functions of the state, such as the energy.
+    pub fn functions(d: &Derivation, functions: &[(&str, &Poly)]) -> Program {
+        let mut p = Program::default();
+        let mut bound = HashMap::new();
+        p.bind_aux(d, &mut bound);
+        for (name, f) in functions {
+            let id = p.dag.poly(f, &bound);
+            p.outputs.push((name.to_string(), id));
+        }
+        p
+    }
+
+    /// The output named `name`.
+    pub fn output(&self, name: &str) -> Option<NodeId> {
+        self.outputs.iter().find(|(n, _)| n == name).map(|(_, id)| *id)
+    }
+
+    /// Which nodes the outputs `names` need (all outputs when `names` is empty).
+    pub fn live(&self, names: &[&str]) -> Vec<bool> {
+        let mut live = vec![false; self.dag.nodes.len()];
+        for (n, id) in &self.outputs {
+            if names.is_empty() || names.contains(&n.as_str()) {
+                live[*id] = true;
+            }
+        }
+        for k in (0..self.dag.nodes.len()).rev() {
+            if !live[k] {
+                continue;
+            }
+            match self.dag.nodes[k] {
+                Node::Binary(_, a, b) => {
+                    live[a] = true;
+                    live[b] = true;
+                }
+                Node::Neg(a) | Node::InvSqrt(a) => live[a] = true,
+                Node::Const(_) | Node::Input(_) => {}
+            }
+        }
+        live
+    }
+
+    /// The number of arithmetic operations the outputs `names` need.
+    pub fn operation_count(&self, names: &[&str]) -> usize {
+        self.live(names)
+            .iter()
+            .zip(&self.dag.nodes)
+            .filter(|(l, n)| **l && matches!(n, Node::Binary(..) | Node::Neg(_) | Node::InvSqrt(_)))
+            .count()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn equal_subexpressions_are_one_node() {
+        let mut dag = Dag::default();
+        let x = dag.input(Var::param("x"));
+        let y = dag.input(Var::param("y"));
+        let a = dag.mul(x, y);
+        let b = dag.mul(y, x);
+        assert_eq!(a, b);
+        let s1 = dag.add(a, x);
+        let s2 = dag.add(x, b);
+        assert_eq!(s1, s2);
+    }
+
+    #[test]
+    fn folding_and_identities() {
+        let mut dag = Dag::default();
+        let x = dag.input(Var::param("x"));
+        let one = dag.constant(1.0);
+        let zero = dag.constant(0.0);
+        assert_eq!(dag.mul(x, one), x);
+        assert_eq!(dag.add(zero, x), x);
+        let two = dag.constant(2.0);
+        let three = dag.constant(3.0);
+        let six = dag.mul(two, three);
+        assert_eq!(dag.nodes()[six].as_const(), Some(6.0));
+        let nx = dag.neg(x);
+        assert_eq!(dag.neg(nx), x);
+    }
+
+    #[test]
+    fn horner_form_evaluates_like_the_polynomial() {
+        let (x, y) = (Poly::param("x"), Poly::param("y"));
+        let p = &(&(&(&x * &x) * &y) + &(&x * &y).scale(&crate::poly::int(3))) - &Poly::int(7);
+        let mut dag = Dag::default();
+        let id = dag.poly(&p, &HashMap::new());
+        let env = |v: &Var| match v {
+            Var::Param(n) if &**n == "x" => 1.7,
+            Var::Param(_) => -0.3,
+            _ => 0.0,
+        };
+        assert!((dag.eval(id, &env) - p.eval(&env)).abs() < 1e-12);
+        // x*(x*y + 3y) - 7 shares y: at most 4 multiplications and additions
+        let prog = Program {
+            dag,
+            outputs: vec![("p".into(), id)],
+        };
+        assert!(prog.operation_count(&[]) <= 5, "{}", prog.operation_count(&[]));
+    }
+}

@@ -1,0 +1,345 @@
+//! The description of a body: what the user writes, kept as expressions, and
+//! its checked interpretation ([`Model`]).
+//!
+//! The textual form, which the macro also embeds in every generated body, is a
+//! list of `key = value` entries separated by `;`:
+//!
+//! ```text
+//! name = TippeTop; params = m, g, R, alpha, I1, I3, mu;
+//! contact = R*(alpha*e3 - ez); inertia = axisymmetric(I1, I3); friction = viscous(mu)
+//! ```
+
+use crate::error::{did_you_mean, Error, Loc};
+use crate::expr::{Expr, ExprKind};
+use crate::poly::Poly;
+use crate::value::Scope;
+use crate::vector::Vec3;
+use std::fmt;
+
+/// The keys a description may have.
+pub const KEYS: [&str; 6] = ["contact", "inertia", "friction", "motion", "mass", "gravity"];
+
+/// A body description: the struct's name and fields and the entries about them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Description {
+    /// The struct's name.
+    pub name: String,
+    /// The parameters: the struct's `f64` fields, in order.
+    pub params: Vec<String>,
+    /// The contact vector a from the centre of mass to the contact point.
+    pub contact: Expr,
+    /// The inertia about the centre of mass: `axisymmetric(I1, I3)` or, for planar motion, `planar(I)`.
+    pub inertia: Expr,
+    /// The friction law at the contact: `viscous(mu)`, `coulomb(mu_c, smooth = eps)`, a sum of them, or `none`.
+    pub friction: Expr,
+    /// `spatial` (the default) or `planar` (the reduction phi_dot = omega3 = nu_y = 0).
+    pub motion: Expr,
+    /// The mass (default: the field `m`).
+    pub mass: Expr,
+    /// The gravitational acceleration (default: the field `g`).
+    pub gravity: Expr,
+}
+
+/// One `key = value` entry as written.
+#[derive(Debug, Clone)]
+pub struct Entry {
+    /// The key.
+    pub key: String,
+    /// Where the key is.
+    pub key_loc: Loc,
+    /// The value.
+    pub value: Expr,
+}
+
+impl Description {
+    /// Assembles a description from its entries, reporting every unknown,
+    /// repeated or missing key at once. `whole` is the location errors about
+    /// the description as a whole point at.
+    pub fn from_entries(
+        name: &str,
+        params: Vec<String>,
+        entries: Vec<Entry>,
+        whole: Loc,
+    ) -> Result<Description, Vec<Error>> {
+        let mut errors = Vec::new();
+        let mut slots: [Option<Expr>; 6] = Default::default();
+        for entry in entries {
+            match KEYS.iter().position(|k| *k == entry.key) {
+                Some(i) if slots[i].is_some() => errors.push(Error::at(
+                    entry.key_loc,
+                    format!("`{}` is given twice", entry.key),
+                )),
+                Some(i) => slots[i] = Some(entry.value),
+                None => {
+                    let hint = did_you_mean(&entry.key, KEYS)
+                        .map(|s| format!("; did you mean `{s}`?"))
+                        .unwrap_or_default();
+                    errors.push(Error::at(
+                        entry.key_loc,
+                        format!(
+                            "unknown key `{}`: a description has contact, inertia, friction and optionally motion, mass, gravity{hint}",
+                            entry.key
+                        ),
+                    ));
+                }
+            }
+        }
+        let [contact, inertia, friction, motion, mass, gravity] = slots;
+        let mut required = |slot: Option<Expr>, what: &str| {
+            slot.unwrap_or_else(|| {
+                errors.push(Error::at(whole, format!("the description has no `{what}`")));
+                Expr::symbol("none", whole)
+            })
+        };
+        let contact = required(
+            contact,
+            "contact = ...: the vector a from the centre of mass to the contact point, e.g. contact = R * (alpha * e3 - ez)",
+        );
+        let inertia = required(inertia, "inertia = axisymmetric(I1, I3)");
+        let friction = required(
+            friction,
+            "friction = ...: viscous(mu), coulomb(mu_c, smooth = eps), their sum, or none",
+        );
+        let motion = motion.unwrap_or_else(|| Expr::symbol("spatial", whole));
+        let mass = mass.unwrap_or_else(|| Expr::symbol("m", whole));
+        let gravity = gravity.unwrap_or_else(|| Expr::symbol("g", whole));
+        if errors.is_empty() {
+            Ok(Description {
+                name: name.to_string(),
+                params,
+                contact,
+                inertia,
+                friction,
+                motion,
+                mass,
+                gravity,
+            })
+        } else {
+            Err(errors)
+        }
+    }
+
+    /// Parses the textual form (see the module docs).
+    ///
+    /// ```
+    /// use tt_symbolic::Description;
+    /// let text = "name = Top; params = m, g, l, I1, I3, mu; contact = -l*e3; \
+    ///             inertia = axisymmetric(I1, I3); friction = viscous(mu)";
+    /// let d = Description::parse(text).unwrap();
+    /// assert_eq!(d.params.len(), 6);
+    /// let again = Description::parse(&d.to_string()).unwrap();
+    /// assert_eq!(again.to_string(), d.to_string());
+    /// ```
+    pub fn parse(text: &str) -> Result<Description, Vec<Error>> {
+        let mut name = None;
+        let mut params = None;
+        let mut entries = Vec::new();
+        let mut offset = 0usize;
+        for part in text.split(';') {
+            let start = offset;
+            offset += part.len() + 1;
+            if part.trim().is_empty() {
+                continue;
+            }
+            let eq = part
+                .find('=')
+                .ok_or_else(|| vec![Error::at(start as Loc, "expected `key = value`")])?;
+            let key = part[..eq].trim();
+            let value = &part[eq + 1..];
+            let vstart = start + eq + 1;
+            match key {
+                "name" => name = Some(value.trim().to_string()),
+                "params" => {
+                    params = Some(
+                        value
+                            .split(',')
+                            .map(|p| p.trim().to_string())
+                            .filter(|p| !p.is_empty())
+                            .collect::<Vec<_>>(),
+                    )
+                }
+                _ => {
+                    let mut e = Expr::parse(value).map_err(|e| vec![e])?;
+                    shift_locs(&mut e, vstart as Loc);
+                    entries.push(Entry {
+                        key: key.to_string(),
+                        key_loc: start as Loc,
+                        value: e,
+                    });
+                }
+            }
+        }
+        let name = name.ok_or_else(|| vec![Error::whole("the description has no `name`")])?;
+        let params = params.ok_or_else(|| vec![Error::whole("the description has no `params`")])?;
+        Description::from_entries(&name, params, entries, 0)
+    }
+
+    /// Interprets and checks the description: the types of its expressions,
+    /// its symbols, its friction law and inertia. Every error found is reported.
+    pub fn check(&self) -> Result<Model, Vec<Error>> {
+        let scope = Scope {
+            params: &self.params,
+            body: &self.name,
+        };
+        let mut errors = Vec::new();
+        let contact = scope
+            .vector(&self.contact, "the contact vector a")
+            .map_err(|e| errors.push(e))
+            .ok();
+        let motion = match self.motion.as_symbol() {
+            Some("spatial") => Motion::Spatial,
+            Some("planar") => Motion::Planar,
+            _ => {
+                let hint = self
+                    .motion
+                    .as_symbol()
+                    .and_then(|s| did_you_mean(s, ["spatial", "planar"]))
+                    .map(|s| format!("; did you mean `{s}`?"))
+                    .unwrap_or_default();
+                errors.push(Error::at(
+                    self.motion.loc,
+                    format!("unknown motion: write `spatial` or `planar` (the reduction phi_dot = omega3 = nu_y = 0){hint}"),
+                ));
+                Motion::Spatial
+            }
+        };
+        let inertia = crate::inertia::interpret(&scope, &self.inertia, motion)
+            .map_err(|e| errors.push(e))
+            .ok();
+        let mut aux = Vec::new();
+        let friction = crate::friction::interpret(&scope, &self.friction, &mut aux)
+            .map_err(|mut e| errors.append(&mut e))
+            .ok();
+        let mass = scope
+            .scalar(&self.mass, "the mass")
+            .map_err(|e| errors.push(e))
+            .ok();
+        let gravity = scope
+            .scalar(&self.gravity, "the gravitational acceleration")
+            .map_err(|e| errors.push(e))
+            .ok();
+        match (contact, inertia, friction, mass, gravity) {
+            (Some(contact), Some(inertia), Some(friction), Some(mass), Some(gravity))
+                if errors.is_empty() =>
+            {
+                Ok(Model {
+                    name: self.name.clone(),
+                    params: self.params.clone(),
+                    contact,
+                    contact_loc: self.contact.loc,
+                    inertia,
+                    friction,
+                    friction_loc: self.friction.loc,
+                    mass,
+                    gravity,
+                    motion,
+                    aux,
+                })
+            }
+            _ => Err(errors),
+        }
+    }
+}
+
+fn shift_locs(e: &mut Expr, by: Loc) {
+    e.loc += by;
+    match &mut e.kind {
+        ExprKind::Neg(a) | ExprKind::Named(_, a) => shift_locs(a, by),
+        ExprKind::Binary(_, a, b) => {
+            shift_locs(a, by);
+            shift_locs(b, by);
+        }
+        ExprKind::Call(_, args) => args.iter_mut().for_each(|a| shift_locs(a, by)),
+        ExprKind::Number(_) | ExprKind::Symbol(_) => {}
+    }
+}
+
+impl fmt::Display for Description {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "name = {}; params = {}; contact = {}; inertia = {}; friction = {}; motion = {}; mass = {}; gravity = {}",
+            self.name,
+            self.params.join(", "),
+            self.contact,
+            self.inertia,
+            self.friction,
+            self.motion,
+            self.mass,
+            self.gravity
+        )
+    }
+}
+
+/// Spatial motion, or the planar reduction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Motion {
+    /// The full motion: state (theta, theta_dot, phi_dot, omega3, nu_x, nu_y).
+    Spatial,
+    /// The planar reduction phi_dot = omega3 = nu_y = 0: state (theta, theta_dot, nu_x).
+    Planar,
+}
+
+/// The principal moments of inertia about the centre of mass.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inertia {
+    /// I1 = I2, about the axes perpendicular to the symmetry axis.
+    pub i1: Poly,
+    /// I3, about the symmetry axis e3.
+    pub i3: Poly,
+}
+
+/// One term of the friction law.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FrictionTerm {
+    /// `F_f = -mu g_n v_A`.
+    Viscous {
+        /// The coefficient mu.
+        mu: Poly,
+    },
+    /// `F_f = -mu_c g_n v_A w`, with `w = (|v_A|^2 + eps^2)^(-1/2)` the
+    /// regularised `1/|v_A|` held in the auxiliary variable `aux`.
+    Coulomb {
+        /// The coefficient mu_c.
+        mu_c: Poly,
+        /// The index of the auxiliary variable `w`.
+        aux: u16,
+    },
+}
+
+/// An auxiliary quantity: `base^(-1/2)`, computed in the generated code and
+/// treated as a variable by the algebra.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Aux {
+    /// The polynomial under the inverse square root.
+    pub base: Poly,
+    /// What it is, for documentation.
+    pub meaning: String,
+}
+
+/// A checked description, interpreted: the input of the derivation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    /// The body's name.
+    pub name: String,
+    /// The parameters, in field order.
+    pub params: Vec<String>,
+    /// The contact vector a, in the frame (e1, e2, e3).
+    pub contact: Vec3,
+    /// Where the contact vector was written.
+    pub contact_loc: Loc,
+    /// The inertia.
+    pub inertia: Inertia,
+    /// The friction law (empty: frictionless).
+    pub friction: Vec<FrictionTerm>,
+    /// Where the friction law was written.
+    pub friction_loc: Loc,
+    /// The mass.
+    pub mass: Poly,
+    /// The gravitational acceleration.
+    pub gravity: Poly,
+    /// Spatial or planar motion.
+    pub motion: Motion,
+    /// Auxiliary quantities the friction law introduced.
+    pub aux: Vec<Aux>,
+}

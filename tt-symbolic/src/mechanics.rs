@@ -1,0 +1,238 @@
+//! The derivation: from a checked [`Model`] to the Newton-Euler equations, the
+//! normal force, the energy and the Jellett integral.
+//!
+//! With Euler angles (theta, phi, psi) the angular velocity is
+//! `omega = -phi_dot sin(theta) e1 + theta_dot e2 + omega3 e3`, the frame
+//! (e1, e2, e3) turns with `omega_ref = -phi_dot sin(theta) e1 + theta_dot e2 +
+//! phi_dot cos(theta) e3`, and the contact point glides with
+//! `v_A = nu_x x + nu_y y`. The centre of mass moves with `s' = v_A - omega x a`;
+//! its vertical part is what the contact constraint `ez . (s + a) = 0`,
+//! differentiated once, demands (the engine checks this for the given contact
+//! vector), and Newton's equation along ez is that constraint differentiated
+//! twice, which determines g_n. The six equations
+//! `m s'' = F - m g ez` (along x, y, ez) and `dL/dt = a x F` (along e1, e2, e3),
+//! `F = g_n ez + F_f`, are linear in `(theta'', phi'', omega3', nu_x', nu_y', g_n)`
+//! and are solved by [`crate::solve`].
+
+use crate::description::{FrictionTerm, Model, Motion};
+use crate::error::Error;
+use crate::poly::{ratio, Poly};
+use crate::rational::RationalFn;
+use crate::solve::{solve, Equation, Solution};
+use crate::var::{Coord, Var};
+use crate::vector::Vec3;
+
+/// Everything the macro emits code for, derived from a description.
+#[derive(Debug, Clone)]
+pub struct Derivation {
+    /// The model the equations come from.
+    pub model: Model,
+    /// The velocity coordinates of the state (theta is always the first coordinate).
+    pub coords: Vec<Coord>,
+    /// The equations of motion, each `poly = 0`.
+    pub equations: Vec<Equation>,
+    /// The solution for the unknowns.
+    pub solution: Solution,
+    /// The total energy `1/2 m |s'|^2 + 1/2 omega . L + m g s . ez`.
+    pub energy: Poly,
+    /// The Jellett integral `-L . a`, where the body has it (conserved and not identically zero).
+    pub jellett: Option<Poly>,
+    /// The angular velocity.
+    pub omega: Vec3,
+    /// The angular momentum about the centre of mass.
+    pub angular_momentum: Vec3,
+    /// The velocity of the centre of mass.
+    pub cm_velocity: Vec3,
+    /// The contact-point velocity v_A.
+    pub contact_velocity: Vec3,
+    /// The contact force F.
+    pub force: Vec3,
+}
+
+/// The time derivative along the motion, by the chain rule over the state:
+/// `theta' = theta_dot`, and each velocity coordinate's derivative is its unknown.
+pub fn time_derivative(p: &Poly, model: &Model) -> Result<Poly, Error> {
+    let mut out = &p.d_dtheta() * &Poly::var(Var::State(Coord::ThetaDot));
+    for v in p.vars() {
+        match &v {
+            Var::State(c) => out = &out + &(&p.partial(&v) * &Poly::var(Var::Rate(*c))),
+            Var::Aux(k) => {
+                // aux = base^(-1/2): aux' = -1/2 aux^3 base'
+                let def = model
+                    .aux
+                    .get(*k as usize)
+                    .ok_or_else(|| Error::whole(format!("internal: undefined auxiliary aux{k}")))?;
+                let base_rate = time_derivative(&def.base, model)?;
+                let a = Poly::var(v.clone());
+                let rate = &(&a.pow(3) * &base_rate) * &Poly::constant(ratio(-1, 2));
+                out = &out + &(&p.partial(&v) * &rate);
+            }
+            Var::Param(_) | Var::Sin | Var::Cos | Var::Theta => {}
+            Var::Rate(_) | Var::NormalForce => {
+                return Err(Error::whole(format!(
+                    "internal: cannot differentiate the unknown {v} in time"
+                )))
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The time derivative of a vector given in the rotating frame (e1, e2, e3).
+pub fn vector_time_derivative(v: &Vec3, omega_ref: &Vec3, model: &Model) -> Result<Vec3, Error> {
+    let mut comps = Vec::with_capacity(3);
+    for c in &v.0 {
+        comps.push(time_derivative(c, model)?);
+    }
+    let [a, b, c]: [Poly; 3] = comps
+        .try_into()
+        .map_err(|_| Error::whole("internal: a vector has three components"))?;
+    Ok(Vec3::new(a, b, c).add(&omega_ref.cross(v)))
+}
+
+fn state(c: Coord) -> Poly {
+    Poly::var(Var::State(c))
+}
+
+impl Derivation {
+    /// Derives the equations of motion of a model and solves them.
+    pub fn new(model: Model) -> Result<Derivation, Error> {
+        let s = Poly::var(Var::Sin);
+        let c = Poly::var(Var::Cos);
+        let planar = model.motion == Motion::Planar;
+        let coords: Vec<Coord> = if planar {
+            vec![Coord::ThetaDot, Coord::NuX]
+        } else {
+            Coord::ALL.to_vec()
+        };
+        let coord = |k: Coord| {
+            if coords.contains(&k) {
+                state(k)
+            } else {
+                Poly::zero()
+            }
+        };
+        let (theta_dot, phi_dot, omega3) = (coord(Coord::ThetaDot), coord(Coord::PhiDot), coord(Coord::Omega3));
+        let omega_ref = Vec3::new(-&(&phi_dot * &s), theta_dot.clone(), &phi_dot * &c);
+        let omega = Vec3::new(-&(&phi_dot * &s), theta_dot.clone(), omega3.clone());
+        let i1 = &model.inertia.i1;
+        let i3 = &model.inertia.i3;
+        let angular_momentum = Vec3::new(
+            omega.component(0) * i1,
+            omega.component(1) * i1,
+            omega.component(2) * i3,
+        );
+        let a = model.contact.clone();
+        let ez = Vec3::ez();
+        let contact_velocity = Vec3::x()
+            .scale(&coord(Coord::NuX))
+            .add(&Vec3::y().scale(&coord(Coord::NuY)));
+
+        // The contact constraint, differentiated once: ez . (s' + a') = 0 must
+        // hold with s' = v_A - omega x a and v_A horizontal.
+        let a_rate = vector_time_derivative(&a, &omega_ref, &model)?;
+        let mismatch = ez.dot(&a_rate.sub(&omega.cross(&a)));
+        if !mismatch.is_zero() {
+            return Err(Error::at(
+                model.contact_loc,
+                format!(
+                    "this contact vector does not describe a convex body touching the plane at its lowest point: \
+                     ez . (da/dt - omega x a) = {mismatch} is not zero, so the contact point could not glide horizontally"
+                ),
+            ));
+        }
+        let cm_velocity = contact_velocity.sub(&omega.cross(&a));
+
+        let g_n = Poly::var(Var::NormalForce);
+        let mut force = ez.scale(&g_n);
+        for term in &model.friction {
+            let k = match term {
+                FrictionTerm::Viscous { mu } => mu.clone(),
+                FrictionTerm::Coulomb { mu_c, aux } => mu_c * &Poly::var(Var::Aux(*aux)),
+            };
+            force = force.sub(&contact_velocity.scale(&(&k * &g_n)));
+        }
+        let m = &model.mass;
+        let g = &model.gravity;
+        let newton = vector_time_derivative(&cm_velocity, &omega_ref, &model)?
+            .scale(m)
+            .sub(&force)
+            .add(&ez.scale(&(m * g)));
+        let euler = vector_time_derivative(&angular_momentum, &omega_ref, &model)?.sub(&a.cross(&force));
+
+        let all = [
+            ("Newton's equation along x", newton.dot(&Vec3::x())),
+            ("Newton's equation along y", newton.dot(&Vec3::y())),
+            ("Newton's equation along ez (the contact constraint differentiated twice)", newton.dot(&ez)),
+            ("Euler's equation along e1", euler.component(0).clone()),
+            ("Euler's equation along e2", euler.component(1).clone()),
+            ("Euler's equation along e3", euler.component(2).clone()),
+        ];
+        let mut equations = Vec::new();
+        for (name, poly) in all {
+            if poly.is_zero() {
+                continue;
+            }
+            equations.push(Equation {
+                name: name.to_string(),
+                poly,
+            });
+        }
+        let mut unknowns: Vec<Var> = coords.iter().map(|&k| Var::Rate(k)).collect();
+        unknowns.push(Var::NormalForce);
+        if planar && equations.len() != unknowns.len() {
+            return Err(Error::whole(format!(
+                "the planar reduction phi_dot = omega3 = nu_y = 0 is not invariant for this body: \
+                 {} equations of motion remain for the {} unknowns theta'', nu_x', g_n",
+                equations.len(),
+                unknowns.len()
+            )));
+        }
+        let solution = solve(&equations, &unknowns)?;
+
+        let potential = &(&(m * g) * &ez.dot(&a)) * &Poly::int(-1);
+        let half = Poly::constant(ratio(1, 2));
+        let kinetic = &(&(m * &cm_velocity.dot(&cm_velocity)) + &omega.dot(&angular_momentum)) * &half;
+        let energy = &kinetic + &potential;
+
+        let lambda = -&angular_momentum.dot(&a);
+        let mut d = Derivation {
+            model,
+            coords,
+            equations,
+            solution,
+            energy,
+            jellett: None,
+            omega,
+            angular_momentum,
+            cm_velocity,
+            contact_velocity,
+            force,
+        };
+        if !lambda.is_zero() && d.rate_along_flow(&lambda)?.is_zero() {
+            d.jellett = Some(lambda);
+        }
+        Ok(d)
+    }
+
+    /// The time derivative of `q` along the derived flow, as an exact rational
+    /// function of the state (the unknowns replaced by the solution).
+    pub fn rate_along_flow(&self, q: &Poly) -> Result<RationalFn, Error> {
+        let rate = time_derivative(q, &self.model)?;
+        let solved = self.solution.rational();
+        Ok(RationalFn::substitute(&rate, &|v| {
+            self.solution
+                .unknowns
+                .iter()
+                .position(|w| w == v)
+                .map(|i| solved[i].clone())
+        }))
+    }
+
+    /// The names of the first-order state: `theta` and the velocity coordinates.
+    pub fn state_names(&self) -> Vec<&'static str> {
+        std::iter::once("theta")
+            .chain(self.coords.iter().map(|c| c.name()))
+            .collect()
+    }
+}
