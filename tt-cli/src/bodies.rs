@@ -1,0 +1,77 @@
+//! The bodies the command knows, by name: the only place that names the
+//! concrete body types of `tt_model`.
+
+use clap::ValueEnum;
+use tt_model::{EccentricCylinder, GlidingHst, TippeTop};
+
+use crate::eval::{self, BodySet, Request};
+
+/// A body that `tt` can work with, as named on the command line (`--body`)
+/// and in input lines (`"body"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, ValueEnum)]
+pub enum BodyName {
+    /// The tippe top: a sphere with an eccentric centre of mass (tt_model::TippeTop).
+    #[value(name = "tippe-top")]
+    TippeTop,
+    /// The gliding heavy symmetric top (tt_model::GlidingHst).
+    #[value(name = "gliding-hst")]
+    GlidingHst,
+    /// The eccentric cylinder, a planar body (tt_model::EccentricCylinder).
+    #[value(name = "eccentric-cylinder")]
+    EccentricCylinder,
+}
+
+impl BodyName {
+    /// Every body, in the order help and error messages list them.
+    pub const ALL: [BodyName; 3] = [
+        BodyName::TippeTop,
+        BodyName::GlidingHst,
+        BodyName::EccentricCylinder,
+    ];
+
+    /// The body's name on the command line and in input lines.
+    pub fn name(self) -> &'static str {
+        match self {
+            BodyName::TippeTop => "tippe-top",
+            BodyName::GlidingHst => "gliding-hst",
+            BodyName::EccentricCylinder => "eccentric-cylinder",
+        }
+    }
+}
+
+impl BodySet for BodyName {
+    fn names() -> &'static [&'static str] {
+        &["tippe-top", "gliding-hst", "eccentric-cylinder"]
+    }
+
+    fn from_name(name: &str) -> Option<Self> {
+        BodyName::ALL.into_iter().find(|body| body.name() == name)
+    }
+
+    fn answer(self, request: &Request) -> Result<String, String> {
+        match self {
+            BodyName::TippeTop => eval::answer::<TippeTop>(request),
+            BodyName::GlidingHst => eval::answer::<GlidingHst>(request),
+            BodyName::EccentricCylinder => eval::answer::<EccentricCylinder>(request),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_agree_with_clap() {
+        let names: Vec<&str> = BodyName::ALL.iter().map(|b| b.name()).collect();
+        assert_eq!(names, <BodyName as BodySet>::names());
+        let variants: Vec<BodyName> = BodyName::value_variants().to_vec();
+        assert_eq!(variants, BodyName::ALL);
+        for body in BodyName::ALL {
+            let value = body.to_possible_value().expect("not hidden");
+            assert_eq!(value.get_name(), body.name());
+            assert_eq!(BodyName::from_name(body.name()), Some(body));
+        }
+        assert_eq!(BodyName::from_name("tippe_top"), None);
+    }
+}

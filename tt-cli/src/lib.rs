@@ -1,0 +1,35 @@
+//! The `tt` command's logic: the command line ([`cli`]), the line-by-line
+//! evaluator ([`eval`], generic over [`tt_model::ContactBody`]) and the table
+//! of known bodies ([`bodies`]). The binary only parses the arguments and
+//! calls [`run`].
+
+pub mod bodies;
+pub mod cli;
+pub mod eval;
+
+use std::io::{self, Write};
+use std::process::ExitCode;
+
+use cli::{Cli, Command, EvalArgs};
+
+/// Runs the parsed command line and gives the process exit status.
+pub fn run(cli: Cli) -> ExitCode {
+    match cli.command {
+        Command::Eval(args) => run_eval(&args),
+    }
+}
+
+/// `tt eval`: stdin to stdout. Exit status 0 if every line was good, 2 if
+/// any was bad, 1 on an I/O error (reported on stderr).
+fn run_eval(args: &EvalArgs) -> ExitCode {
+    let input = io::stdin().lock();
+    let output = io::stdout().lock();
+    match eval::eval_stream(args.body, input, output) {
+        Ok(summary) => ExitCode::from(summary.exit_code()),
+        Err(error) => {
+            // Not eprintln!, which panics if stderr is gone.
+            let _ = writeln!(io::stderr(), "tt eval: {error}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,326 @@
+//! Code generation: the engine's programs become plain `f64` Rust. This module
+//! never reads attributes; it sees only the derivation.
+
+use crate::parse::BodyInput;
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+use tt_symbolic::dag::{Node, NodeId, Op, Program};
+use tt_symbolic::{Derivation, Description, Motion, Var};
+
+/// How the generated function reads its state.
+struct Emitter<'a> {
+    program: &'a Program,
+}
+
+impl Emitter<'_> {
+    fn temp(k: NodeId) -> Ident {
+        Ident::new(&format!("t{k}"), Span::mixed_site())
+    }
+
+    fn input(v: &Var) -> TokenStream {
+        match v {
+            Var::Param(name) => {
+                let id = format_ident!("{}", &**name);
+                quote!(self.#id)
+            }
+            Var::State(c) => {
+                let id = format_ident!("{}", c.name());
+                quote!(#id)
+            }
+            Var::Sin => quote!(sin_theta),
+            Var::Cos => quote!(cos_theta),
+            Var::Theta => quote!(theta),
+            // Unknowns and auxiliaries are always bound to nodes.
+            Var::Rate(_) | Var::NormalForce | Var::Aux(_) => quote!(::core::f64::NAN),
+        }
+    }
+
+    fn operand(&self, k: NodeId) -> TokenStream {
+        match &self.program.dag.nodes()[k] {
+            Node::Const(bits) => {
+                let x = f64::from_bits(*bits);
+                let lit = Literal::f64_suffixed(x.abs());
+                if x < 0.0 {
+                    quote!((-#lit))
+                } else {
+                    quote!(#lit)
+                }
+            }
+            Node::Input(v) => Self::input(v),
+            _ => {
+                let t = Self::temp(k);
+                quote!(#t)
+            }
+        }
+    }
+
+    /// The statements computing `outputs` from `state`, and each output's operand.
+    fn emit(&self, outputs: &[&str]) -> (TokenStream, Vec<TokenStream>) {
+        let live = self.program.live(outputs);
+        let nodes = self.program.dag.nodes();
+        let mut uses_sin = false;
+        let mut uses_cos = false;
+        let mut uses_theta = false;
+        let mut prologue = TokenStream::new();
+        for (k, n) in nodes.iter().enumerate() {
+            if !live[k] {
+                continue;
+            }
+            match n {
+                Node::Input(Var::Sin) => uses_sin = true,
+                Node::Input(Var::Cos) => uses_cos = true,
+                Node::Input(Var::Theta) => uses_theta = true,
+                Node::Input(Var::State(c)) => {
+                    let id = format_ident!("{}", c.name());
+                    prologue.extend(quote!(let #id: f64 = state.#id;));
+                }
+                _ => {}
+            }
+        }
+        if uses_theta {
+            prologue.extend(quote!(let theta: f64 = state.theta;));
+        }
+        match (uses_sin, uses_cos) {
+            (true, true) => prologue.extend(quote!(let (sin_theta, cos_theta) = state.theta.sin_cos();)),
+            (true, false) => prologue.extend(quote!(let sin_theta: f64 = state.theta.sin();)),
+            (false, true) => prologue.extend(quote!(let cos_theta: f64 = state.theta.cos();)),
+            (false, false) => {}
+        }
+        let mut body = prologue;
+        for (k, n) in nodes.iter().enumerate() {
+            if !live[k] {
+                continue;
+            }
+            let t = Self::temp(k);
+            let value = match n {
+                Node::Binary(op, a, b) => {
+                    let (a, b) = (self.operand(*a), self.operand(*b));
+                    match op {
+                        Op::Add => quote!(#a + #b),
+                        Op::Sub => quote!(#a - #b),
+                        Op::Mul => quote!(#a * #b),
+                        Op::Div => quote!(#a / #b),
+                    }
+                }
+                Node::Neg(a) => {
+                    let a = self.operand(*a);
+                    quote!(-#a)
+                }
+                Node::InvSqrt(a) => {
+                    let a = self.operand(*a);
+                    quote!(1.0f64 / #a.sqrt())
+                }
+                Node::Const(_) | Node::Input(_) => continue,
+            };
+            body.extend(quote!(let #t: f64 = #value;));
+        }
+        let outs = outputs
+            .iter()
+            .map(|name| match self.program.output(name) {
+                Some(id) => self.operand(id),
+                None => quote!(::core::f64::NAN),
+            })
+            .collect();
+        (body, outs)
+    }
+}
+
+/// All generated items for a body.
+pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) -> TokenStream {
+    let ident = input.ident;
+    let planar = d.model.motion == Motion::Planar;
+    let rates = Program::rates(d);
+    let mut functions: Vec<(&str, &tt_symbolic::Poly)> = vec![("energy", &d.energy)];
+    if let Some(j) = &d.jellett {
+        functions.push(("jellett", j));
+    }
+    let funcs = Program::functions(d, &functions);
+    let re = Emitter { program: &rates };
+    let fe = Emitter { program: &funcs };
+
+    let (state_ty, rates_ty) = if planar {
+        (quote!(::tt_model::PlanarState), quote!(::tt_model::PlanarRates))
+    } else {
+        (quote!(::tt_model::EulerState), quote!(::tt_model::EulerRates))
+    };
+    let unknown_names: Vec<String> = rates
+        .outputs
+        .iter()
+        .map(|(n, _)| n.clone())
+        .filter(|n| n != "g_n_denominator")
+        .collect();
+    let unknown_refs: Vec<&str> = unknown_names.iter().map(String::as_str).collect();
+    let unknown_idents: Vec<Ident> = unknown_names.iter().map(|n| format_ident!("{}", n)).collect();
+
+    let (rates_body, rates_outs) = re.emit(&unknown_refs);
+    let (gn_body, gn_out) = re.emit(&["g_n"]);
+    let (den_body, den_out) = re.emit(&["g_n_denominator"]);
+    let (energy_body, energy_out) = fe.emit(&["energy"]);
+    let gn_out = &gn_out[0];
+    let den_out = &den_out[0];
+    let energy_out = &energy_out[0];
+    let ops = rates.operation_count(&unknown_refs);
+    let blocks: Vec<String> = d
+        .solution
+        .blocks
+        .iter()
+        .map(|b| {
+            let us: Vec<String> = b.unknowns.iter().map(|&u| d.solution.unknowns[u].to_string()).collect();
+            format!("({})", us.join(", "))
+        })
+        .collect();
+    let rates_doc = format!(
+        "The highest derivatives and the normal force at `state`, derived at compile time from the \
+         Newton-Euler equations: solved block by block in the order {}, {ops} arithmetic operations \
+         after common subexpressions are shared. In the Euler-angle form the result is singular where \
+         sin(theta) = 0.",
+        blocks.join(" -> ")
+    );
+
+    let jellett_item = if d.jellett.is_some() {
+        let (jb, jo) = fe.emit(&["jellett"]);
+        let jo = &jo[0];
+        quote! {
+            /// The Jellett integral `lambda = -L . a`, conserved along the motion (the
+            /// macro proved `d lambda/dt = 0` along the derived flow at compile time).
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn jellett(&self, state: &#state_ty) -> f64 {
+                #jb
+                #jo
+            }
+        }
+    } else {
+        quote!()
+    };
+
+    let fields = &input.fields;
+    let field_names: Vec<String> = fields.iter().map(|f| f.to_string()).collect();
+    let n_params = fields.len();
+    let indices = 0..n_params;
+    let state_names = d.state_names();
+    let dim = state_names.len();
+    let rate_names: Vec<String> = std::iter::once("theta_dot".to_string())
+        .chain(unknown_names.iter().filter(|n| *n != "g_n").cloned())
+        .collect();
+    let mut output_names: Vec<String> = unknown_names.clone();
+    output_names.push("energy".into());
+    if d.jellett.is_some() {
+        output_names.push("jellett".into());
+    }
+    let output_count = output_names.len();
+    let derivative_idents: Vec<&Ident> = unknown_idents.iter().filter(|i| *i != "g_n").collect();
+    let derivative_slots = 2..(2 + derivative_idents.len());
+    let output_slots = 0..unknown_idents.len();
+    let energy_slot = unknown_idents.len();
+    let jellett_out = if d.jellett.is_some() {
+        let slot = energy_slot + 1;
+        quote!(out[#slot] = self.jellett(&state);)
+    } else {
+        quote!()
+    };
+    let text = description.to_string();
+
+    quote! {
+        impl #ident {
+            #[doc = #rates_doc]
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn rates(&self, state: &#state_ty) -> #rates_ty {
+                #rates_body
+                #rates_ty { #( #unknown_idents: #rates_outs ),* }
+            }
+
+            /// The normal force `g_n` at `state`, from the contact constraint
+            /// `ez . (s + a) = 0` differentiated twice.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn g_n(&self, state: &#state_ty) -> f64 {
+                #gn_body
+                #gn_out
+            }
+
+            /// The denominator of `g_n` (the determinant of the block of the linear system
+            /// that determines it): where it vanishes the model is not defined.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn g_n_denominator(&self, state: &#state_ty) -> f64 {
+                #den_body
+                #den_out
+            }
+
+            /// The total energy `E = 1/2 m |s'|^2 + 1/2 omega . L + m g s . ez`, with the
+            /// height of the centre of mass `s . ez = -a . ez` from the contact constraint.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn energy(&self, state: &#state_ty) -> f64 {
+                #energy_body
+                #energy_out
+            }
+
+            #jellett_item
+        }
+
+        impl ::tt_model::ContactBody for #ident {
+            const PARAMETERS: &'static [&'static str] = &[#(#field_names),*];
+            const STATE: &'static [&'static str] = &[#(#state_names),*];
+            const RATES: &'static [&'static str] = &[#(#rate_names),*];
+            const OUTPUTS: &'static [&'static str] = &[#(#output_names),*];
+
+            fn from_parameters(values: &[f64]) -> ::core::result::Result<Self, ::tt_model::ParameterError> {
+                if values.len() != #n_params {
+                    return ::core::result::Result::Err(::tt_model::ParameterError::WrongCount {
+                        expected: #n_params,
+                        got: values.len(),
+                    });
+                }
+                ::core::result::Result::Ok(Self { #( #fields: values[#indices] ),* })
+            }
+
+            fn parameters(&self) -> ::std::vec::Vec<f64> {
+                ::std::vec![#( self.#fields ),*]
+            }
+
+            #[inline]
+            fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
+                let state = <#state_ty>::from_slice(y);
+                let r = self.rates(&state);
+                dydt[0] = state.theta_dot;
+                #( dydt[#derivative_slots] = r.#derivative_idents; )*
+            }
+
+            fn outputs(&self, y: &[f64], out: &mut [f64]) {
+                debug_assert_eq!(out.len(), #output_count);
+                let state = <#state_ty>::from_slice(y);
+                let r = self.rates(&state);
+                #( out[#output_slots] = r.#unknown_idents; )*
+                out[#energy_slot] = self.energy(&state);
+                #jellett_out
+            }
+
+            #[inline]
+            fn normal_force(&self, y: &[f64]) -> f64 {
+                self.g_n(&<#state_ty>::from_slice(y))
+            }
+
+            #[inline]
+            fn normal_force_denominator(&self, y: &[f64]) -> f64 {
+                self.g_n_denominator(&<#state_ty>::from_slice(y))
+            }
+
+            #[inline]
+            fn total_energy(&self, y: &[f64]) -> f64 {
+                self.energy(&<#state_ty>::from_slice(y))
+            }
+
+            fn description() -> &'static str {
+                #text
+            }
+        }
+
+        const _: () = {
+            // the state has as many coordinates as the body's state type
+            assert!(<#state_ty>::DIM == #dim);
+        };
+    }
+}

@@ -1,0 +1,110 @@
+//! Rust expression syntax to the engine's expressions, with a table from the
+//! engine's locations back to the user's tokens.
+
+use proc_macro2::TokenStream;
+use quote::ToTokens;
+use tt_symbolic::error::Loc;
+use tt_symbolic::expr::{parse_decimal, BinOp, Expr, ExprKind};
+
+/// The tokens each engine location stands for.
+#[derive(Default)]
+pub struct Locations {
+    tokens: Vec<TokenStream>,
+}
+
+impl Locations {
+    /// A new location for `t`.
+    pub fn add(&mut self, t: &dyn ToTokens) -> Loc {
+        self.tokens.push(t.to_token_stream());
+        (self.tokens.len() - 1) as Loc
+    }
+
+    /// The tokens at `loc`.
+    pub fn tokens(&self, loc: Loc) -> Option<&TokenStream> {
+        self.tokens.get(loc as usize)
+    }
+}
+
+fn unsupported(e: &dyn ToTokens, what: &str) -> syn::Error {
+    syn::Error::new_spanned(
+        e,
+        format!(
+            "{what} is not part of the description language: use numbers, fields, e1, e2, e3, ez, x, y, theta, \
+             + - * /, .powi(n), sin(theta), cos(theta), dot(u, v), cross(u, v)"
+        ),
+    )
+}
+
+/// Converts a Rust expression.
+pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
+    let loc = locs.add(e);
+    let kind = match e {
+        syn::Expr::Lit(l) => match &l.lit {
+            syn::Lit::Int(i) => ExprKind::Number(
+                parse_decimal(i.base10_digits()).ok_or_else(|| unsupported(e, "this literal"))?,
+            ),
+            syn::Lit::Float(f) => ExprKind::Number(
+                parse_decimal(f.base10_digits()).ok_or_else(|| unsupported(e, "this literal"))?,
+            ),
+            _ => return Err(unsupported(e, "a non-numeric literal")),
+        },
+        syn::Expr::Path(p) => match p.path.get_ident() {
+            Some(id) if p.qself.is_none() => ExprKind::Symbol(id.to_string()),
+            _ => return Err(unsupported(e, "a path")),
+        },
+        syn::Expr::Paren(p) => return expr(&p.expr, locs),
+        syn::Expr::Group(g) => return expr(&g.expr, locs),
+        syn::Expr::Unary(u) => match u.op {
+            syn::UnOp::Neg(_) => ExprKind::Neg(Box::new(expr(&u.expr, locs)?)),
+            _ => return Err(unsupported(e, "this operator")),
+        },
+        syn::Expr::Binary(b) => {
+            let op = match b.op {
+                syn::BinOp::Add(_) => BinOp::Add,
+                syn::BinOp::Sub(_) => BinOp::Sub,
+                syn::BinOp::Mul(_) => BinOp::Mul,
+                syn::BinOp::Div(_) => BinOp::Div,
+                syn::BinOp::BitXor(_) => {
+                    return Err(syn::Error::new_spanned(
+                        b.op,
+                        "`^` is exclusive or in Rust and binds more loosely than `*`: write a power as R.powi(2)",
+                    ))
+                }
+                _ => return Err(unsupported(&b.op, "this operator")),
+            };
+            ExprKind::Binary(op, Box::new(expr(&b.left, locs)?), Box::new(expr(&b.right, locs)?))
+        }
+        syn::Expr::Call(c) => {
+            let name = match &*c.func {
+                syn::Expr::Path(p) if p.qself.is_none() => p.path.get_ident().map(|i| i.to_string()),
+                _ => None,
+            }
+            .ok_or_else(|| unsupported(&c.func, "this function"))?;
+            let args = c.args.iter().map(|a| expr(a, locs)).collect::<syn::Result<Vec<_>>>()?;
+            ExprKind::Call(name, args)
+        }
+        syn::Expr::MethodCall(m) => {
+            let receiver = expr(&m.receiver, locs)?;
+            let method = m.method.to_string();
+            let mut args = m.args.iter().map(|a| expr(a, locs)).collect::<syn::Result<Vec<_>>>()?;
+            match method.as_str() {
+                "powi" if args.len() == 1 => {
+                    ExprKind::Binary(BinOp::Pow, Box::new(receiver), Box::new(args.remove(0)))
+                }
+                "sin" | "cos" if args.is_empty() => ExprKind::Call(method, vec![receiver]),
+                "dot" | "cross" if args.len() == 1 => ExprKind::Call(method, vec![receiver, args.remove(0)]),
+                _ => return Err(unsupported(&m.method, &format!("the method `{method}` with these arguments"))),
+            }
+        }
+        syn::Expr::Assign(a) => {
+            let key = match &*a.left {
+                syn::Expr::Path(p) => p.path.get_ident().map(|i| i.to_string()),
+                _ => None,
+            }
+            .ok_or_else(|| unsupported(&a.left, "this option name"))?;
+            ExprKind::Named(key, Box::new(expr(&a.right, locs)?))
+        }
+        other => return Err(unsupported(other, "this expression")),
+    };
+    Ok(Expr::new(kind, loc))
+}

@@ -1,0 +1,35 @@
+//! `#[derive(ContactBody)]`: the equations of motion of a rigid body touching
+//! a horizontal plane, derived at compile time from a declarative description.
+//!
+//! ```ignore
+//! use tt_model::ContactBody;
+//!
+//! #[derive(ContactBody)]
+//! #[body(
+//!     contact = R * (alpha * e3 - ez),
+//!     inertia = axisymmetric(I1, I3),
+//!     friction = viscous(mu),
+//! )]
+//! pub struct TippeTop { pub m: f64, pub g: f64, pub R: f64, pub alpha: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
+//! ```
+//!
+//! The macro reads the description ([`mod@parse`]), converts its expressions
+//! for the symbolic engine `tt-symbolic` ([`convert`]), which checks it and
+//! derives and solves the Newton-Euler equations, and emits plain `f64` Rust
+//! ([`codegen`]). Every mistake is a compile error at the offending token. The
+//! syntax is documented in `docs/description.md` of the workspace.
+#![warn(missing_docs)]
+
+mod codegen;
+mod convert;
+mod expand;
+mod parse;
+
+/// Derives the equations of motion of the body the `#[body(...)]` attribute describes.
+#[proc_macro_derive(ContactBody, attributes(body))]
+pub fn derive_contact_body(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    let input = syn::parse_macro_input!(input as syn::DeriveInput);
+    expand::derive(&input)
+        .unwrap_or_else(syn::Error::into_compile_error)
+        .into()
+}

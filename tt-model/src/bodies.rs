@@ -1,0 +1,78 @@
+//! The paper's bodies, each defined by its description alone: the macro
+//! derives their equations of motion at compile time.
+#![allow(non_snake_case)]
+
+use crate::ContactBody;
+
+/// The tippe top: a sphere of radius R whose centre of mass lies alpha R from
+/// its centre on the symmetry axis, gliding with viscous friction.
+#[derive(ContactBody, Debug, Clone, Copy, PartialEq)]
+#[body(
+    contact = R * (alpha * e3 - ez),
+    inertia = axisymmetric(I1, I3),
+    friction = viscous(mu),
+)]
+pub struct TippeTop {
+    /// Mass (kg).
+    pub m: f64,
+    /// Gravitational acceleration (m/s^2).
+    pub g: f64,
+    /// Radius of the spherical part (m).
+    pub R: f64,
+    /// Eccentricity of the centre of mass, 0 <= alpha < 1.
+    pub alpha: f64,
+    /// Moment of inertia about the axes perpendicular to e3 (kg m^2).
+    pub I1: f64,
+    /// Moment of inertia about the symmetry axis e3 (kg m^2).
+    pub I3: f64,
+    /// Viscous friction coefficient (s/m).
+    pub mu: f64,
+}
+
+/// The gliding heavy symmetric top: a top of length l from its centre of mass
+/// to its tip, which glides on the plane with viscous friction.
+#[derive(ContactBody, Debug, Clone, Copy, PartialEq)]
+#[body(
+    contact = -l * e3,
+    inertia = axisymmetric(I1, I3),
+    friction = viscous(mu),
+)]
+pub struct GlidingHst {
+    /// Mass (kg).
+    pub m: f64,
+    /// Gravitational acceleration (m/s^2).
+    pub g: f64,
+    /// Distance from the centre of mass to the tip (m).
+    pub l: f64,
+    /// Moment of inertia about the axes perpendicular to e3 (kg m^2).
+    pub I1: f64,
+    /// Moment of inertia about the symmetry axis e3 (kg m^2).
+    pub I3: f64,
+    /// Viscous friction coefficient (s/m).
+    pub mu: f64,
+}
+
+/// The eccentric cylinder: a long cylinder of radius R whose centre of mass is
+/// alpha R off its axis, rolling and gliding along x (the tippe top's planar
+/// reduction phi_dot = omega3 = nu_y = 0).
+#[derive(ContactBody, Debug, Clone, Copy, PartialEq)]
+#[body(
+    contact = R * (alpha * e3 - ez),
+    inertia = planar(I),
+    friction = viscous(mu),
+    motion = planar,
+)]
+pub struct EccentricCylinder {
+    /// Mass (kg).
+    pub m: f64,
+    /// Gravitational acceleration (m/s^2).
+    pub g: f64,
+    /// Radius (m).
+    pub R: f64,
+    /// Eccentricity of the centre of mass, 0 <= alpha < 1.
+    pub alpha: f64,
+    /// Moment of inertia about the axis through the centre of mass parallel to the cylinder's axis (kg m^2).
+    pub I: f64,
+    /// Viscous friction coefficient (s/m).
+    pub mu: f64,
+}

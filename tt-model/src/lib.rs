@@ -1,0 +1,29 @@
+//! Bodies in contact with a horizontal plane and their runtime.
+//!
+//! Every body here is a struct of `f64` parameters with a `#[body(...)]`
+//! description; `#[derive(ContactBody)]` derives its equations of motion at
+//! compile time and implements [`ContactBody`] for it:
+//!
+//! ```
+//! use tt_model::{ContactBody, EulerState, TippeTop};
+//! let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 235.0 / 625.0 * 0.02 * 0.0004,
+//!                      I3: 0.4 * 0.02 * 0.0004, mu: 0.3 };
+//! let state = EulerState { theta: 0.1, omega3: 155.0, ..Default::default() };
+//! let r = top.rates(&state);
+//! // at rest on the plane but spinning, the normal force is close to the weight
+//! assert!((r.g_n - top.m * top.g).abs() < 0.05 * top.m * top.g);
+//! assert_eq!(TippeTop::STATE.len(), 6);
+//! ```
+#![warn(missing_docs)]
+
+extern crate self as tt_model;
+
+mod bodies;
+mod body;
+mod state;
+
+pub use bodies::{EccentricCylinder, GlidingHst, TippeTop};
+pub use body::{ContactBody, ParameterError};
+pub use state::{EulerRates, EulerState, PlanarRates, PlanarState};
+/// The derive macro: `#[derive(ContactBody)]` with a `#[body(...)]` description.
+pub use tt_derive::ContactBody;

@@ -1,0 +1,107 @@
+//! The state and rate types of the generated equations, named as in the paper.
+
+/// The state of a body moving in space, in Euler angles (SI units, radians):
+/// the nutation angle and the five velocity coordinates.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EulerState {
+    /// The angle between the vertical and the symmetry axis e3.
+    pub theta: f64,
+    /// Its rate.
+    pub theta_dot: f64,
+    /// The precession rate of the frame K about the vertical.
+    pub phi_dot: f64,
+    /// The angular velocity about e3, `psi_dot + phi_dot cos(theta)`.
+    pub omega3: f64,
+    /// The gliding velocity of the contact point along x.
+    pub nu_x: f64,
+    /// The gliding velocity of the contact point along y.
+    pub nu_y: f64,
+}
+
+impl EulerState {
+    /// The number of coordinates.
+    pub const DIM: usize = 6;
+
+    /// Reads `[theta, theta_dot, phi_dot, omega3, nu_x, nu_y]` (the slice must have 6 entries).
+    ///
+    /// ```
+    /// let s = tt_model::EulerState::from_slice(&[0.1, 0.0, 0.0, 155.0, 0.0, 0.0]);
+    /// assert_eq!(s.omega3, 155.0);
+    /// assert_eq!(s.to_array()[3], 155.0);
+    /// ```
+    #[inline]
+    pub fn from_slice(y: &[f64]) -> EulerState {
+        EulerState {
+            theta: y[0],
+            theta_dot: y[1],
+            phi_dot: y[2],
+            omega3: y[3],
+            nu_x: y[4],
+            nu_y: y[5],
+        }
+    }
+
+    /// The coordinates as an array, in the order of [`EulerState::from_slice`].
+    pub fn to_array(&self) -> [f64; 6] {
+        [self.theta, self.theta_dot, self.phi_dot, self.omega3, self.nu_x, self.nu_y]
+    }
+}
+
+/// The highest derivatives of an [`EulerState`] and the normal force.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EulerRates {
+    /// d(theta_dot)/dt.
+    pub theta_ddot: f64,
+    /// d(phi_dot)/dt.
+    pub phi_ddot: f64,
+    /// d(omega3)/dt.
+    pub omega3_dot: f64,
+    /// d(nu_x)/dt.
+    pub nu_x_dot: f64,
+    /// d(nu_y)/dt.
+    pub nu_y_dot: f64,
+    /// The normal force at the contact point.
+    pub g_n: f64,
+}
+
+/// The state of a body in the planar reduction phi_dot = omega3 = nu_y = 0.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PlanarState {
+    /// The angle between the vertical and the axis e3.
+    pub theta: f64,
+    /// Its rate.
+    pub theta_dot: f64,
+    /// The gliding velocity of the contact point along x.
+    pub nu_x: f64,
+}
+
+impl PlanarState {
+    /// The number of coordinates.
+    pub const DIM: usize = 3;
+
+    /// Reads `[theta, theta_dot, nu_x]` (the slice must have 3 entries).
+    #[inline]
+    pub fn from_slice(y: &[f64]) -> PlanarState {
+        PlanarState {
+            theta: y[0],
+            theta_dot: y[1],
+            nu_x: y[2],
+        }
+    }
+
+    /// The coordinates as an array.
+    pub fn to_array(&self) -> [f64; 3] {
+        [self.theta, self.theta_dot, self.nu_x]
+    }
+}
+
+/// The highest derivatives of a [`PlanarState`] and the normal force.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PlanarRates {
+    /// d(theta_dot)/dt.
+    pub theta_ddot: f64,
+    /// d(nu_x)/dt.
+    pub nu_x_dot: f64,
+    /// The normal force at the contact point.
+    pub g_n: f64,
+}
