@@ -81,7 +81,9 @@ impl Emitter<'_> {
             prologue.extend(quote!(let theta: f64 = state.theta;));
         }
         match (uses_sin, uses_cos) {
-            (true, true) => prologue.extend(quote!(let (sin_theta, cos_theta) = state.theta.sin_cos();)),
+            (true, true) => {
+                prologue.extend(quote!(let (sin_theta, cos_theta) = state.theta.sin_cos();))
+            }
             (true, false) => prologue.extend(quote!(let sin_theta: f64 = state.theta.sin();)),
             (false, true) => prologue.extend(quote!(let cos_theta: f64 = state.theta.cos();)),
             (false, false) => {}
@@ -139,9 +141,15 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
     let fe = Emitter { program: &funcs };
 
     let (state_ty, rates_ty) = if planar {
-        (quote!(::tt_model::PlanarState), quote!(::tt_model::PlanarRates))
+        (
+            quote!(::tt_model::PlanarState),
+            quote!(::tt_model::PlanarRates),
+        )
     } else {
-        (quote!(::tt_model::EulerState), quote!(::tt_model::EulerRates))
+        (
+            quote!(::tt_model::EulerState),
+            quote!(::tt_model::EulerRates),
+        )
     };
     let unknown_names: Vec<String> = rates
         .outputs
@@ -150,7 +158,10 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         .filter(|n| n != "g_n_denominator")
         .collect();
     let unknown_refs: Vec<&str> = unknown_names.iter().map(String::as_str).collect();
-    let unknown_idents: Vec<Ident> = unknown_names.iter().map(|n| format_ident!("{}", n)).collect();
+    let unknown_idents: Vec<Ident> = unknown_names
+        .iter()
+        .map(|n| format_ident!("{}", n))
+        .collect();
 
     let (rates_body, rates_outs) = re.emit(&unknown_refs);
     let (gn_body, gn_out) = re.emit(&["g_n"]);
@@ -165,7 +176,11 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         .blocks
         .iter()
         .map(|b| {
-            let us: Vec<String> = b.unknowns.iter().map(|&u| d.solution.unknowns[u].to_string()).collect();
+            let us: Vec<String> = b
+                .unknowns
+                .iter()
+                .map(|&u| d.solution.unknowns[u].to_string())
+                .collect();
             format!("({})", us.join(", "))
         })
         .collect();
@@ -210,7 +225,7 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
     }
     let output_count = output_names.len();
     let derivative_idents: Vec<&Ident> = unknown_idents.iter().filter(|i| *i != "g_n").collect();
-    let derivative_slots = 2..(2 + derivative_idents.len());
+    let derivative_slots = 1..(1 + derivative_idents.len());
     let output_slots = 0..unknown_idents.len();
     let energy_slot = unknown_idents.len();
     let jellett_out = if d.jellett.is_some() {

@@ -25,6 +25,10 @@ impl Locations {
     }
 }
 
+fn bad_number(e: &dyn ToTokens) -> syn::Error {
+    syn::Error::new_spanned(e, "this number cannot be read exactly: write it in decimal, with an exponent between e-1000 and e1000")
+}
+
 fn unsupported(e: &dyn ToTokens, what: &str) -> syn::Error {
     syn::Error::new_spanned(
         e,
@@ -40,12 +44,12 @@ pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
     let loc = locs.add(e);
     let kind = match e {
         syn::Expr::Lit(l) => match &l.lit {
-            syn::Lit::Int(i) => ExprKind::Number(
-                parse_decimal(i.base10_digits()).ok_or_else(|| unsupported(e, "this literal"))?,
-            ),
-            syn::Lit::Float(f) => ExprKind::Number(
-                parse_decimal(f.base10_digits()).ok_or_else(|| unsupported(e, "this literal"))?,
-            ),
+            syn::Lit::Int(i) => {
+                ExprKind::Number(parse_decimal(i.base10_digits()).ok_or_else(|| bad_number(e))?)
+            }
+            syn::Lit::Float(f) => {
+                ExprKind::Number(parse_decimal(f.base10_digits()).ok_or_else(|| bad_number(e))?)
+            }
             _ => return Err(unsupported(e, "a non-numeric literal")),
         },
         syn::Expr::Path(p) => match p.path.get_ident() {
@@ -72,28 +76,49 @@ pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
                 }
                 _ => return Err(unsupported(&b.op, "this operator")),
             };
-            ExprKind::Binary(op, Box::new(expr(&b.left, locs)?), Box::new(expr(&b.right, locs)?))
+            ExprKind::Binary(
+                op,
+                Box::new(expr(&b.left, locs)?),
+                Box::new(expr(&b.right, locs)?),
+            )
         }
         syn::Expr::Call(c) => {
             let name = match &*c.func {
-                syn::Expr::Path(p) if p.qself.is_none() => p.path.get_ident().map(|i| i.to_string()),
+                syn::Expr::Path(p) if p.qself.is_none() => {
+                    p.path.get_ident().map(|i| i.to_string())
+                }
                 _ => None,
             }
             .ok_or_else(|| unsupported(&c.func, "this function"))?;
-            let args = c.args.iter().map(|a| expr(a, locs)).collect::<syn::Result<Vec<_>>>()?;
+            let args = c
+                .args
+                .iter()
+                .map(|a| expr(a, locs))
+                .collect::<syn::Result<Vec<_>>>()?;
             ExprKind::Call(name, args)
         }
         syn::Expr::MethodCall(m) => {
             let receiver = expr(&m.receiver, locs)?;
             let method = m.method.to_string();
-            let mut args = m.args.iter().map(|a| expr(a, locs)).collect::<syn::Result<Vec<_>>>()?;
+            let mut args = m
+                .args
+                .iter()
+                .map(|a| expr(a, locs))
+                .collect::<syn::Result<Vec<_>>>()?;
             match method.as_str() {
                 "powi" if args.len() == 1 => {
                     ExprKind::Binary(BinOp::Pow, Box::new(receiver), Box::new(args.remove(0)))
                 }
                 "sin" | "cos" if args.is_empty() => ExprKind::Call(method, vec![receiver]),
-                "dot" | "cross" if args.len() == 1 => ExprKind::Call(method, vec![receiver, args.remove(0)]),
-                _ => return Err(unsupported(&m.method, &format!("the method `{method}` with these arguments"))),
+                "dot" | "cross" if args.len() == 1 => {
+                    ExprKind::Call(method, vec![receiver, args.remove(0)])
+                }
+                _ => {
+                    return Err(unsupported(
+                        &m.method,
+                        &format!("the method `{method}` with these arguments"),
+                    ))
+                }
             }
         }
         syn::Expr::Assign(a) => {

@@ -47,11 +47,15 @@ pub fn derive(input: &DeriveInput) -> syn::Result<TokenStream> {
     let params: Vec<String> = body.fields.iter().map(|f| f.to_string()).collect();
     let description = Description::from_entries(&body.ident.to_string(), params, entries, whole)
         .map_err(|errs| combine(errs.iter().map(|e| to_syn(e, &locs, body.attr))))
-        .map_err(|e| e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid description")))?;
+        .map_err(|e| {
+            e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid description"))
+        })?;
     let model = description
         .check()
         .map_err(|errs| combine(errs.iter().map(|e| to_syn(e, &locs, body.attr))))
-        .map_err(|e| e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid description")))?;
+        .map_err(|e| {
+            e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid description"))
+        })?;
     let derivation = Derivation::new(model).map_err(|e| to_syn(&e, &locs, body.attr))?;
     Ok(codegen::body(&body, &description, &derivation))
 }

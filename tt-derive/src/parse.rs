@@ -17,7 +17,12 @@ pub struct AttrEntry {
 impl Parse for AttrEntry {
     fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
         let key: Ident = input.parse()?;
-        input.parse::<Token![=]>()?;
+        input.parse::<Token![=]>().map_err(|e| {
+            syn::Error::new(
+                e.span(),
+                format!("expected `=` after `{key}`: each entry of #[body(...)] is `key = value`, e.g. friction = viscous(mu)"),
+            )
+        })?;
         let value: syn::Expr = input.parse()?;
         Ok(AttrEntry { key, value })
     }
@@ -78,7 +83,8 @@ pub fn body_input(input: &DeriveInput) -> syn::Result<BodyInput<'_>> {
     if let Some(named) = named {
         for f in &named.named {
             let Some(ident) = &f.ident else { continue };
-            let is_f64 = matches!(&f.ty, syn::Type::Path(p) if p.qself.is_none() && p.path.is_ident("f64"));
+            let is_f64 =
+                matches!(&f.ty, syn::Type::Path(p) if p.qself.is_none() && p.path.is_ident("f64"));
             if !is_f64 {
                 errors.push(syn::Error::new_spanned(
                     &f.ty,
@@ -95,7 +101,11 @@ pub fn body_input(input: &DeriveInput) -> syn::Result<BodyInput<'_>> {
             fields.push(ident);
         }
     }
-    let attrs: Vec<&syn::Attribute> = input.attrs.iter().filter(|a| a.path().is_ident("body")).collect();
+    let attrs: Vec<&syn::Attribute> = input
+        .attrs
+        .iter()
+        .filter(|a| a.path().is_ident("body"))
+        .collect();
     let attr = match attrs.as_slice() {
         [] => {
             errors.push(syn::Error::new_spanned(
@@ -121,11 +131,13 @@ pub fn body_input(input: &DeriveInput) -> syn::Result<BodyInput<'_>> {
             Err(e) => errors.push(e),
         }
     }
-    match (errors.into_iter().reduce(|mut a, b| {
-        a.combine(b);
-        a
-    }), attr)
-    {
+    match (
+        errors.into_iter().reduce(|mut a, b| {
+            a.combine(b);
+            a
+        }),
+        attr,
+    ) {
         (Some(e), _) => Err(e),
         (None, Some(attr)) => Ok(BodyInput {
             ident: &input.ident,
@@ -133,6 +145,9 @@ pub fn body_input(input: &DeriveInput) -> syn::Result<BodyInput<'_>> {
             attr,
             entries,
         }),
-        (None, None) => Err(syn::Error::new_spanned(&input.ident, "missing #[body(...)]")),
+        (None, None) => Err(syn::Error::new_spanned(
+            &input.ident,
+            "missing #[body(...)]",
+        )),
     }
 }

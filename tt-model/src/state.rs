@@ -43,7 +43,14 @@ impl EulerState {
 
     /// The coordinates as an array, in the order of [`EulerState::from_slice`].
     pub fn to_array(&self) -> [f64; 6] {
-        [self.theta, self.theta_dot, self.phi_dot, self.omega3, self.nu_x, self.nu_y]
+        [
+            self.theta,
+            self.theta_dot,
+            self.phi_dot,
+            self.omega3,
+            self.nu_x,
+            self.nu_y,
+        ]
     }
 }
 

@@ -152,7 +152,11 @@ impl Dag {
                 }
             }
         }
-        let (a, b) = if matches!(op, Op::Add | Op::Mul) && a > b { (b, a) } else { (a, b) };
+        let (a, b) = if matches!(op, Op::Add | Op::Mul) && a > b {
+            (b, a)
+        } else {
+            (a, b)
+        };
         self.intern(Node::Binary(op, a, b))
     }
 
@@ -187,7 +191,8 @@ impl Dag {
     /// A polynomial in greedy multivariate Horner form; variables found in
     /// `bound` stand for the nodes given there (solved unknowns, auxiliaries).
     pub fn poly(&mut self, p: &Poly, bound: &HashMap<Var, NodeId>) -> NodeId {
-        let terms: Vec<(Monomial, Coeff)> = p.terms().map(|(m, c)| (m.clone(), c.clone())).collect();
+        let terms: Vec<(Monomial, Coeff)> =
+            p.terms().map(|(m, c)| (m.clone(), c.clone())).collect();
         self.horner(terms, bound)
     }
 
@@ -253,11 +258,21 @@ impl Dag {
                     }
                     let minor: Vec<Vec<NodeId>> = m[1..]
                         .iter()
-                        .map(|r| r.iter().enumerate().filter(|(k, _)| *k != j).map(|(_, &x)| x).collect())
+                        .map(|r| {
+                            r.iter()
+                                .enumerate()
+                                .filter(|(k, _)| *k != j)
+                                .map(|(_, &x)| x)
+                                .collect()
+                        })
                         .collect();
                     let d = self.determinant(&minor);
                     let t = self.mul(m[0][j], d);
-                    det = if j % 2 == 0 { self.add(det, t) } else { self.sub(det, t) };
+                    det = if j % 2 == 0 {
+                        self.add(det, t)
+                    } else {
+                        self.sub(det, t)
+                    };
                 }
                 det
             }
@@ -324,7 +339,11 @@ impl Program {
                 .collect();
             let rhs: Vec<NodeId> = block.rhs.iter().map(|r| p.dag.poly(r, &bound)).collect();
             let det = p.dag.determinant(&matrix);
-            if block.unknowns.iter().any(|&u| sol.unknowns[u] == Var::NormalForce) {
+            if block
+                .unknowns
+                .iter()
+                .any(|&u| sol.unknowns[u] == Var::NormalForce)
+            {
                 g_n_den = Some(det);
             }
             let n = block.unknowns.len();
@@ -342,12 +361,20 @@ impl Program {
                             .enumerate()
                             .filter(|(k, _)| *k != i)
                             .map(|(_, row)| {
-                                row.iter().enumerate().filter(|(l, _)| *l != j).map(|(_, &x)| x).collect()
+                                row.iter()
+                                    .enumerate()
+                                    .filter(|(l, _)| *l != j)
+                                    .map(|(_, &x)| x)
+                                    .collect()
                             })
                             .collect();
                         let c = p.dag.determinant(&minor);
                         let t = p.dag.mul(r, c);
-                        num = if (i + j) % 2 == 0 { p.dag.add(num, t) } else { p.dag.sub(num, t) };
+                        num = if (i + j) % 2 == 0 {
+                            p.dag.add(num, t)
+                        } else {
+                            p.dag.sub(num, t)
+                        };
                     }
                     let u = p.dag.mul(num, inv);
                     solved.insert(uj, u);
@@ -385,7 +412,10 @@ impl Program {
 
     /// The output named `name`.
     pub fn output(&self, name: &str) -> Option<NodeId> {
-        self.outputs.iter().find(|(n, _)| n == name).map(|(_, id)| *id)
+        self.outputs
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, id)| *id)
     }
 
     /// Which nodes the outputs `names` need (all outputs when `names` is empty).
@@ -472,6 +502,10 @@ mod tests {
             dag,
             outputs: vec![("p".into(), id)],
         };
-        assert!(prog.operation_count(&[]) <= 5, "{}", prog.operation_count(&[]));
+        assert!(
+            prog.operation_count(&[]) <= 5,
+            "{}",
+            prog.operation_count(&[])
+        );
     }
 }

@@ -17,7 +17,9 @@ use crate::vector::Vec3;
 use std::fmt;
 
 /// The keys a description may have.
-pub const KEYS: [&str; 6] = ["contact", "inertia", "friction", "motion", "mass", "gravity"];
+pub const KEYS: [&str; 6] = [
+    "contact", "inertia", "friction", "motion", "mass", "gravity",
+];
 
 /// A body description: the struct's name and fields and the entries about them.
 #[derive(Debug, Clone, PartialEq)]
@@ -87,18 +89,21 @@ impl Description {
         let [contact, inertia, friction, motion, mass, gravity] = slots;
         let mut required = |slot: Option<Expr>, what: &str| {
             slot.unwrap_or_else(|| {
-                errors.push(Error::at(whole, format!("the description has no `{what}`")));
+                errors.push(Error::at(whole, format!("the description has no {what}")));
                 Expr::symbol("none", whole)
             })
         };
         let contact = required(
             contact,
-            "contact = ...: the vector a from the centre of mass to the contact point, e.g. contact = R * (alpha * e3 - ez)",
+            "`contact`, the vector a from the centre of mass to the contact point: add e.g. contact = R * (alpha * e3 - ez)",
         );
-        let inertia = required(inertia, "inertia = axisymmetric(I1, I3)");
+        let inertia = required(
+            inertia,
+            "`inertia`: add e.g. inertia = axisymmetric(I1, I3)",
+        );
         let friction = required(
             friction,
-            "friction = ...: viscous(mu), coulomb(mu_c, smooth = eps), their sum, or none",
+            "`friction`: add friction = viscous(mu), coulomb(mu_c, smooth = eps), their sum, or none",
         );
         let motion = motion.unwrap_or_else(|| Expr::symbol("spatial", whole));
         let mass = mass.unwrap_or_else(|| Expr::symbol("m", whole));
@@ -210,13 +215,37 @@ impl Description {
         let friction = crate::friction::interpret(&scope, &self.friction, &mut aux)
             .map_err(|mut e| errors.append(&mut e))
             .ok();
+        // the mass and gravity default to the fields `m` and `g`: say so when
+        // the field is missing rather than report a symbol the user never wrote
+        let no_field = |e: &Expr, field: &str, key: &str, what: &str| {
+            (e.as_symbol() == Some(field) && !self.params.iter().any(|p| p == field)).then(|| {
+                Error::at(
+                    e.loc,
+                    format!(
+                        "{what} is taken from the field `{field}` unless the description gives {key} = ..., but `{}` has no \
+                         field `{field}`: add `pub {field}: f64` to the struct or write {key} = ... in #[body(...)]",
+                        self.name
+                    ),
+                )
+            })
+        };
         let mass = scope
             .scalar(&self.mass, "the mass")
-            .map_err(|e| errors.push(e))
+            .map_err(|e| errors.push(no_field(&self.mass, "m", "mass", "the mass").unwrap_or(e)))
             .ok();
         let gravity = scope
             .scalar(&self.gravity, "the gravitational acceleration")
-            .map_err(|e| errors.push(e))
+            .map_err(|e| {
+                errors.push(
+                    no_field(
+                        &self.gravity,
+                        "g",
+                        "gravity",
+                        "the gravitational acceleration",
+                    )
+                    .unwrap_or(e),
+                )
+            })
             .ok();
         match (contact, inertia, friction, mass, gravity) {
             (Some(contact), Some(inertia), Some(friction), Some(mass), Some(gravity))

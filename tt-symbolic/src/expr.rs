@@ -162,8 +162,12 @@ struct Parser {
     end: Loc,
 }
 
-/// Reads a decimal literal such as `12`, `0.3` or `2.5e-3` exactly.
+/// Reads a decimal literal such as `12`, `0.3` or `2.5e-3` exactly; `None`
+/// if it is not one, or if its exponent is beyond e+-1000.
 pub fn parse_decimal(text: &str) -> Option<Coeff> {
+    // far beyond the range of f64: refuse `1e-2147483648` or `1e999999999`
+    // rather than overflow or compute a power of ten with billions of digits
+    const MAX_EXPONENT: u32 = 1000;
     let (mantissa, exp) = match text.find(['e', 'E']) {
         Some(i) => (&text[..i], text[i + 1..].parse::<i32>().ok()?),
         None => (text, 0),
@@ -180,12 +184,17 @@ pub fn parse_decimal(text: &str) -> Option<Coeff> {
         return None;
     }
     let n: BigInt = digits.parse().ok()?;
-    let scale = exp - frac_part.len() as i32;
+    if exp.unsigned_abs() > MAX_EXPONENT {
+        return None;
+    }
+    let scale = i32::try_from(frac_part.len())
+        .ok()
+        .and_then(|f| exp.checked_sub(f))?;
     let ten = BigInt::from(10);
     let value = if scale >= 0 {
-        BigRational::from_integer(n * num_traits::pow(ten, scale as usize))
+        BigRational::from_integer(n * num_traits::pow(ten, scale.unsigned_abs() as usize))
     } else {
-        BigRational::new(n, num_traits::pow(ten, (-scale) as usize))
+        BigRational::new(n, num_traits::pow(ten, scale.unsigned_abs() as usize))
     };
     Some(value)
 }
@@ -202,7 +211,9 @@ impl Parser {
                 i += 1;
             } else if ch.is_ascii_alphabetic() || ch == '_' {
                 let start = i;
-                while i < bytes.len() && ((bytes[i] as char).is_ascii_alphanumeric() || bytes[i] == b'_') {
+                while i < bytes.len()
+                    && ((bytes[i] as char).is_ascii_alphanumeric() || bytes[i] == b'_')
+                {
                     i += 1;
                 }
                 toks.push((Tok::Ident(text[start..i].to_string()), loc));
@@ -261,7 +272,10 @@ impl Parser {
 
     fn expect_end(&self) -> Result<(), Error> {
         if self.pos < self.toks.len() {
-            Err(Error::at(self.loc(), "unexpected text after the expression"))
+            Err(Error::at(
+                self.loc(),
+                "unexpected text after the expression",
+            ))
         } else {
             Ok(())
         }
@@ -313,7 +327,10 @@ impl Parser {
         let loc = self.loc();
         if self.eat('^') {
             let exp = self.unary()?;
-            return Ok(Expr::new(ExprKind::Binary(BinOp::Pow, Box::new(base), Box::new(exp)), loc));
+            return Ok(Expr::new(
+                ExprKind::Binary(BinOp::Pow, Box::new(base), Box::new(exp)),
+                loc,
+            ));
         }
         Ok(base)
     }
@@ -358,9 +375,10 @@ impl Parser {
     }
 
     fn argument(&mut self) -> Result<Expr, Error> {
-        if let (Some((Tok::Ident(k), loc)), Some((Tok::Op('='), _))) =
-            (self.toks.get(self.pos).cloned(), self.toks.get(self.pos + 1))
-        {
+        if let (Some((Tok::Ident(k), loc)), Some((Tok::Op('='), _))) = (
+            self.toks.get(self.pos).cloned(),
+            self.toks.get(self.pos + 1),
+        ) {
             self.pos += 2;
             let v = self.expr()?;
             return Ok(Expr::new(ExprKind::Named(k, Box::new(v)), loc));
@@ -403,8 +421,14 @@ mod tests {
 
     #[test]
     fn decimals_are_exact() {
-        assert_eq!(parse_decimal("0.3"), Some(BigRational::new(3.into(), 10.into())));
-        assert_eq!(parse_decimal("2.5e-3"), Some(BigRational::new(1.into(), 400.into())));
+        assert_eq!(
+            parse_decimal("0.3"),
+            Some(BigRational::new(3.into(), 10.into()))
+        );
+        assert_eq!(
+            parse_decimal("2.5e-3"),
+            Some(BigRational::new(1.into(), 400.into()))
+        );
         assert_eq!(parse_decimal("12"), Some(int(12)));
         assert_eq!(parse_decimal("1e2"), Some(int(100)));
     }

@@ -13,7 +13,11 @@ pub const LAWS: [&str; 3] = ["viscous", "coulomb", "none"];
 
 /// Interprets the friction expression; auxiliary variables the law needs are
 /// appended to `aux`.
-pub fn interpret(scope: &Scope<'_>, e: &Expr, aux: &mut Vec<Aux>) -> Result<Vec<FrictionTerm>, Vec<Error>> {
+pub fn interpret(
+    scope: &Scope<'_>,
+    e: &Expr,
+    aux: &mut Vec<Aux>,
+) -> Result<Vec<FrictionTerm>, Vec<Error>> {
     let mut terms = Vec::new();
     let mut errors = Vec::new();
     collect(scope, e, aux, &mut terms, &mut errors);
@@ -41,7 +45,10 @@ fn collect(
             if args.len() != 1 {
                 errors.push(Error::at(
                     e.loc,
-                    format!("viscous friction takes one coefficient, viscous(mu); got {} arguments", args.len()),
+                    format!(
+                        "viscous friction takes one coefficient, viscous(mu); got {} argument(s)",
+                        args.len()
+                    ),
                 ));
                 return;
             }
@@ -58,7 +65,7 @@ fn collect(
                         e.loc,
                         format!(
                             "Coulomb friction takes a coefficient and a regularisation of 1/|v_A| near v_A = 0, \
-                             coulomb(mu_c, smooth = eps); got {} arguments",
+                             coulomb(mu_c, smooth = eps); got {} argument(s)",
                             args.len()
                         ),
                     ));
@@ -88,7 +95,8 @@ fn collect(
                     let index = aux.len() as u16;
                     aux.push(Aux {
                         base,
-                        meaning: "the regularised 1/|v_A| = (nu_x^2 + nu_y^2 + eps^2)^(-1/2)".into(),
+                        meaning: "the regularised 1/|v_A| = (nu_x^2 + nu_y^2 + eps^2)^(-1/2)"
+                            .into(),
                     });
                     terms.push(FrictionTerm::Coulomb { mu_c, aux: index });
                 }

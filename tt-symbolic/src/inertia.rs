@@ -21,7 +21,10 @@ pub fn interpret(scope: &Scope<'_>, e: &Expr, motion: Motion) -> Result<Inertia,
         } else {
             Err(Error::at(
                 e.loc,
-                format!("`{name}` takes {n} argument(s), got {}: write {form}", args.len()),
+                format!(
+                    "`{name}` takes {n} argument(s), got {}: write {form}",
+                    args.len()
+                ),
             ))
         }
     };

@@ -112,7 +112,11 @@ impl Derivation {
                 Poly::zero()
             }
         };
-        let (theta_dot, phi_dot, omega3) = (coord(Coord::ThetaDot), coord(Coord::PhiDot), coord(Coord::Omega3));
+        let (theta_dot, phi_dot, omega3) = (
+            coord(Coord::ThetaDot),
+            coord(Coord::PhiDot),
+            coord(Coord::Omega3),
+        );
         let omega_ref = Vec3::new(-&(&phi_dot * &s), theta_dot.clone(), &phi_dot * &c);
         let omega = Vec3::new(-&(&phi_dot * &s), theta_dot.clone(), omega3.clone());
         let i1 = &model.inertia.i1;
@@ -158,12 +162,16 @@ impl Derivation {
             .scale(m)
             .sub(&force)
             .add(&ez.scale(&(m * g)));
-        let euler = vector_time_derivative(&angular_momentum, &omega_ref, &model)?.sub(&a.cross(&force));
+        let euler =
+            vector_time_derivative(&angular_momentum, &omega_ref, &model)?.sub(&a.cross(&force));
 
         let all = [
             ("Newton's equation along x", newton.dot(&Vec3::x())),
             ("Newton's equation along y", newton.dot(&Vec3::y())),
-            ("Newton's equation along ez (the contact constraint differentiated twice)", newton.dot(&ez)),
+            (
+                "Newton's equation along ez (the contact constraint differentiated twice)",
+                newton.dot(&ez),
+            ),
             ("Euler's equation along e1", euler.component(0).clone()),
             ("Euler's equation along e2", euler.component(1).clone()),
             ("Euler's equation along e3", euler.component(2).clone()),
@@ -192,7 +200,8 @@ impl Derivation {
 
         let potential = &(&(m * g) * &ez.dot(&a)) * &Poly::int(-1);
         let half = Poly::constant(ratio(1, 2));
-        let kinetic = &(&(m * &cm_velocity.dot(&cm_velocity)) + &omega.dot(&angular_momentum)) * &half;
+        let kinetic =
+            &(&(m * &cm_velocity.dot(&cm_velocity)) + &omega.dot(&angular_momentum)) * &half;
         let energy = &kinetic + &potential;
 
         let lambda = -&angular_momentum.dot(&a);
@@ -219,6 +228,10 @@ impl Derivation {
     /// function of the state (the unknowns replaced by the solution).
     pub fn rate_along_flow(&self, q: &Poly) -> Result<RationalFn, Error> {
         let rate = time_derivative(q, &self.model)?;
+        let (nums, den) = self.solution.over_common_denominator();
+        if let Some(num) = self.solution.linear_numerator(&rate, &nums, &den) {
+            return Ok(RationalFn::new(num, den));
+        }
         let solved = self.solution.rational();
         Ok(RationalFn::substitute(&rate, &|v| {
             self.solution

@@ -107,7 +107,11 @@ impl Monomial {
 
     /// The total degree in the variables for which `pred` holds.
     pub fn degree_where(&self, pred: impl Fn(&Var) -> bool) -> u32 {
-        self.0.iter().filter(|(v, _)| pred(v)).map(|(_, e)| *e).sum()
+        self.0
+            .iter()
+            .filter(|(v, _)| pred(v))
+            .map(|(_, e)| *e)
+            .sum()
     }
 }
 
@@ -246,11 +250,7 @@ impl Poly {
             return Poly::zero();
         }
         Poly {
-            terms: self
-                .terms
-                .iter()
-                .map(|(m, k)| (m.clone(), k * c))
-                .collect(),
+            terms: self.terms.iter().map(|(m, k)| (m.clone(), k * c)).collect(),
         }
     }
 

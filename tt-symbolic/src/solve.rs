@@ -57,6 +57,55 @@ impl Solution {
         self.blocks.iter().find(|b| b.unknowns.contains(&i))
     }
 
+    /// Every unknown over one common denominator, `u[i] = nums[i] / den`, with
+    /// `den` the product of the blocks' determinants. Expressions linear in the
+    /// unknowns (such as time derivatives of functions of the state) then
+    /// become a single quotient without products of denominators.
+    pub fn over_common_denominator(&self) -> (Vec<Poly>, Poly) {
+        let n = self.unknowns.len();
+        let mut nums: Vec<Poly> = vec![Poly::zero(); n];
+        let mut den = Poly::one();
+        for block in &self.blocks {
+            let rhs: Vec<Poly> = block
+                .rhs
+                .iter()
+                .map(|r| self.numerator_over(r, &nums, &den))
+                .collect();
+            for num in nums.iter_mut().filter(|p| !p.is_zero()) {
+                *num = &*num * &block.det;
+            }
+            for (j, &u) in block.unknowns.iter().enumerate() {
+                let mut num = Poly::zero();
+                for (i, r) in rhs.iter().enumerate() {
+                    num = &num + &(&block.cofactors[i][j] * r);
+                }
+                nums[u] = num;
+            }
+            den = &den * &block.det;
+        }
+        (nums, den)
+    }
+
+    /// The numerator of `p` (linear in the unknowns) over the common
+    /// denominator `den`, the unknowns being `nums[i] / den`; `None` when `p`
+    /// is not linear in the unknowns.
+    pub fn linear_numerator(&self, p: &Poly, nums: &[Poly], den: &Poly) -> Option<Poly> {
+        let (coeffs, rest) = p.linear_in(&self.unknowns).ok()?;
+        let mut acc = &rest * den;
+        for (c, num) in coeffs.iter().zip(nums) {
+            if !c.is_zero() {
+                acc = &acc + &(c * num);
+            }
+        }
+        Some(acc)
+    }
+
+    fn numerator_over(&self, p: &Poly, nums: &[Poly], den: &Poly) -> Poly {
+        // right-hand sides are linear in the earlier unknowns by construction
+        self.linear_numerator(p, nums, den)
+            .unwrap_or_else(|| p * den)
+    }
+
     /// Every unknown as an explicit rational function of the state and the
     /// parameters (earlier unknowns substituted), in the order of `unknowns`.
     pub fn rational(&self) -> Vec<RationalFn> {
@@ -102,7 +151,11 @@ pub fn determinant(m: &[Vec<Poly>]) -> Poly {
                 }
                 let minor = minor(m, 0, j);
                 let term = &m[0][j] * &determinant(&minor);
-                det = if j % 2 == 0 { &det + &term } else { &det - &term };
+                det = if j % 2 == 0 {
+                    &det + &term
+                } else {
+                    &det - &term
+                };
             }
             det
         }
@@ -189,12 +242,11 @@ pub fn solve(equations: &[Equation], unknowns: &[Var]) -> Result<Solution, Error
     // Match each unknown to an equation that contains it.
     let mut eq_of: Vec<Option<usize>> = vec![None; n];
     let mut unknown_of: Vec<Option<usize>> = vec![None; n];
-    for u in 0..n {
+    for (u, unknown) in unknowns.iter().enumerate() {
         let mut seen = vec![false; n];
         if !augment(u, &coeffs, &mut seen, &mut eq_of, &mut unknown_of) {
             return Err(Error::whole(format!(
-                "the system is singular: no equation of motion determines {} (it appears in no equation, or only where another unknown must be determined)",
-                unknowns[u]
+                "the system is singular: no equation of motion determines {unknown} (it appears in no equation, or only where another unknown must be determined)"
             )));
         }
     }
@@ -202,7 +254,9 @@ pub fn solve(equations: &[Equation], unknowns: &[Var]) -> Result<Solution, Error
     let deps: Vec<Vec<usize>> = (0..n)
         .map(|u| {
             let e = eq_of[u].unwrap_or(0);
-            (0..n).filter(|&w| w != u && !coeffs[e][w].is_zero()).collect()
+            (0..n)
+                .filter(|&w| w != u && !coeffs[e][w].is_zero())
+                .collect()
         })
         .collect();
     let components = tarjan(&deps);
@@ -382,8 +436,14 @@ mod tests {
         let a = Poly::param("a");
         let p = &Poly::var(u1.clone()) + &Poly::var(u2.clone());
         let eqs = vec![
-            Equation { name: "one".into(), poly: &p - &a },
-            Equation { name: "two".into(), poly: p.scale(&crate::poly::int(2)) },
+            Equation {
+                name: "one".into(),
+                poly: &p - &a,
+            },
+            Equation {
+                name: "two".into(),
+                poly: p.scale(&crate::poly::int(2)),
+            },
         ];
         let err = solve(&eqs, &[u1, u2]).unwrap_err();
         assert!(err.message.contains("singular"), "{}", err.message);

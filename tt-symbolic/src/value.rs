@@ -124,7 +124,10 @@ impl Scope<'_> {
                 .to_u32()
                 .filter(|_| exp.is_integer())
                 .ok_or_else(|| {
-                    Error::at(b.loc, "the exponent must be a non-negative integer constant")
+                    Error::at(
+                        b.loc,
+                        "the exponent must be a non-negative integer constant",
+                    )
                 })?;
             return Ok(Value::Scalar(base.pow(n)));
         }
@@ -188,10 +191,16 @@ impl Scope<'_> {
                 if args[0].as_symbol() != Some("theta") {
                     return Err(Error::at(
                         args[0].loc,
-                        format!("`{name}` is only defined of the angle theta here: write {name}(theta)"),
+                        format!(
+                            "`{name}` is only defined of the angle theta here: write {name}(theta)"
+                        ),
                     ));
                 }
-                Ok(Value::Scalar(Poly::var(if name == "sin" { Var::Sin } else { Var::Cos })))
+                Ok(Value::Scalar(Poly::var(if name == "sin" {
+                    Var::Sin
+                } else {
+                    Var::Cos
+                })))
             }
             "dot" => {
                 arity(2)?;

@@ -59,12 +59,20 @@ impl Vec3 {
 
     /// The sum.
     pub fn add(&self, o: &Vec3) -> Vec3 {
-        Vec3::new(&self.0[0] + &o.0[0], &self.0[1] + &o.0[1], &self.0[2] + &o.0[2])
+        Vec3::new(
+            &self.0[0] + &o.0[0],
+            &self.0[1] + &o.0[1],
+            &self.0[2] + &o.0[2],
+        )
     }
 
     /// The difference.
     pub fn sub(&self, o: &Vec3) -> Vec3 {
-        Vec3::new(&self.0[0] - &o.0[0], &self.0[1] - &o.0[1], &self.0[2] - &o.0[2])
+        Vec3::new(
+            &self.0[0] - &o.0[0],
+            &self.0[1] - &o.0[1],
+            &self.0[2] - &o.0[2],
+        )
     }
 
     /// The product with a scalar.

@@ -1,0 +1,2 @@
+//! Placeholder until the generated bodies exist.
+fn main() {}

@@ -1,0 +1,15 @@
+//! The diagnostics of `#[derive(ContactBody)]`: every mistake in a body
+//! description must be a compile error at the offending token, with a message
+//! a physicist understands, and never a panic of the macro. Each case under
+//! `tests/ui/<category>/` is a tiny crate with its expected `.stderr`;
+//! regenerate them with `TRYBUILD=overwrite cargo test -p tt-derive --test compile_fail`
+//! and read the diff.
+
+#[test]
+fn ui() {
+    let t = trybuild::TestCases::new();
+    t.compile_fail("tests/ui/*/*.rs");
+    // registered after the glob above, which also matches them: for trybuild
+    // the later expectation of a path wins, so the cases in pass/ must compile
+    t.pass("tests/ui/pass/*.rs");
+}

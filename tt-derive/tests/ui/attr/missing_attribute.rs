@@ -1,0 +1,8 @@
+// no #[body] attribute at all
+#![allow(non_snake_case)]
+use tt_model::ContactBody;
+
+#[derive(ContactBody)]
+pub struct Top { pub m: f64, pub g: f64, pub R: f64, pub alpha: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
+
+fn main() {}

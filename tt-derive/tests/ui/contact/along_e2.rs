@@ -1,0 +1,9 @@
+// a contact vector along e2 (fixed in the frame, off the vertical plane of e3)
+#![allow(non_snake_case)]
+use tt_model::ContactBody;
+
+#[derive(ContactBody)]
+#[body(contact = R * e2, inertia = axisymmetric(I1, I3), friction = viscous(mu))]
+pub struct Top { pub m: f64, pub g: f64, pub R: f64, pub alpha: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
+
+fn main() {}
