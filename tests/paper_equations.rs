@@ -179,5 +179,19 @@ fn the_slice_interface_agrees_with_the_typed_one() {
         assert_eq!(out[7], body.jellett(&state));
         assert_eq!(body.normal_force(&y), body.g_n(&state));
         assert_eq!(TippeTop::from_parameters(&body.parameters()), Ok(body));
+        // the prepared body computes the same rates, to the last bit or nearly
+        let prepared = body.prepare();
+        for ((name, a), (_, b)) in euler_rates(&prepared.rates(&state))
+            .into_iter()
+            .zip(euler_rates(&rates))
+        {
+            assert!(
+                relative_difference(a, b, 0.0) <= 1e-14,
+                "{name}: prepared {a}, direct {b}"
+            );
+        }
+        let mut prepared_dydt = [0.0; 6];
+        tt_model::PreparedBody::rhs(&prepared, &y, &mut prepared_dydt);
+        assert_eq!(prepared_dydt[0], dydt[0]);
     }
 }

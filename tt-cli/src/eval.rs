@@ -325,7 +325,14 @@ mod tests {
         b: f64,
     }
 
+    impl tt_model::PreparedBody for Toy {
+        fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
+            ContactBody::rhs(self, y, dydt)
+        }
+    }
+
     impl ContactBody for Toy {
+        type Prepared = Toy;
         const PARAMETERS: &'static [&'static str] = &["a", "b"];
         const STATE: &'static [&'static str] = &["x", "v"];
         const RATES: &'static [&'static str] = &["x_dot", "v_dot"];
@@ -342,6 +349,9 @@ mod tests {
         }
         fn parameters(&self) -> Vec<f64> {
             vec![self.a, self.b]
+        }
+        fn prepare(&self) -> Toy {
+            self.clone()
         }
         fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
             dydt[0] = y[1];
@@ -371,7 +381,14 @@ mod tests {
         k: f64,
     }
 
+    impl tt_model::PreparedBody for Other {
+        fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
+            ContactBody::rhs(self, y, dydt)
+        }
+    }
+
     impl ContactBody for Other {
+        type Prepared = Other;
         const PARAMETERS: &'static [&'static str] = &["k"];
         const STATE: &'static [&'static str] = &["q"];
         const RATES: &'static [&'static str] = &["q_dot"];
@@ -388,6 +405,9 @@ mod tests {
         }
         fn parameters(&self) -> Vec<f64> {
             vec![self.k]
+        }
+        fn prepare(&self) -> Other {
+            self.clone()
         }
         fn rhs(&self, _y: &[f64], dydt: &mut [f64]) {
             dydt[0] = self.k;

@@ -4,12 +4,16 @@
 use crate::parse::BodyInput;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
+use std::collections::HashMap;
 use tt_symbolic::dag::{Node, NodeId, Op, Program};
 use tt_symbolic::{Derivation, Description, Motion, Var};
 
-/// How the generated function reads its state.
+/// Emits straight-line Rust for parts of a program.
 struct Emitter<'a> {
     program: &'a Program,
+    /// Nodes read from a prepared body's stored values (`self.values[slot]`)
+    /// instead of being computed; parameter-only nodes not listed are skipped.
+    hoisted: Option<&'a HashMap<NodeId, usize>>,
 }
 
 impl Emitter<'_> {
@@ -31,11 +35,17 @@ impl Emitter<'_> {
             Var::Cos => quote!(cos_theta),
             Var::Theta => quote!(theta),
             // Unknowns and auxiliaries are always bound to nodes.
-            Var::Rate(_) | Var::NormalForce | Var::Aux(_) => quote!(::core::f64::NAN),
+            Var::Rate(_) | Var::NormalForce | Var::Aux(_) | Var::Inverse(_) => {
+                quote!(::core::f64::NAN)
+            }
         }
     }
 
     fn operand(&self, k: NodeId) -> TokenStream {
+        if self.hoisted.is_some_and(|h| h.contains_key(&k)) {
+            let t = Self::temp(k);
+            return quote!(#t);
+        }
         match &self.program.dag.nodes()[k] {
             Node::Const(bits) => {
                 let x = f64::from_bits(*bits);
@@ -54,14 +64,13 @@ impl Emitter<'_> {
         }
     }
 
-    /// The statements computing `outputs` from `state`, and each output's operand.
-    fn emit(&self, outputs: &[&str]) -> (TokenStream, Vec<TokenStream>) {
-        let live = self.program.live(outputs);
+    /// The statements computing the nodes `targets` from `state` (and `self`).
+    fn statements(&self, targets: &[NodeId]) -> TokenStream {
+        let live = self.program.live_from(targets);
+        let only = self.program.parameter_only();
         let nodes = self.program.dag.nodes();
-        let mut uses_sin = false;
-        let mut uses_cos = false;
-        let mut uses_theta = false;
-        let mut prologue = TokenStream::new();
+        let (mut uses_sin, mut uses_cos, mut uses_theta) = (false, false, false);
+        let mut body = TokenStream::new();
         for (k, n) in nodes.iter().enumerate() {
             if !live[k] {
                 continue;
@@ -72,28 +81,36 @@ impl Emitter<'_> {
                 Node::Input(Var::Theta) => uses_theta = true,
                 Node::Input(Var::State(c)) => {
                     let id = format_ident!("{}", c.name());
-                    prologue.extend(quote!(let #id: f64 = state.#id;));
+                    body.extend(quote!(let #id: f64 = state.#id;));
                 }
                 _ => {}
             }
         }
         if uses_theta {
-            prologue.extend(quote!(let theta: f64 = state.theta;));
+            body.extend(quote!(let theta: f64 = state.theta;));
         }
         match (uses_sin, uses_cos) {
             (true, true) => {
-                prologue.extend(quote!(let (sin_theta, cos_theta) = state.theta.sin_cos();))
+                body.extend(quote!(let (sin_theta, cos_theta) = state.theta.sin_cos();))
             }
-            (true, false) => prologue.extend(quote!(let sin_theta: f64 = state.theta.sin();)),
-            (false, true) => prologue.extend(quote!(let cos_theta: f64 = state.theta.cos();)),
+            (true, false) => body.extend(quote!(let sin_theta: f64 = state.theta.sin();)),
+            (false, true) => body.extend(quote!(let cos_theta: f64 = state.theta.cos();)),
             (false, false) => {}
         }
-        let mut body = prologue;
         for (k, n) in nodes.iter().enumerate() {
             if !live[k] {
                 continue;
             }
             let t = Self::temp(k);
+            if let Some(h) = self.hoisted {
+                if let Some(slot) = h.get(&k) {
+                    body.extend(quote!(let #t: f64 = self.values[#slot];));
+                    continue;
+                }
+                if only[k] {
+                    continue;
+                }
+            }
             let value = match n {
                 Node::Binary(op, a, b) => {
                     let (a, b) = (self.operand(*a), self.operand(*b));
@@ -116,10 +133,18 @@ impl Emitter<'_> {
             };
             body.extend(quote!(let #t: f64 = #value;));
         }
-        let outs = outputs
+        body
+    }
+
+    /// The statements computing the outputs `names`, and each output's operand.
+    fn emit(&self, names: &[&str]) -> (TokenStream, Vec<TokenStream>) {
+        let ids: Vec<Option<NodeId>> = names.iter().map(|n| self.program.output(n)).collect();
+        let targets: Vec<NodeId> = ids.iter().flatten().copied().collect();
+        let body = self.statements(&targets);
+        let outs = ids
             .iter()
-            .map(|name| match self.program.output(name) {
-                Some(id) => self.operand(id),
+            .map(|id| match id {
+                Some(id) => self.operand(*id),
                 None => quote!(::core::f64::NAN),
             })
             .collect();
@@ -137,8 +162,14 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         functions.push(("jellett", j));
     }
     let funcs = Program::functions(d, &functions);
-    let re = Emitter { program: &rates };
-    let fe = Emitter { program: &funcs };
+    let re = Emitter {
+        program: &rates,
+        hoisted: None,
+    };
+    let fe = Emitter {
+        program: &funcs,
+        hoisted: None,
+    };
 
     let (state_ty, rates_ty) = if planar {
         (
@@ -164,6 +195,24 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         .collect();
 
     let (rates_body, rates_outs) = re.emit(&unknown_refs);
+    // the prepared body: parameter-only subexpressions computed once
+    let hoisted = rates.hoisted(&unknown_refs);
+    let slots: HashMap<NodeId, usize> = hoisted.iter().enumerate().map(|(i, &k)| (k, i)).collect();
+    let n_values = hoisted.len();
+    let pe = Emitter {
+        program: &rates,
+        hoisted: Some(&slots),
+    };
+    let (prepared_body, prepared_outs) = pe.emit(&unknown_refs);
+    let values_body = re.statements(&hoisted);
+    let values: Vec<TokenStream> = hoisted.iter().map(|&k| re.operand(k)).collect();
+    let prepared = format_ident!("{}Prepared", ident);
+    let vis = input.vis;
+    let prepared_doc = format!(
+        "[`{ident}`] prepared for many evaluations: the {n_values} parameter-only subexpressions \
+         of its equations of motion computed once (by [`{ident}::prepare`]), so that each \
+         evaluation of the rates does only the work that depends on the state."
+    );
     let (gn_body, gn_out) = re.emit(&["g_n"]);
     let (den_body, den_out) = re.emit(&["g_n_denominator"]);
     let (energy_body, energy_out) = fe.emit(&["energy"]);
@@ -226,6 +275,7 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
     let output_count = output_names.len();
     let derivative_idents: Vec<&Ident> = unknown_idents.iter().filter(|i| *i != "g_n").collect();
     let derivative_slots = 1..(1 + derivative_idents.len());
+    let derivative_slots_prepared = derivative_slots.clone();
     let output_slots = 0..unknown_idents.len();
     let energy_slot = unknown_idents.len();
     let jellett_out = if d.jellett.is_some() {
@@ -276,7 +326,49 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
             #jellett_item
         }
 
+        #[doc = #prepared_doc]
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        #vis struct #prepared {
+            values: [f64; #n_values],
+        }
+
+        impl #ident {
+            /// Computes the parameter-only subexpressions of the equations of motion once,
+            /// for integrators and other loops that evaluate the rates many times.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn prepare(&self) -> #prepared {
+                #values_body
+                #prepared { values: [#(#values),*] }
+            }
+        }
+
+        impl #prepared {
+            /// The same as the body's `rates`, with the parameter-only work done beforehand.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn rates(&self, state: &#state_ty) -> #rates_ty {
+                #prepared_body
+                #rates_ty { #( #unknown_idents: #prepared_outs ),* }
+            }
+        }
+
+        impl ::tt_model::PreparedBody for #prepared {
+            #[inline]
+            fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
+                let state = <#state_ty>::from_slice(y);
+                let r = self.rates(&state);
+                dydt[0] = state.theta_dot;
+                #( dydt[#derivative_slots_prepared] = r.#derivative_idents; )*
+            }
+        }
+
         impl ::tt_model::ContactBody for #ident {
+            type Prepared = #prepared;
+
+            fn prepare(&self) -> #prepared {
+                #ident::prepare(self)
+            }
+
             const PARAMETERS: &'static [&'static str] = &[#(#field_names),*];
             const STATE: &'static [&'static str] = &[#(#state_names),*];
             const RATES: &'static [&'static str] = &[#(#rate_names),*];

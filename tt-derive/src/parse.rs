@@ -32,6 +32,8 @@ impl Parse for AttrEntry {
 pub struct BodyInput<'a> {
     /// The struct's name.
     pub ident: &'a Ident,
+    /// The struct's visibility, which the generated prepared type shares.
+    pub vis: &'a syn::Visibility,
     /// The parameter fields, in order.
     pub fields: Vec<&'a Ident>,
     /// The `#[body(...)]` attribute, for errors about the description as a whole.
@@ -141,6 +143,7 @@ pub fn body_input(input: &DeriveInput) -> syn::Result<BodyInput<'_>> {
         (Some(e), _) => Err(e),
         (None, Some(attr)) => Ok(BodyInput {
             ident: &input.ident,
+            vis: &input.vis,
             fields,
             attr,
             entries,

@@ -11,6 +11,10 @@ use std::fmt;
 /// planar body: `theta, theta_dot, nu_x`), SI units and radians. The methods
 /// take slices of exactly that length.
 pub trait ContactBody: Sized {
+    /// The body prepared for many evaluations (its parameter-only
+    /// subexpressions computed once); see [`ContactBody::prepare`].
+    type Prepared: PreparedBody;
+
     /// The parameter names, the struct's fields in declaration order.
     const PARAMETERS: &'static [&'static str];
     /// The coordinates of the first-order state vector.
@@ -27,6 +31,10 @@ pub trait ContactBody: Sized {
 
     /// The parameter values in the order of [`ContactBody::PARAMETERS`].
     fn parameters(&self) -> Vec<f64>;
+
+    /// Computes the parameter-only subexpressions of the equations once: the
+    /// form integrators evaluate.
+    fn prepare(&self) -> Self::Prepared;
 
     /// The explicit first-order right-hand side: writes `dy/dt` at `y`.
     fn rhs(&self, y: &[f64], dydt: &mut [f64]);
@@ -47,6 +55,13 @@ pub trait ContactBody: Sized {
     /// The body description the equations were derived from, in the textual
     /// form that `tt_symbolic::Description::parse` reads.
     fn description() -> &'static str;
+}
+
+/// A body prepared for many evaluations of its right-hand side.
+pub trait PreparedBody {
+    /// The explicit first-order right-hand side: writes `dy/dt` at `y`, the
+    /// same values as [`ContactBody::rhs`].
+    fn rhs(&self, y: &[f64], dydt: &mut [f64]);
 }
 
 /// A parameter set that cannot make a body.

@@ -22,8 +22,11 @@ mod bodies;
 mod body;
 mod state;
 
-pub use bodies::{EccentricCylinder, GlidingHst, TippeTop};
-pub use body::{ContactBody, ParameterError};
+pub use bodies::{
+    EccentricCylinder, EccentricCylinderPrepared, GlidingHst, GlidingHstPrepared, TippeTop,
+    TippeTopPrepared,
+};
+pub use body::{ContactBody, ParameterError, PreparedBody};
 pub use state::{EulerRates, EulerState, PlanarRates, PlanarState};
 /// The derive macro: `#[derive(ContactBody)]` with a `#[body(...)]` description.
 pub use tt_derive::ContactBody;

@@ -57,6 +57,8 @@ impl Node {
 pub struct Dag {
     nodes: Vec<Node>,
     index: HashMap<Node, NodeId>,
+    /// Whether each node depends on parameters and constants alone.
+    parameter_only: Vec<bool>,
 }
 
 impl Dag {
@@ -70,7 +72,14 @@ impl Dag {
             return id;
         }
         let id = self.nodes.len();
+        let only = match &n {
+            Node::Const(_) | Node::Input(Var::Param(_)) => true,
+            Node::Input(_) => false,
+            Node::Binary(_, a, b) => self.parameter_only[*a] && self.parameter_only[*b],
+            Node::Neg(a) | Node::InvSqrt(a) => self.parameter_only[*a],
+        };
         self.nodes.push(n.clone());
+        self.parameter_only.push(only);
         self.index.insert(n, id);
         id
     }
@@ -128,10 +137,23 @@ impl Dag {
                 if let Node::Neg(y) = self.nodes[b] {
                     return self.binary(Op::Add, a, y);
                 }
+                if let Node::Neg(x) = self.nodes[a] {
+                    let s = self.binary(Op::Add, x, b);
+                    return self.neg(s);
+                }
             }
             Op::Mul => {
                 if va == Some(0.0) || vb == Some(0.0) {
                     return self.constant(0.0);
+                }
+                // signs move outwards, where additions absorb them
+                if let Node::Neg(x) = self.nodes[a] {
+                    let m = self.mul(x, b);
+                    return self.neg(m);
+                }
+                if let Node::Neg(y) = self.nodes[b] {
+                    let m = self.mul(a, y);
+                    return self.neg(m);
                 }
                 if va == Some(1.0) {
                     return b;
@@ -149,6 +171,14 @@ impl Dag {
             Op::Div => {
                 if vb == Some(1.0) {
                     return a;
+                }
+                if let Node::Neg(y) = self.nodes[b] {
+                    let q = self.div(a, y);
+                    return self.neg(q);
+                }
+                if let Node::Neg(x) = self.nodes[a] {
+                    let q = self.div(x, b);
+                    return self.neg(q);
                 }
             }
         }
@@ -196,26 +226,52 @@ impl Dag {
         self.horner(terms, bound)
     }
 
-    fn horner(&mut self, terms: Vec<(Monomial, Coeff)>, bound: &HashMap<Var, NodeId>) -> NodeId {
+    fn horner(
+        &mut self,
+        mut terms: Vec<(Monomial, Coeff)>,
+        bound: &HashMap<Var, NodeId>,
+    ) -> NodeId {
+        // canonical order, so that equal polynomials meet as equal nodes
+        terms.sort_by(|a, b| a.0.cmp(&b.0));
         if terms.is_empty() {
             return self.constant(0.0);
         }
-        // A common constant factor: pull out a negative sign to keep subtractions.
-        if terms.iter().all(|(_, c)| c < &num_traits::Zero::zero()) {
-            let neg: Vec<(Monomial, Coeff)> = terms.into_iter().map(|(m, c)| (m, -c)).collect();
-            let inner = self.horner(neg, bound);
-            return self.neg(inner);
+        // A normal form for sharing: the content (a common constant factor)
+        // and the sign of the first term come out, so that 2 (alpha - c),
+        // (alpha - c) and (c - alpha) are one node up to a factor.
+        if terms.len() > 1 {
+            let content = content(&terms);
+            let negative = terms[0].1 < num_traits::Zero::zero();
+            if content != crate::poly::int(1) || negative {
+                let k = if negative { -content } else { content };
+                let scaled: Vec<(Monomial, Coeff)> =
+                    terms.into_iter().map(|(m, c)| (m, c / &k)).collect();
+                let inner = self.horner(scaled, bound);
+                let factor = self.constant(coeff_to_f64(&k));
+                return self.mul(factor, inner);
+            }
         }
-        // The variable occurring in the most terms.
+        // The variable occurring in the most terms, state-dependent ones first:
+        // factoring those out leaves coefficients of the parameters alone,
+        // which a prepared body computes once.
         let mut counts: HashMap<&Var, usize> = HashMap::new();
         for (m, _) in &terms {
             for (v, _) in m.factors() {
                 *counts.entry(v).or_default() += 1;
             }
         }
+        let varying = |v: &Var| match bound.get(v) {
+            Some(&id) => !self.parameter_only[id],
+            None => !matches!(v, Var::Param(_)),
+        };
         let best = counts
             .iter()
-            .max_by(|(va, na), (vb, nb)| na.cmp(nb).then_with(|| vb.cmp(va)))
+            .max_by(|(va, na), (vb, nb)| {
+                varying(va)
+                    .cmp(&varying(vb))
+                    .then_with(|| na.cmp(nb))
+                    .then_with(|| vb.cmp(va))
+            })
             .map(|(v, _)| (*v).clone());
         let Some(v) = best else {
             // only the constant term
@@ -304,6 +360,19 @@ impl Dag {
     }
 }
 
+/// The largest positive rational dividing every coefficient (gcd of the
+/// numerators over lcm of the denominators).
+fn content(terms: &[(Monomial, Coeff)]) -> Coeff {
+    use num_integer::Integer;
+    let mut num = num_bigint::BigInt::from(0);
+    let mut den = num_bigint::BigInt::from(1);
+    for (_, c) in terms {
+        num = num.gcd(c.numer());
+        den = den.lcm(c.denom());
+    }
+    Coeff::new(num, den)
+}
+
 /// A straight-line program: a DAG and its named outputs.
 #[derive(Debug, Clone, Default)]
 pub struct Program {
@@ -324,61 +393,85 @@ impl Program {
 
     /// The solved unknowns (outputs named `theta_ddot`, ..., `g_n`) and the
     /// determinant of the block that determines g_n (output `g_n_denominator`).
+    ///
+    /// The blocks' determinants depend on the state alone (the equations are
+    /// linear in the unknowns), so all are built first and inverted: those of
+    /// the parameters alone as reciprocals that a prepared body computes once,
+    /// the others each by one division, multiplied into every unknown of its block.
     pub fn rates(d: &Derivation) -> Program {
         let mut p = Program::default();
         let mut bound = HashMap::new();
         p.bind_aux(d, &mut bound);
         let sol = &d.solution;
+        let matrices: Vec<Vec<Vec<NodeId>>> = sol
+            .blocks
+            .iter()
+            .map(|block| {
+                block
+                    .matrix
+                    .iter()
+                    .map(|row| row.iter().map(|e| p.dag.poly(e, &bound)).collect())
+                    .collect()
+            })
+            .collect();
+        let dets: Vec<NodeId> = matrices.iter().map(|m| p.dag.determinant(m)).collect();
+        let inverses = p.reciprocals(&dets);
         let mut solved: HashMap<usize, NodeId> = HashMap::new();
         let mut g_n_den = None;
-        for block in &sol.blocks {
-            let matrix: Vec<Vec<NodeId>> = block
-                .matrix
-                .iter()
-                .map(|row| row.iter().map(|e| p.dag.poly(e, &bound)).collect())
-                .collect();
-            let rhs: Vec<NodeId> = block.rhs.iter().map(|r| p.dag.poly(r, &bound)).collect();
-            let det = p.dag.determinant(&matrix);
+        for (b, block) in sol.blocks.iter().enumerate() {
+            let matrix = &matrices[b];
             if block
                 .unknowns
                 .iter()
                 .any(|&u| sol.unknowns[u] == Var::NormalForce)
             {
-                g_n_den = Some(det);
+                g_n_den = Some(dets[b]);
             }
-            let n = block.unknowns.len();
-            if n == 1 {
-                let u = p.dag.div(rhs[0], det);
-                solved.insert(block.unknowns[0], u);
-            } else {
-                let one = p.dag.constant(1.0);
-                let inv = p.dag.div(one, det);
-                for (j, &uj) in block.unknowns.iter().enumerate() {
-                    let mut num = p.dag.constant(0.0);
-                    for (i, &r) in rhs.iter().enumerate() {
-                        let minor: Vec<Vec<NodeId>> = matrix
-                            .iter()
-                            .enumerate()
-                            .filter(|(k, _)| *k != i)
-                            .map(|(_, row)| {
-                                row.iter()
-                                    .enumerate()
-                                    .filter(|(l, _)| *l != j)
-                                    .map(|(_, &x)| x)
-                                    .collect()
-                            })
-                            .collect();
-                        let c = p.dag.determinant(&minor);
-                        let t = p.dag.mul(r, c);
-                        num = if (i + j) % 2 == 0 {
-                            p.dag.add(num, t)
-                        } else {
-                            p.dag.sub(num, t)
-                        };
-                    }
-                    let u = p.dag.mul(num, inv);
-                    solved.insert(uj, u);
+            // a single equation whose coefficient is one term (m, I3, I1 sin(theta)):
+            // divide exactly where the right-hand side allows, multiply the rest by 1/A
+            if let ([u], [rhs], Some((m, c))) = (
+                block.unknowns.as_slice(),
+                block.rhs.as_slice(),
+                block.matrix[0][0].as_term(),
+            ) {
+                let (quotient, rest) = rhs.divide_by_term(m, c);
+                // 1/A enters the remainder as a variable, so that with a constant A
+                // it joins the parameter-only coefficients
+                let inverse = Var::Inverse(b as u16);
+                bound.insert(inverse.clone(), inverses[b]);
+                let value = p
+                    .dag
+                    .poly(&(&quotient + &(&rest * &Poly::var(inverse))), &bound);
+                solved.insert(*u, value);
+                bound.insert(sol.unknowns[*u].clone(), value);
+                continue;
+            }
+            let rhs: Vec<NodeId> = block.rhs.iter().map(|r| p.dag.poly(r, &bound)).collect();
+            for (j, &uj) in block.unknowns.iter().enumerate() {
+                let mut num = p.dag.constant(0.0);
+                for (i, &r) in rhs.iter().enumerate() {
+                    let minor: Vec<Vec<NodeId>> = matrix
+                        .iter()
+                        .enumerate()
+                        .filter(|(k, _)| *k != i)
+                        .map(|(_, row)| {
+                            row.iter()
+                                .enumerate()
+                                .filter(|(l, _)| *l != j)
+                                .map(|(_, &x)| x)
+                                .collect()
+                        })
+                        .collect();
+                    let c = p.dag.determinant(&minor);
+                    let t = p.dag.mul(r, c);
+                    num = if (i + j) % 2 == 0 {
+                        p.dag.add(num, t)
+                    } else {
+                        p.dag.sub(num, t)
+                    };
                 }
+                let u = p.dag.mul(num, inverses[b]);
+                solved.insert(uj, u);
             }
             for &u in &block.unknowns {
                 bound.insert(sol.unknowns[u].clone(), solved[&u]);
@@ -396,6 +489,26 @@ impl Program {
             p.outputs.push(("g_n_denominator".to_string(), den));
         }
         p
+    }
+
+    /// The reciprocals of `values`.
+    fn reciprocals(&mut self, values: &[NodeId]) -> Vec<NodeId> {
+        let only = self.parameter_only();
+        let one = self.dag.constant(1.0);
+        let mut out = vec![one; values.len()];
+        let varying: Vec<usize> = (0..values.len()).filter(|&i| !only[values[i]]).collect();
+        for (i, &v) in values.iter().enumerate() {
+            if only[v] {
+                out[i] = self.dag.div(one, v);
+            }
+        }
+        // Each state-dependent determinant gets its own division: they run in
+        // parallel, where one shared division (1/d_i = prod_{j != i} d_j / prod d)
+        // would put extra multiplications on the critical path.
+        for &i in &varying {
+            out[i] = self.dag.div(one, values[i]);
+        }
+        out
     }
 
     /// Programs for scalar functions of the state, such as the energy.
@@ -420,11 +533,20 @@ impl Program {
 
     /// Which nodes the outputs `names` need (all outputs when `names` is empty).
     pub fn live(&self, names: &[&str]) -> Vec<bool> {
+        let roots: Vec<NodeId> = self
+            .outputs
+            .iter()
+            .filter(|(n, _)| names.is_empty() || names.contains(&n.as_str()))
+            .map(|(_, id)| *id)
+            .collect();
+        self.live_from(&roots)
+    }
+
+    /// Which nodes the nodes `roots` need.
+    pub fn live_from(&self, roots: &[NodeId]) -> Vec<bool> {
         let mut live = vec![false; self.dag.nodes.len()];
-        for (n, id) in &self.outputs {
-            if names.is_empty() || names.contains(&n.as_str()) {
-                live[*id] = true;
-            }
+        for &id in roots {
+            live[id] = true;
         }
         for k in (0..self.dag.nodes.len()).rev() {
             if !live[k] {
@@ -440,6 +562,43 @@ impl Program {
             }
         }
         live
+    }
+
+    /// Which nodes depend on the parameters and constants alone: loop
+    /// invariants of an integration, computed once per body.
+    pub fn parameter_only(&self) -> Vec<bool> {
+        self.dag.parameter_only.clone()
+    }
+
+    /// The parameter-only operations the outputs `names` use directly: the
+    /// values a prepared body stores so that each evaluation skips them.
+    pub fn hoisted(&self, names: &[&str]) -> Vec<NodeId> {
+        let live = self.live(names);
+        let only = self.parameter_only();
+        // operations and the parameters themselves; constants stay inline
+        let is_op = |k: usize| !matches!(self.dag.nodes[k], Node::Const(_));
+        let mut needed = vec![false; self.dag.nodes.len()];
+        for (k, n) in self.dag.nodes.iter().enumerate() {
+            if !live[k] || only[k] {
+                continue;
+            }
+            let children: &[NodeId] = match n {
+                Node::Binary(_, a, b) => &[*a, *b],
+                Node::Neg(a) | Node::InvSqrt(a) => std::slice::from_ref(a),
+                _ => &[],
+            };
+            for &c in children {
+                if only[c] && is_op(c) {
+                    needed[c] = true;
+                }
+            }
+        }
+        for (n, id) in &self.outputs {
+            if (names.is_empty() || names.contains(&n.as_str())) && only[*id] && is_op(*id) {
+                needed[*id] = true;
+            }
+        }
+        (0..needed.len()).filter(|&k| needed[k]).collect()
     }
 
     /// The number of arithmetic operations the outputs `names` need.

@@ -68,7 +68,7 @@ pub fn time_derivative(p: &Poly, model: &Model) -> Result<Poly, Error> {
                 out = &out + &(&p.partial(&v) * &rate);
             }
             Var::Param(_) | Var::Sin | Var::Cos | Var::Theta => {}
-            Var::Rate(_) | Var::NormalForce => {
+            Var::Rate(_) | Var::NormalForce | Var::Inverse(_) => {
                 return Err(Error::whole(format!(
                     "internal: cannot differentiate the unknown {v} in time"
                 )))

@@ -346,6 +346,36 @@ impl Poly {
         Ok((coeffs, rest))
     }
 
+    /// Divides by the single term `c * m` where that is exact: returns the
+    /// quotient of the divisible terms and the remaining terms, so that
+    /// `self = c m quotient + rest`.
+    pub fn divide_by_term(&self, m: &Monomial, c: &Coeff) -> (Poly, Poly) {
+        let mut quotient = Poly::zero();
+        let mut rest = Poly::zero();
+        for (t, k) in &self.terms {
+            let divisible = m.factors().iter().all(|(v, e)| t.degree_in(v) >= *e);
+            if divisible && !c.is_zero() {
+                let mut q = t.clone();
+                for (v, e) in m.factors() {
+                    q = q.with_degree(v, q.degree_in(v) - e);
+                }
+                quotient.add_term(q, k / c);
+            } else {
+                rest.add_term(t.clone(), k.clone());
+            }
+        }
+        (quotient, rest)
+    }
+
+    /// The single term, if the polynomial has exactly one.
+    pub fn as_term(&self) -> Option<(&Monomial, &Coeff)> {
+        if self.terms.len() == 1 {
+            self.terms.iter().next()
+        } else {
+            None
+        }
+    }
+
     /// Evaluates in floating point, with `env` giving each variable's value.
     pub fn eval(&self, env: &dyn Fn(&Var) -> f64) -> f64 {
         self.terms

@@ -74,6 +74,9 @@ pub enum Var {
     Param(Arc<str>),
     /// An auxiliary quantity defined elsewhere (such as a regularised `1/|v_A|`), by index.
     Aux(u16),
+    /// The reciprocal of the determinant of block `k` of a solution, as code
+    /// generation binds it.
+    Inverse(u16),
 }
 
 impl Var {
@@ -99,6 +102,7 @@ impl fmt::Display for Var {
             Var::NormalForce => f.write_str("g_n"),
             Var::Param(p) => f.write_str(p),
             Var::Aux(i) => write!(f, "aux{i}"),
+            Var::Inverse(k) => write!(f, "inverse{k}"),
         }
     }
 }
