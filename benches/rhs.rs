@@ -8,7 +8,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use tt_model::{ContactBody, EulerState, PreparedBody, TippeTop};
+use tt_model::{EulerState, PreparedBody, TippeTop};
 
 const STATES: usize = 1024;
 

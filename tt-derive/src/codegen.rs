@@ -357,6 +357,12 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
                 let state = <#state_ty>::from_slice(y);
                 let r = self.rates(&state);
+                let dydt: &mut [f64; #dim] = match dydt.try_into() {
+                    ::core::result::Result::Ok(d) => d,
+                    ::core::result::Result::Err(_) => {
+                        panic!("dydt has {} entries; this body's state has {}", dydt.len(), #dim)
+                    }
+                };
                 dydt[0] = state.theta_dot;
                 #( dydt[#derivative_slots_prepared] = r.#derivative_idents; )*
             }
@@ -392,6 +398,12 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
                 let state = <#state_ty>::from_slice(y);
                 let r = self.rates(&state);
+                let dydt: &mut [f64; #dim] = match dydt.try_into() {
+                    ::core::result::Result::Ok(d) => d,
+                    ::core::result::Result::Err(_) => {
+                        panic!("dydt has {} entries; this body's state has {}", dydt.len(), #dim)
+                    }
+                };
                 dydt[0] = state.theta_dot;
                 #( dydt[#derivative_slots] = r.#derivative_idents; )*
             }

@@ -29,8 +29,14 @@ impl EulerState {
     /// assert_eq!(s.omega3, 155.0);
     /// assert_eq!(s.to_array()[3], 155.0);
     /// ```
+    ///
+    /// # Panics
+    /// If `y` does not have 6 entries (a caller's mistake, not a user's input).
     #[inline]
     pub fn from_slice(y: &[f64]) -> EulerState {
+        let Ok(y): Result<&[f64; 6], _> = y.try_into() else {
+            panic!("an EulerState has 6 coordinates, the slice has {}", y.len())
+        };
         EulerState {
             theta: y[0],
             theta_dot: y[1],
@@ -87,8 +93,14 @@ impl PlanarState {
     pub const DIM: usize = 3;
 
     /// Reads `[theta, theta_dot, nu_x]` (the slice must have 3 entries).
+    ///
+    /// # Panics
+    /// If `y` does not have 3 entries (a caller's mistake, not a user's input).
     #[inline]
     pub fn from_slice(y: &[f64]) -> PlanarState {
+        let Ok(y): Result<&[f64; 3], _> = y.try_into() else {
+            panic!("a PlanarState has 3 coordinates, the slice has {}", y.len())
+        };
         PlanarState {
             theta: y[0],
             theta_dot: y[1],

@@ -13,6 +13,7 @@ use crate::error::{did_you_mean, Error, Loc};
 use crate::expr::{Expr, ExprKind};
 use crate::poly::Poly;
 use crate::value::Scope;
+use crate::var::Var;
 use crate::vector::Vec3;
 use std::fmt;
 
@@ -65,6 +66,8 @@ impl Description {
     ) -> Result<Description, Vec<Error>> {
         let mut errors = Vec::new();
         let mut slots: [Option<Expr>; 6] = Default::default();
+        // keys an unknown key looks like: not reported missing as well
+        let mut suggested: Vec<&str> = Vec::new();
         for entry in entries {
             match KEYS.iter().position(|k| *k == entry.key) {
                 Some(i) if slots[i].is_some() => errors.push(Error::at(
@@ -73,7 +76,9 @@ impl Description {
                 )),
                 Some(i) => slots[i] = Some(entry.value),
                 None => {
-                    let hint = did_you_mean(&entry.key, KEYS)
+                    let near = did_you_mean(&entry.key, KEYS);
+                    suggested.extend(near);
+                    let hint = near
                         .map(|s| format!("; did you mean `{s}`?"))
                         .unwrap_or_default();
                     errors.push(Error::at(
@@ -87,22 +92,27 @@ impl Description {
             }
         }
         let [contact, inertia, friction, motion, mass, gravity] = slots;
-        let mut required = |slot: Option<Expr>, what: &str| {
+        let mut required = |slot: Option<Expr>, key: &str, what: &str| {
             slot.unwrap_or_else(|| {
-                errors.push(Error::at(whole, format!("the description has no {what}")));
+                if !suggested.contains(&key) {
+                    errors.push(Error::at(whole, format!("the description has no {what}")));
+                }
                 Expr::symbol("none", whole)
             })
         };
         let contact = required(
             contact,
+            "contact",
             "`contact`, the vector a from the centre of mass to the contact point: add e.g. contact = R * (alpha * e3 - ez)",
         );
         let inertia = required(
             inertia,
+            "inertia",
             "`inertia`: add e.g. inertia = axisymmetric(I1, I3)",
         );
         let friction = required(
             friction,
+            "friction",
             "`friction`: add friction = viscous(mu), coulomb(mu_c, smooth = eps), their sum, or none",
         );
         let motion = motion.unwrap_or_else(|| Expr::symbol("spatial", whole));
@@ -205,7 +215,12 @@ impl Description {
                     self.motion.loc,
                     format!("unknown motion: write `spatial` or `planar` (the reduction phi_dot = omega3 = nu_y = 0){hint}"),
                 ));
-                Motion::Spatial
+                // judge the inertia as the motion it allows, so that one mistake is one error
+                if matches!(&self.inertia.kind, ExprKind::Call(name, _) if name == "planar") {
+                    Motion::Planar
+                } else {
+                    Motion::Spatial
+                }
             }
         };
         let inertia = crate::inertia::interpret(&scope, &self.inertia, motion)
@@ -247,6 +262,23 @@ impl Description {
                 )
             })
             .ok();
+        // the mass and gravity are constants of the body
+        for (value, e, what) in [
+            (&mass, &self.mass, "the mass"),
+            (&gravity, &self.gravity, "the gravitational acceleration"),
+        ] {
+            if let Some(p) = value {
+                if [Var::Sin, Var::Cos, Var::Theta]
+                    .iter()
+                    .any(|v| p.contains(v))
+                {
+                    errors.push(Error::at(
+                        e.loc,
+                        format!("{what} is a constant of the body: it may not depend on theta"),
+                    ));
+                }
+            }
+        }
         match (contact, inertia, friction, mass, gravity) {
             (Some(contact), Some(inertia), Some(friction), Some(mass), Some(gravity))
                 if errors.is_empty() =>

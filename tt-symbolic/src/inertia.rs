@@ -30,6 +30,15 @@ pub fn interpret(scope: &Scope<'_>, e: &Expr, motion: Motion) -> Result<Inertia,
     };
     let moment = |a: &Expr, what: &str| -> Result<Poly, Error> {
         let p = scope.scalar(a, what)?;
+        if p.contains(&crate::var::Var::Sin)
+            || p.contains(&crate::var::Var::Cos)
+            || p.contains(&crate::var::Var::Theta)
+        {
+            return Err(Error::at(
+                a.loc,
+                format!("{what} about the centre of mass is a constant of the body: it may not depend on theta"),
+            ));
+        }
         if let Some(c) = p.as_constant() {
             if c <= num_traits::Zero::zero() {
                 return Err(Error::at(a.loc, format!("{what} must be positive")));

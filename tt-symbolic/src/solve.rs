@@ -450,6 +450,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::needless_range_loop)]
     fn determinant_and_cofactors_invert() {
         let m: Vec<Vec<Poly>> = vec![
             vec![Poly::param("a"), Poly::param("b"), Poly::int(0)],
