@@ -20,6 +20,7 @@ extern crate self as tt_model;
 
 mod bodies;
 mod body;
+pub mod simulate;
 mod state;
 
 pub use bodies::{
