@@ -27,6 +27,14 @@ impl Emitter<'_> {
                 let id = format_ident!("{}", &**name);
                 quote!(self.#id)
             }
+            Var::Reciprocal(name) => {
+                let id = format_ident!("{}", &**name);
+                quote!((1.0f64 / self.#id))
+            }
+            Var::Vector(c) => {
+                let id = format_ident!("{}", c.name());
+                quote!(#id)
+            }
             Var::State(c) => {
                 let id = format_ident!("{}", c.name());
                 quote!(#id)
@@ -80,6 +88,10 @@ impl Emitter<'_> {
                 Node::Input(Var::Cos) => uses_cos = true,
                 Node::Input(Var::Theta) => uses_theta = true,
                 Node::Input(Var::State(c)) => {
+                    let id = format_ident!("{}", c.name());
+                    body.extend(quote!(let #id: f64 = state.#id;));
+                }
+                Node::Input(Var::Vector(c)) => {
                     let id = format_ident!("{}", c.name());
                     body.extend(quote!(let #id: f64 = state.#id;));
                 }
@@ -441,5 +453,231 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
             // the state has as many coordinates as the body's state type
             assert!(<#state_ty>::DIM == #dim);
         };
+    }
+}
+
+/// The vector form's items: typed functions, the maps between the forms, a
+/// prepared type and `impl VectorForm`.
+pub fn vector_form(input: &BodyInput<'_>, d: &Derivation, v: &tt_symbolic::VectorForm) -> TokenStream {
+    use tt_symbolic::{Poly, Vec3};
+    let ident = input.ident;
+    let vis = input.vis;
+    let rates = Program::vector_rates(v);
+    let names: Vec<&str> = v.rates.iter().map(|(c, _)| c.rate_name()).collect();
+    let mut with_g_n = names.clone();
+    with_g_n.push("g_n");
+    let rate_idents: Vec<Ident> = with_g_n.iter().map(|n| format_ident!("{}", n)).collect();
+    let plain = Emitter {
+        program: &rates,
+        hoisted: None,
+    };
+    let (rates_body, rates_outs) = plain.emit(&with_g_n);
+    let (gn_body, gn_out) = plain.emit(&["g_n"]);
+    let (den_body, den_out) = plain.emit(&["g_n_denominator"]);
+    let (gn_out, den_out) = (&gn_out[0], &den_out[0]);
+
+    let hoisted = rates.hoisted(&with_g_n);
+    let slots: HashMap<NodeId, usize> = hoisted.iter().enumerate().map(|(i, &k)| (k, i)).collect();
+    let n_values = hoisted.len();
+    let prepared_emitter = Emitter {
+        program: &rates,
+        hoisted: Some(&slots),
+    };
+    let (prepared_body, prepared_outs) = prepared_emitter.emit(&with_g_n);
+    let values_body = plain.statements(&hoisted);
+    let values: Vec<TokenStream> = hoisted.iter().map(|&k| plain.operand(k)).collect();
+    let prepared = format_ident!("{}VectorPrepared", ident);
+
+    // energy, Jellett integral, omega x a and the inertia, in the vector state
+    let (i1, i3) = (&v.inertia.0, &v.inertia.1);
+    let functions = Program::vector_functions(
+        v,
+        &[
+            ("energy", &v.energy),
+            ("jellett", &v.jellett),
+            ("wxa_x", v.omega_cross_a.component(0)),
+            ("wxa_y", v.omega_cross_a.component(1)),
+            ("I1", i1),
+            ("I3", i3),
+        ],
+    );
+    let fe = Emitter {
+        program: &functions,
+        hoisted: None,
+    };
+    let (energy_body, energy_out) = fe.emit(&["energy"]);
+    let (jellett_body, jellett_out) = fe.emit(&["jellett"]);
+    let (back_body, back_out) = fe.emit(&["wxa_x", "wxa_y", "I1", "I3"]);
+    let (energy_out, jellett_out) = (&energy_out[0], &jellett_out[0]);
+    let (wxa_x, wxa_y, inertia1, inertia3) = (&back_out[0], &back_out[1], &back_out[2], &back_out[3]);
+
+    // Euler -> vector with the frame K at phi = 0: X = x, Y = y, Z = ez
+    let (x, y, ez) = (Vec3::x(), Vec3::y(), Vec3::ez());
+    let to_vector: Vec<(String, Poly)> = vec![
+        ("L_x".into(), d.angular_momentum.dot(&x)),
+        ("L_y".into(), d.angular_momentum.dot(&y)),
+        ("L_z".into(), d.angular_momentum.dot(&ez)),
+        ("e3_x".into(), Vec3::e3().dot(&x)),
+        ("e3_y".into(), Vec3::e3().dot(&y)),
+        ("e3_z".into(), Vec3::e3().dot(&ez)),
+        ("r_dot_x".into(), d.cm_velocity.dot(&x)),
+        ("r_dot_y".into(), d.cm_velocity.dot(&y)),
+    ];
+    let to_vector_refs: Vec<(&str, &Poly)> = to_vector.iter().map(|(n, p)| (n.as_str(), p)).collect();
+    let map = Program::functions(d, &to_vector_refs);
+    let me = Emitter {
+        program: &map,
+        hoisted: None,
+    };
+    let map_names: Vec<&str> = to_vector.iter().map(|(n, _)| n.as_str()).collect();
+    let (map_body, map_outs) = me.emit(&map_names);
+    let map_idents: Vec<Ident> = map_names.iter().map(|n| format_ident!("{}", n)).collect();
+
+    let prepared_doc = format!(
+        "The vector form of [`{ident}`] prepared for many evaluations: {n_values} parameter-only \
+         subexpressions computed once by [`{ident}::prepare_vector`]."
+    );
+    quote! {
+        impl #ident {
+            /// The vector form's right-hand side: dL/dt = a x F, de3/dt = omega x e3,
+            /// m r'' = F (horizontal), and g_n, derived at compile time. No coordinate singularity.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn vector_rates(&self, state: &::tt_model::VectorState) -> ::tt_model::VectorRates {
+                #rates_body
+                ::tt_model::VectorRates { #( #rate_idents: #rates_outs ),* }
+            }
+
+            /// g_n at a vector state.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn vector_g_n(&self, state: &::tt_model::VectorState) -> f64 {
+                #gn_body
+                #gn_out
+            }
+
+            /// The denominator of g_n at a vector state: where it vanishes the model is not defined.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn vector_g_n_denominator(&self, state: &::tt_model::VectorState) -> f64 {
+                #den_body
+                #den_out
+            }
+
+            /// The total energy at a vector state.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn vector_energy(&self, state: &::tt_model::VectorState) -> f64 {
+                #energy_body
+                #energy_out
+            }
+
+            /// The Jellett integral -L . a at a vector state.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn vector_jellett(&self, state: &::tt_model::VectorState) -> f64 {
+                #jellett_body
+                #jellett_out
+            }
+
+            /// The vector state of an Euler state, the frame K taken at phi = 0 (X = x, Y = y).
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn to_vector_state(&self, state: &::tt_model::EulerState) -> ::tt_model::VectorState {
+                #map_body
+                ::tt_model::VectorState { #( #map_idents: #map_outs ),* }
+            }
+
+            /// The Euler state of a vector state. The Euler angles are singular where
+            /// sin(theta) = 0: there phi_dot is not finite.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn to_euler_state(&self, state: &::tt_model::VectorState) -> ::tt_model::EulerState {
+                #back_body
+                let sin_theta = (state.e3_x * state.e3_x + state.e3_y * state.e3_y).sqrt();
+                let cos_theta = state.e3_z;
+                // the horizontal unit vectors x (towards e3) and y of the frame K
+                let (x0, x1) = if sin_theta > 0.0 {
+                    (state.e3_x / sin_theta, state.e3_y / sin_theta)
+                } else {
+                    (1.0, 0.0)
+                };
+                let l_e1 = cos_theta * (state.L_x * x0 + state.L_y * x1) - sin_theta * state.L_z;
+                let l_e2 = -state.L_x * x1 + state.L_y * x0;
+                let l_e3 = state.L_x * state.e3_x + state.L_y * state.e3_y + state.L_z * state.e3_z;
+                let v_x = state.r_dot_x + #wxa_x;
+                let v_y = state.r_dot_y + #wxa_y;
+                ::tt_model::EulerState {
+                    theta: sin_theta.atan2(cos_theta),
+                    theta_dot: l_e2 / #inertia1,
+                    phi_dot: -l_e1 / (#inertia1 * sin_theta),
+                    omega3: l_e3 / #inertia3,
+                    nu_x: v_x * x0 + v_y * x1,
+                    nu_y: -v_x * x1 + v_y * x0,
+                }
+            }
+
+            /// Computes the vector form's parameter-only subexpressions once.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn prepare_vector(&self) -> #prepared {
+                #values_body
+                #prepared { values: [#(#values),*] }
+            }
+        }
+
+        #[doc = #prepared_doc]
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        #vis struct #prepared {
+            values: [f64; #n_values],
+        }
+
+        impl #prepared {
+            /// The same as the body's `vector_rates`, with the parameter-only work done beforehand.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn vector_rates(&self, state: &::tt_model::VectorState) -> ::tt_model::VectorRates {
+                #prepared_body
+                ::tt_model::VectorRates { #( #rate_idents: #prepared_outs ),* }
+            }
+        }
+
+        impl ::tt_model::PreparedBody for #prepared {
+            #[inline]
+            fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
+                let r = self.vector_rates(&::tt_model::VectorState::from_slice(y));
+                dydt.copy_from_slice(&r.to_array());
+            }
+        }
+
+        impl ::tt_model::VectorForm for #ident {
+            type VectorPrepared = #prepared;
+
+            fn prepare_vector(&self) -> #prepared {
+                #ident::prepare_vector(self)
+            }
+
+            fn vector_rhs(&self, y: &[f64], dydt: &mut [f64]) {
+                let r = self.vector_rates(&::tt_model::VectorState::from_slice(y));
+                dydt.copy_from_slice(&r.to_array());
+            }
+
+            fn vector_normal_force(&self, y: &[f64]) -> f64 {
+                self.vector_g_n(&::tt_model::VectorState::from_slice(y))
+            }
+
+            fn vector_normal_force_denominator(&self, y: &[f64]) -> f64 {
+                self.vector_g_n_denominator(&::tt_model::VectorState::from_slice(y))
+            }
+
+            fn vector_total_energy(&self, y: &[f64]) -> f64 {
+                self.vector_energy(&::tt_model::VectorState::from_slice(y))
+            }
+
+            fn vector_jellett_integral(&self, y: &[f64]) -> f64 {
+                self.vector_jellett(&::tt_model::VectorState::from_slice(y))
+            }
+
+            fn euler_to_vector(&self, euler: &[f64]) -> [f64; 8] {
+                self.to_vector_state(&::tt_model::EulerState::from_slice(euler)).to_array()
+            }
+
+            fn vector_to_euler(&self, y: &[f64]) -> [f64; 6] {
+                self.to_euler_state(&::tt_model::VectorState::from_slice(y)).to_array()
+            }
+        }
     }
 }

@@ -7,7 +7,7 @@ use crate::parse;
 use proc_macro2::TokenStream;
 use syn::DeriveInput;
 use tt_symbolic::description::Entry;
-use tt_symbolic::{Derivation, Description};
+use tt_symbolic::{Derivation, Description, VectorForm};
 
 fn to_syn(err: &tt_symbolic::Error, locs: &Locations, whole: &syn::Attribute) -> syn::Error {
     match err.loc.and_then(|l| locs.tokens(l)) {
@@ -57,5 +57,10 @@ pub fn derive(input: &DeriveInput) -> syn::Result<TokenStream> {
             e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid description"))
         })?;
     let derivation = Derivation::new(model).map_err(|e| to_syn(&e, &locs, body.attr))?;
-    Ok(codegen::body(&body, &description, &derivation))
+    let vector = VectorForm::new(&description, &derivation.model).map_err(|e| to_syn(&e, &locs, body.attr))?;
+    let mut items = codegen::body(&body, &description, &derivation);
+    if let Some(vector) = &vector {
+        items.extend(codegen::vector_form(&body, &derivation, vector));
+    }
+    Ok(items)
 }

@@ -57,6 +57,38 @@ pub trait ContactBody: Sized {
     fn description() -> &'static str;
 }
 
+/// The vector form of a body's equations: the state (L, e3, r') of
+/// [`crate::VectorState`], without coordinate singularity. Generated for
+/// bodies whose contact vector is written with e3, ez and cos(theta).
+pub trait VectorForm: ContactBody {
+    /// The vector form prepared for many evaluations.
+    type VectorPrepared: PreparedBody;
+
+    /// Computes the vector form's parameter-only subexpressions once.
+    fn prepare_vector(&self) -> Self::VectorPrepared;
+
+    /// The vector form's right-hand side at `y` (8 coordinates).
+    fn vector_rhs(&self, y: &[f64], dydt: &mut [f64]);
+
+    /// g_n at the vector state `y`.
+    fn vector_normal_force(&self, y: &[f64]) -> f64;
+
+    /// The denominator of g_n at the vector state `y`.
+    fn vector_normal_force_denominator(&self, y: &[f64]) -> f64;
+
+    /// The total energy at the vector state `y`.
+    fn vector_total_energy(&self, y: &[f64]) -> f64;
+
+    /// The Jellett integral -L . a at the vector state `y`.
+    fn vector_jellett_integral(&self, y: &[f64]) -> f64;
+
+    /// The vector state of an Euler state (6 coordinates), with the frame K at phi = 0.
+    fn euler_to_vector(&self, euler: &[f64]) -> [f64; 8];
+
+    /// The Euler state of a vector state; singular (phi_dot not finite) where sin(theta) = 0.
+    fn vector_to_euler(&self, y: &[f64]) -> [f64; 6];
+}
+
 /// A body prepared for many evaluations of its right-hand side.
 pub trait PreparedBody {
     /// The explicit first-order right-hand side: writes `dy/dt` at `y`, the

@@ -27,7 +27,7 @@ pub use bodies::{
     EccentricCylinder, EccentricCylinderPrepared, GlidingHst, GlidingHstPrepared, TippeTop,
     TippeTopPrepared,
 };
-pub use body::{ContactBody, ParameterError, PreparedBody};
-pub use state::{EulerRates, EulerState, PlanarRates, PlanarState};
+pub use body::{ContactBody, ParameterError, PreparedBody, VectorForm};
+pub use state::{EulerRates, EulerState, PlanarRates, PlanarState, VectorRates, VectorState};
 /// The derive macro: `#[derive(ContactBody)]` with a `#[body(...)]` description.
 pub use tt_derive::ContactBody;

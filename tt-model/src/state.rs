@@ -124,3 +124,112 @@ pub struct PlanarRates {
     /// The normal force at the contact point.
     pub g_n: f64,
 }
+
+/// The state of the vector form, in the inertial frame (X, Y horizontal, Z
+/// vertical): the angular momentum about the centre of mass, the symmetry
+/// axis and the horizontal velocity of the centre of mass. No coordinate
+/// singularity: theta = 0 and theta = pi are ordinary states.
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct VectorState {
+    /// L . X
+    pub L_x: f64,
+    /// L . Y
+    pub L_y: f64,
+    /// L . Z
+    pub L_z: f64,
+    /// e3 . X
+    pub e3_x: f64,
+    /// e3 . Y
+    pub e3_y: f64,
+    /// e3 . Z = cos(theta)
+    pub e3_z: f64,
+    /// r' . X, the horizontal velocity of the centre of mass
+    pub r_dot_x: f64,
+    /// r' . Y
+    pub r_dot_y: f64,
+}
+
+impl VectorState {
+    /// The number of coordinates.
+    pub const DIM: usize = 8;
+
+    /// Reads `[L_x, L_y, L_z, e3_x, e3_y, e3_z, r_dot_x, r_dot_y]`.
+    ///
+    /// # Panics
+    /// If `y` does not have 8 entries (a caller's mistake, not a user's input).
+    ///
+    /// ```
+    /// let s = tt_model::VectorState::from_slice(&[0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+    /// assert_eq!(s.e3_z, 1.0);
+    /// assert_eq!(tt_model::VectorState::from_slice(&s.to_array()), s);
+    /// ```
+    #[inline]
+    pub fn from_slice(y: &[f64]) -> VectorState {
+        let Ok(y): Result<&[f64; 8], _> = y.try_into() else {
+            panic!("a VectorState has 8 coordinates, the slice has {}", y.len())
+        };
+        VectorState {
+            L_x: y[0],
+            L_y: y[1],
+            L_z: y[2],
+            e3_x: y[3],
+            e3_y: y[4],
+            e3_z: y[5],
+            r_dot_x: y[6],
+            r_dot_y: y[7],
+        }
+    }
+
+    /// The coordinates as an array.
+    pub fn to_array(&self) -> [f64; 8] {
+        [
+            self.L_x, self.L_y, self.L_z, self.e3_x, self.e3_y, self.e3_z, self.r_dot_x, self.r_dot_y,
+        ]
+    }
+
+    /// |e3|, which the exact flow keeps at 1.
+    pub fn axis_norm(&self) -> f64 {
+        (self.e3_x * self.e3_x + self.e3_y * self.e3_y + self.e3_z * self.e3_z).sqrt()
+    }
+}
+
+/// The time derivatives of a [`VectorState`] and the normal force.
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct VectorRates {
+    /// dL_x/dt
+    pub L_x_dot: f64,
+    /// dL_y/dt
+    pub L_y_dot: f64,
+    /// dL_z/dt
+    pub L_z_dot: f64,
+    /// de3_x/dt
+    pub e3_x_dot: f64,
+    /// de3_y/dt
+    pub e3_y_dot: f64,
+    /// de3_z/dt
+    pub e3_z_dot: f64,
+    /// d(r_dot_x)/dt
+    pub r_ddot_x: f64,
+    /// d(r_dot_y)/dt
+    pub r_ddot_y: f64,
+    /// The normal force.
+    pub g_n: f64,
+}
+
+impl VectorRates {
+    /// The derivatives as an array, in the order of [`VectorState::to_array`].
+    pub fn to_array(&self) -> [f64; 8] {
+        [
+            self.L_x_dot,
+            self.L_y_dot,
+            self.L_z_dot,
+            self.e3_x_dot,
+            self.e3_y_dot,
+            self.e3_z_dot,
+            self.r_ddot_x,
+            self.r_ddot_y,
+        ]
+    }
+}

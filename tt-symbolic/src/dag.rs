@@ -73,7 +73,7 @@ impl Dag {
         }
         let id = self.nodes.len();
         let only = match &n {
-            Node::Const(_) | Node::Input(Var::Param(_)) => true,
+            Node::Const(_) | Node::Input(Var::Param(_) | Var::Reciprocal(_)) => true,
             Node::Input(_) => false,
             Node::Binary(_, a, b) => self.parameter_only[*a] && self.parameter_only[*b],
             Node::Neg(a) | Node::InvSqrt(a) => self.parameter_only[*a],
@@ -262,7 +262,7 @@ impl Dag {
         }
         let varying = |v: &Var| match bound.get(v) {
             Some(&id) => !self.parameter_only[id],
-            None => !matches!(v, Var::Param(_)),
+            None => !v.is_parameter(),
         };
         let best = counts
             .iter()
@@ -383,8 +383,8 @@ pub struct Program {
 }
 
 impl Program {
-    fn bind_aux(&mut self, d: &Derivation, bound: &mut HashMap<Var, NodeId>) {
-        for (k, aux) in d.model.aux.iter().enumerate() {
+    fn bind_aux(&mut self, auxiliaries: &[crate::description::Aux], bound: &mut HashMap<Var, NodeId>) {
+        for (k, aux) in auxiliaries.iter().enumerate() {
             let base = self.dag.poly(&aux.base, bound);
             let id = self.dag.intern(Node::InvSqrt(base));
             bound.insert(Var::Aux(k as u16), id);
@@ -401,8 +401,63 @@ impl Program {
     pub fn rates(d: &Derivation) -> Program {
         let mut p = Program::default();
         let mut bound = HashMap::new();
-        p.bind_aux(d, &mut bound);
-        let sol = &d.solution;
+        p.bind_aux(&d.model.aux, &mut bound);
+        let (solved, g_n_den) = p.solve_blocks(&d.solution, &mut bound);
+        for (i, u) in d.solution.unknowns.iter().enumerate() {
+            let name = match u {
+                Var::Rate(c) => c.rate_name().to_string(),
+                Var::NormalForce => "g_n".to_string(),
+                other => other.to_string(),
+            };
+            p.outputs.push((name, solved[&i]));
+        }
+        if let Some(den) = g_n_den {
+            p.outputs.push(("g_n_denominator".to_string(), den));
+        }
+        p
+    }
+
+    /// The vector form's right-hand side: outputs named `L_x_dot`, ...,
+    /// `r_ddot_y`, `g_n` and `g_n_denominator`.
+    pub fn vector_rates(v: &crate::vector_form::VectorForm) -> Program {
+        let mut p = Program::default();
+        let mut bound = HashMap::new();
+        p.bind_aux(&v.aux, &mut bound);
+        let (solved, g_n_den) = p.solve_blocks(&v.solution, &mut bound);
+        for (c, rate) in &v.rates {
+            let id = p.dag.poly(rate, &bound);
+            p.outputs.push((c.rate_name().to_string(), id));
+        }
+        if let Some(&g_n) = solved.get(&0) {
+            p.outputs.push(("g_n".to_string(), g_n));
+        }
+        if let Some(den) = g_n_den {
+            p.outputs.push(("g_n_denominator".to_string(), den));
+        }
+        p
+    }
+
+    /// Programs for scalar functions of the vector state.
+    pub fn vector_functions(v: &crate::vector_form::VectorForm, functions: &[(&str, &Poly)]) -> Program {
+        let mut p = Program::default();
+        let mut bound = HashMap::new();
+        p.bind_aux(&v.aux, &mut bound);
+        for (name, f) in functions {
+            let id = p.dag.poly(f, &bound);
+            p.outputs.push((name.to_string(), id));
+        }
+        p
+    }
+
+    /// Solves the blocks of `sol` into nodes, binding each unknown in `bound`;
+    /// returns the unknowns' nodes and the determinant of g_n's block.
+    fn solve_blocks(
+        &mut self,
+        sol: &crate::solve::Solution,
+        bound: &mut HashMap<Var, NodeId>,
+    ) -> (HashMap<usize, NodeId>, Option<NodeId>) {
+        let p = self;
+        let bound = &mut *bound;
         let matrices: Vec<Vec<Vec<NodeId>>> = sol
             .blocks
             .iter()
@@ -477,18 +532,7 @@ impl Program {
                 bound.insert(sol.unknowns[u].clone(), solved[&u]);
             }
         }
-        for (i, u) in sol.unknowns.iter().enumerate() {
-            let name = match u {
-                Var::Rate(c) => c.rate_name().to_string(),
-                Var::NormalForce => "g_n".to_string(),
-                other => other.to_string(),
-            };
-            p.outputs.push((name, solved[&i]));
-        }
-        if let Some(den) = g_n_den {
-            p.outputs.push(("g_n_denominator".to_string(), den));
-        }
-        p
+        (solved, g_n_den)
     }
 
     /// The reciprocals of `values`.
@@ -515,7 +559,7 @@ impl Program {
     pub fn functions(d: &Derivation, functions: &[(&str, &Poly)]) -> Program {
         let mut p = Program::default();
         let mut bound = HashMap::new();
-        p.bind_aux(d, &mut bound);
+        p.bind_aux(&d.model.aux, &mut bound);
         for (name, f) in functions {
             let id = p.dag.poly(f, &bound);
             p.outputs.push((name.to_string(), id));

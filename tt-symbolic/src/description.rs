@@ -195,6 +195,7 @@ impl Description {
         let scope = Scope {
             params: &self.params,
             body: &self.name,
+            frame: crate::value::Frame::Body,
         };
         let mut errors = Vec::new();
         let contact = scope

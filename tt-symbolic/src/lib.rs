@@ -44,6 +44,7 @@ pub mod solve;
 pub mod value;
 pub mod var;
 pub mod vector;
+pub mod vector_form;
 
 pub use description::{Description, Model, Motion};
 pub use error::Error;
@@ -51,5 +52,6 @@ pub use expr::Expr;
 pub use mechanics::Derivation;
 pub use poly::Poly;
 pub use rational::RationalFn;
-pub use var::{Coord, Var};
+pub use var::{Coord, VecCoord, Var};
 pub use vector::Vec3;
+pub use vector_form::VectorForm;

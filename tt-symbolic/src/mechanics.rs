@@ -67,8 +67,8 @@ pub fn time_derivative(p: &Poly, model: &Model) -> Result<Poly, Error> {
                 let rate = &(&a.pow(3) * &base_rate) * &Poly::constant(ratio(-1, 2));
                 out = &out + &(&p.partial(&v) * &rate);
             }
-            Var::Param(_) | Var::Sin | Var::Cos | Var::Theta => {}
-            Var::Rate(_) | Var::NormalForce | Var::Inverse(_) => {
+            Var::Param(_) | Var::Reciprocal(_) | Var::Sin | Var::Cos | Var::Theta => {}
+            Var::Rate(_) | Var::NormalForce | Var::Inverse(_) | Var::Vector(_) => {
                 return Err(Error::whole(format!(
                     "internal: cannot differentiate the unknown {v} in time"
                 )))

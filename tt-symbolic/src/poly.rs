@@ -220,6 +220,22 @@ impl Poly {
         if c.is_zero() {
             return;
         }
+        // p * (1/p) = 1
+        if let Some((p, e)) = m.factors().iter().find_map(|(v, e)| match v {
+            Var::Reciprocal(p) => Some((p.clone(), *e)),
+            _ => None,
+        }) {
+            let param = Var::Param(p.clone());
+            let d = m.degree_in(&param);
+            if d > 0 {
+                let k = d.min(e);
+                let reduced = m
+                    .with_degree(&param, d - k)
+                    .with_degree(&Var::Reciprocal(p), e - k);
+                self.add_term(reduced, c);
+                return;
+            }
+        }
         let k = m.degree_in(&Var::Sin);
         if k >= 2 {
             // s^k r = s^(k-2) r - s^(k-2) c^2 r
@@ -365,6 +381,25 @@ impl Poly {
             }
         }
         (quotient, rest)
+    }
+
+    /// The reciprocal of a one-term polynomial of parameters (`2/5 m R^2` ->
+    /// `5/2 (1/m) (1/R)^2`); `None` for sums or terms with other variables.
+    pub fn parameter_reciprocal(&self) -> Option<Poly> {
+        let (m, c) = self.as_term()?;
+        if c.is_zero() {
+            return None;
+        }
+        let mut out = Poly::constant(c.recip());
+        for (v, e) in m.factors() {
+            let inv = match v {
+                Var::Param(p) => Var::Reciprocal(p.clone()),
+                Var::Reciprocal(p) => Var::Param(p.clone()),
+                _ => return None,
+            };
+            out = &out * &Poly::var(inv).pow(*e);
+        }
+        Some(out)
     }
 
     /// The single term, if the polynomial has exactly one.

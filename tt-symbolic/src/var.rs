@@ -52,6 +52,71 @@ impl Coord {
     }
 }
 
+/// A coordinate of the vector form's state, in the inertial frame (X, Y
+/// horizontal, Z vertical): the angular momentum L about the centre of mass,
+/// the symmetry axis e3 and the horizontal velocity r' of the centre of mass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum VecCoord {
+    /// L_x
+    LX,
+    /// L_y
+    LY,
+    /// L_z
+    LZ,
+    /// e3_x
+    E3X,
+    /// e3_y
+    E3Y,
+    /// e3_z = cos(theta)
+    E3Z,
+    /// r'_x
+    VX,
+    /// r'_y
+    VY,
+}
+
+impl VecCoord {
+    /// All coordinates, in state order.
+    pub const ALL: [VecCoord; 8] = [
+        VecCoord::LX,
+        VecCoord::LY,
+        VecCoord::LZ,
+        VecCoord::E3X,
+        VecCoord::E3Y,
+        VecCoord::E3Z,
+        VecCoord::VX,
+        VecCoord::VY,
+    ];
+
+    /// The coordinate's name (`L_x`, ..., `e3_z`, `r_dot_x`, `r_dot_y`).
+    pub fn name(self) -> &'static str {
+        match self {
+            VecCoord::LX => "L_x",
+            VecCoord::LY => "L_y",
+            VecCoord::LZ => "L_z",
+            VecCoord::E3X => "e3_x",
+            VecCoord::E3Y => "e3_y",
+            VecCoord::E3Z => "e3_z",
+            VecCoord::VX => "r_dot_x",
+            VecCoord::VY => "r_dot_y",
+        }
+    }
+
+    /// The name of its time derivative.
+    pub fn rate_name(self) -> &'static str {
+        match self {
+            VecCoord::LX => "L_x_dot",
+            VecCoord::LY => "L_y_dot",
+            VecCoord::LZ => "L_z_dot",
+            VecCoord::E3X => "e3_x_dot",
+            VecCoord::E3Y => "e3_y_dot",
+            VecCoord::E3Z => "e3_z_dot",
+            VecCoord::VX => "r_ddot_x",
+            VecCoord::VY => "r_ddot_y",
+        }
+    }
+}
+
 /// A variable of a polynomial.
 ///
 /// `sin(theta)` and `cos(theta)` are variables of their own, bound by
@@ -60,6 +125,8 @@ impl Coord {
 pub enum Var {
     /// A velocity coordinate of the state.
     State(Coord),
+    /// A coordinate of the vector form's state.
+    Vector(VecCoord),
     /// `sin(theta)`.
     Sin,
     /// `cos(theta)`.
@@ -72,6 +139,9 @@ pub enum Var {
     NormalForce,
     /// A parameter of the body, by its field name.
     Param(Arc<str>),
+    /// The reciprocal of a parameter (parameters that divide are positive),
+    /// cancelled against the parameter in the normal form.
+    Reciprocal(Arc<str>),
     /// An auxiliary quantity defined elsewhere (such as a regularised `1/|v_A|`), by index.
     Aux(u16),
     /// The reciprocal of the determinant of block `k` of a solution, as code
@@ -83,6 +153,11 @@ impl Var {
     /// A parameter variable.
     pub fn param(name: &str) -> Var {
         Var::Param(Arc::from(name))
+    }
+
+    /// Whether this variable is a parameter or a parameter's reciprocal.
+    pub fn is_parameter(&self) -> bool {
+        matches!(self, Var::Param(_) | Var::Reciprocal(_))
     }
 
     /// Whether this variable is an unknown of the equations of motion.
@@ -101,6 +176,8 @@ impl fmt::Display for Var {
             Var::Rate(c) => f.write_str(c.rate_name()),
             Var::NormalForce => f.write_str("g_n"),
             Var::Param(p) => f.write_str(p),
+            Var::Reciprocal(p) => write!(f, "(1/{p})"),
+            Var::Vector(c) => f.write_str(c.name()),
             Var::Aux(i) => write!(f, "aux{i}"),
             Var::Inverse(k) => write!(f, "inverse{k}"),
         }

@@ -1,0 +1,185 @@
+//! The vector form of the equations of motion: the state (L, e3, r') in the
+//! inertial frame, eight first-order equations without coordinate singularity
+//! (the paper's (EOM_TT_constraint)):
+//!
+//! `dL/dt = a x F`, `de3/dt = omega x e3`, `m r'' = F_horizontal`, with
+//! `omega = L / I1 + (1/I3 - 1/I1) (L . e3) e3`, `F = g_n ez + F_f` and g_n from
+//! the contact constraint differentiated twice, `m s_z'' = g_n - m g` with
+//! `s_z = -a . ez`.
+//!
+//! It needs the contact vector in terms of e3, ez and cos(theta) = e3 . ez, and
+//! moments of inertia and a mass that are products of parameters (so that
+//! their reciprocals are); bodies outside that have only the Euler-angle form.
+
+use crate::description::{Aux, Description, FrictionTerm, Model, Motion};
+use crate::error::Error;
+use crate::poly::{ratio, Poly};
+use crate::solve::{solve, Equation, Solution};
+use crate::value::{Frame, Scope};
+use crate::var::{Coord, VecCoord, Var};
+use crate::vector::Vec3;
+
+/// The derived vector form of a body.
+#[derive(Debug, Clone)]
+pub struct VectorForm {
+    /// The time derivative of each state coordinate (may contain g_n).
+    pub rates: Vec<(VecCoord, Poly)>,
+    /// The solution for g_n.
+    pub solution: Solution,
+    /// The total energy in the vector state.
+    pub energy: Poly,
+    /// The Jellett integral -L . a in the vector state.
+    pub jellett: Poly,
+    /// omega x a, whose horizontal part with r' gives v_A.
+    pub omega_cross_a: Vec3,
+    /// Auxiliary quantities (a regularised 1/|v_A|) in the vector state.
+    pub aux: Vec<Aux>,
+    /// I1 and I3.
+    pub inertia: (Poly, Poly),
+}
+
+fn var(c: VecCoord) -> Poly {
+    Poly::var(Var::Vector(c))
+}
+
+impl VectorForm {
+    /// Derives the vector form; `Ok(None)` when the body has none (see the module docs).
+    pub fn new(description: &Description, model: &Model) -> Result<Option<VectorForm>, Error> {
+        if model.motion == Motion::Planar {
+            return Ok(None);
+        }
+        let scope = Scope {
+            params: &description.params,
+            body: &description.name,
+            frame: Frame::Inertial,
+        };
+        let Ok(a) = scope.vector(&description.contact, "the contact vector a") else {
+            return Ok(None);
+        };
+        let (i1, i3) = (&model.inertia.i1, &model.inertia.i3);
+        let (Some(inv_i1), Some(inv_i3), Some(inv_m)) = (
+            i1.parameter_reciprocal(),
+            i3.parameter_reciprocal(),
+            model.mass.parameter_reciprocal(),
+        ) else {
+            return Ok(None);
+        };
+        let ez = Vec3::new(Poly::zero(), Poly::zero(), Poly::one());
+        let e3 = Vec3::new(var(VecCoord::E3X), var(VecCoord::E3Y), var(VecCoord::E3Z));
+        let l = Vec3::new(var(VecCoord::LX), var(VecCoord::LY), var(VecCoord::LZ));
+        let r_dot = Vec3::new(var(VecCoord::VX), var(VecCoord::VY), Poly::zero());
+        let omega = l.scale(&inv_i1).add(&e3.scale(&(&l.dot(&e3) * &(&inv_i3 - &inv_i1))));
+        let omega_cross_a = omega.cross(&a);
+        let horizontal = |v: &Vec3| Vec3::new(v.0[0].clone(), v.0[1].clone(), Poly::zero());
+        let v_a = horizontal(&r_dot.add(&omega_cross_a));
+
+        // friction; Coulomb's regularised 1/|v_A| anew in the vector state
+        let g_n = Poly::var(Var::NormalForce);
+        let mut aux = Vec::new();
+        let mut force = ez.scale(&g_n);
+        for term in &model.friction {
+            let k = match term {
+                FrictionTerm::Viscous { mu } => mu.clone(),
+                FrictionTerm::Coulomb { mu_c, aux: index } => {
+                    let euler_base = &model
+                        .aux
+                        .get(*index as usize)
+                        .ok_or_else(|| Error::whole("internal: undefined auxiliary"))?
+                        .base;
+                    let eps2 = euler_base
+                        .substitute(&Var::State(Coord::NuX), &Poly::zero())
+                        .substitute(&Var::State(Coord::NuY), &Poly::zero());
+                    let k = aux.len() as u16;
+                    aux.push(Aux {
+                        base: &v_a.dot(&v_a) + &eps2,
+                        meaning: "the regularised 1/|v_A| = (|v_A|^2 + eps^2)^(-1/2)".into(),
+                    });
+                    mu_c * &Poly::var(Var::Aux(k))
+                }
+            };
+            force = force.sub(&v_a.scale(&(&k * &g_n)));
+        }
+        let e3_rate = omega.cross(&e3);
+        let l_rate = a.cross(&force);
+        let m = &model.mass;
+        let r_ddot = force.scale(&inv_m);
+        let rates = vec![
+            (VecCoord::LX, l_rate.0[0].clone()),
+            (VecCoord::LY, l_rate.0[1].clone()),
+            (VecCoord::LZ, l_rate.0[2].clone()),
+            (VecCoord::E3X, e3_rate.0[0].clone()),
+            (VecCoord::E3Y, e3_rate.0[1].clone()),
+            (VecCoord::E3Z, e3_rate.0[2].clone()),
+            (VecCoord::VX, r_ddot.0[0].clone()),
+            (VecCoord::VY, r_ddot.0[1].clone()),
+        ];
+        let form = VectorForm {
+            rates,
+            solution: Solution {
+                unknowns: vec![],
+                blocks: vec![],
+            },
+            energy: Poly::zero(),
+            jellett: -&l.dot(&a),
+            omega_cross_a: omega_cross_a.clone(),
+            aux,
+            inertia: (i1.clone(), i3.clone()),
+        };
+        // the constraint: the height of the centre of mass, twice differentiated
+        let s_z = -&a.dot(&ez);
+        let s_z_rate = form.time_derivative(&s_z)?;
+        // v_A is horizontal exactly when d(a . ez)/dt = (omega x a) . ez
+        if !(&s_z_rate + &omega_cross_a.dot(&ez)).is_zero() {
+            return Ok(None);
+        }
+        let s_z_acc = form.time_derivative(&s_z_rate)?;
+        let g = &model.gravity;
+        let constraint = &(&(m * &s_z_acc) - &g_n) + &(m * g);
+        let solution = solve(
+            &[Equation {
+                name: "Newton's equation along ez (the contact constraint differentiated twice)".into(),
+                poly: constraint,
+            }],
+            &[Var::NormalForce],
+        )?;
+        let s_dot = r_dot.add(&ez.scale(&s_z_rate));
+        let half = Poly::constant(ratio(1, 2));
+        let energy = &(&(&(m * &s_dot.dot(&s_dot)) + &omega.dot(&l)) * &half) + &(&(m * g) * &s_z);
+        Ok(Some(VectorForm {
+            solution,
+            energy,
+            ..form
+        }))
+    }
+
+    /// The time derivative along the vector form (with g_n left as the unknown).
+    pub fn time_derivative(&self, p: &Poly) -> Result<Poly, Error> {
+        let mut out = Poly::zero();
+        for v in p.vars() {
+            let rate = match &v {
+                Var::Vector(c) => self
+                    .rates
+                    .iter()
+                    .find(|(k, _)| k == c)
+                    .map(|(_, r)| r.clone())
+                    .unwrap_or_default(),
+                Var::Aux(k) => {
+                    let def = self
+                        .aux
+                        .get(*k as usize)
+                        .ok_or_else(|| Error::whole("internal: undefined auxiliary"))?;
+                    let base_rate = self.time_derivative(&def.base)?;
+                    &(&Poly::var(v.clone()).pow(3) * &base_rate) * &Poly::constant(ratio(-1, 2))
+                }
+                Var::Param(_) | Var::Reciprocal(_) => continue,
+                other => {
+                    return Err(Error::whole(format!(
+                        "internal: {other} is not a coordinate of the vector form"
+                    )))
+                }
+            };
+            out = &out + &(&p.partial(&v) * &rate);
+        }
+        Ok(out)
+    }
+}
