@@ -26,7 +26,10 @@ fn the_maps_between_the_forms_are_inverse() {
         let spin = (s.omega3.abs() + s.phi_dot.abs() + s.theta_dot.abs()) * body.R;
         for (i, (a, b)) in euler_array(&back).iter().zip(euler_array(&s)).enumerate() {
             let scale = if i >= 4 { spin } else { 1e-9 };
-            assert!(relative_difference(*a, b, scale) < 1e-12, "case {case}: coordinate {i}: {a} vs {b}");
+            assert!(
+                relative_difference(*a, b, scale) < 1e-12,
+                "case {case}: coordinate {i}: {a} vs {b}"
+            );
         }
     }
 }
@@ -43,8 +46,15 @@ fn normal_force_energy_and_jellett_agree_between_the_forms() {
             ("energy", body.vector_energy(&v), body.energy(&s)),
             ("jellett", body.vector_jellett(&v), body.jellett(&s)),
         ] {
-            let scale = if name == "jellett" { body.R * body.I3 * (s.omega3.abs() + s.phi_dot.abs()) } else { 0.0 };
-            assert!(relative_difference(a, b, scale) < 1e-11, "case {case}: {name}: vector {a}, Euler {b}");
+            let scale = if name == "jellett" {
+                body.R * body.I3 * (s.omega3.abs() + s.phi_dot.abs())
+            } else {
+                0.0
+            };
+            assert!(
+                relative_difference(a, b, scale) < 1e-11,
+                "case {case}: {name}: vector {a}, Euler {b}"
+            );
         }
         assert!(body.vector_rates(&v).g_n == body.vector_g_n(&v));
     }
@@ -57,13 +67,23 @@ fn paper_vector_g_n(b: &TippeTop, v: &VectorState) -> f64 {
     let e3z = v.e3_z;
     // v_A = r' + omega x a, with omega = L/I1 + (1/I3 - 1/I1) L3 e3 and a = R (alpha e3 - ez)
     let k = 1.0 / b.I3 - 1.0 / b.I1;
-    let w = [v.L_x / b.I1 + k * l3 * v.e3_x, v.L_y / b.I1 + k * l3 * v.e3_y, v.L_z / b.I1 + k * l3 * v.e3_z];
-    let a = [b.R * b.alpha * v.e3_x, b.R * b.alpha * v.e3_y, b.R * b.alpha * v.e3_z - b.R];
+    let w = [
+        v.L_x / b.I1 + k * l3 * v.e3_x,
+        v.L_y / b.I1 + k * l3 * v.e3_y,
+        v.L_z / b.I1 + k * l3 * v.e3_z,
+    ];
+    let a = [
+        b.R * b.alpha * v.e3_x,
+        b.R * b.alpha * v.e3_y,
+        b.R * b.alpha * v.e3_z - b.R,
+    ];
     let wxa = [w[1] * a[2] - w[2] * a[1], w[2] * a[0] - w[0] * a[2]];
     let va_e3 = (v.r_dot_x + wxa[0]) * v.e3_x + (v.r_dot_y + wxa[1]) * v.e3_y;
     let (m, g, r, alpha, i1, mu) = (b.m, b.g, b.R, b.alpha, b.I1, b.mu);
     (m * g * i1 * i1 + m * r * alpha * (e3z * l2 - v.L_z * l3))
-        / (i1 * i1 + m * i1 * r * r * alpha * alpha * (1.0 - e3z * e3z) + m * i1 * r * r * alpha * (alpha * e3z - 1.0) * mu * va_e3)
+        / (i1 * i1
+            + m * i1 * r * r * alpha * alpha * (1.0 - e3z * e3z)
+            + m * i1 * r * r * alpha * (alpha * e3z - 1.0) * mu * va_e3)
 }
 
 #[test]
@@ -73,7 +93,10 @@ fn vector_g_n_is_the_papers_vector_formula() {
         let body = random_tippe_top(&mut r);
         let v = body.to_vector_state(&random_state(&mut r));
         let (a, b) = (body.vector_g_n(&v), paper_vector_g_n(&body, &v));
-        assert!(relative_difference(a, b, 0.0) < 1e-11, "case {case}: generated {a}, paper {b}");
+        assert!(
+            relative_difference(a, b, 0.0) < 1e-11,
+            "case {case}: generated {a}, paper {b}"
+        );
     }
 }
 
@@ -87,7 +110,11 @@ fn the_map_carries_the_vector_flow_to_the_euler_flow() {
         let mut f = [0.0; 8];
         body.vector_rhs(&y, &mut f);
         // d/dt vector_to_euler(y) along the vector flow, Richardson-extrapolated central differences
-        let speed = y.iter().zip(&f).map(|(yi, fi)| fi.abs() / yi.abs().max(1e-3)).fold(0.0, f64::max);
+        let speed = y
+            .iter()
+            .zip(&f)
+            .map(|(yi, fi)| fi.abs() / yi.abs().max(1e-3))
+            .fold(0.0, f64::max);
         let h = 1e-3 / speed;
         let central = |h: f64| {
             let (mut p, mut m) = (y, y);
@@ -153,8 +180,16 @@ fn both_forms_integrate_to_the_same_trajectory() {
         let mut yv = body.to_vector_state(&s).to_array();
         let (steps, h) = (20_000, 1e-5);
         for _ in 0..steps {
-            rk4(&|y: &[f64; 6], d: &mut [f64; 6]| euler.rhs(y, d), &mut ye, h);
-            rk4(&|y: &[f64; 8], d: &mut [f64; 8]| vector.rhs(y, d), &mut yv, h);
+            rk4(
+                &|y: &[f64; 6], d: &mut [f64; 6]| euler.rhs(y, d),
+                &mut ye,
+                h,
+            );
+            rk4(
+                &|y: &[f64; 8], d: &mut [f64; 8]| vector.rhs(y, d),
+                &mut yv,
+                h,
+            );
         }
         let back = body.vector_to_euler(&yv);
         for i in 0..6 {

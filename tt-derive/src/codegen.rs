@@ -207,6 +207,31 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         .collect();
 
     let (rates_body, rates_outs) = re.emit(&unknown_refs);
+    // the Jacobian of the first-order right-hand side, by differentiating the program
+    let derivative_names: Vec<&str> = unknown_refs
+        .iter()
+        .copied()
+        .filter(|n| *n != "g_n")
+        .collect();
+    let inputs: Vec<Var> = std::iter::once(Var::Theta)
+        .chain(d.coords.iter().map(|&c| Var::State(c)))
+        .collect();
+    let mut with_jacobian = rates.clone();
+    with_jacobian.add_jacobian(&derivative_names, &inputs);
+    let jacobian_names: Vec<String> = derivative_names
+        .iter()
+        .flat_map(|n| inputs.iter().map(move |x| format!("d({n})/d({x})")))
+        .collect();
+    let jacobian_refs: Vec<&str> = jacobian_names.iter().map(String::as_str).collect();
+    let je = Emitter {
+        program: &with_jacobian,
+        hoisted: None,
+    };
+    let (jacobian_body, jacobian_outs) = je.emit(&jacobian_refs);
+    let n_state = inputs.len();
+    let jacobian_len = n_state * n_state;
+    // row 0 is d(theta)/dt = theta_dot
+    let jacobian_slots = n_state..jacobian_len;
     // the prepared body: parameter-only subexpressions computed once
     let hoisted = rates.hoisted(&unknown_refs);
     let slots: HashMap<NodeId, usize> = hoisted.iter().enumerate().map(|(i, &k)| (k, i)).collect();
@@ -306,6 +331,18 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
             pub fn rates(&self, state: &#state_ty) -> #rates_ty {
                 #rates_body
                 #rates_ty { #( #unknown_idents: #rates_outs ),* }
+            }
+
+            /// The Jacobian of the first-order right-hand side at `state`, row-major
+            /// (`[i * n + j]` = d(dy_i/dt)/dy_j), derived by differentiating the generated
+            /// program (forward mode on its shared subexpressions).
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn jacobian(&self, state: &#state_ty) -> [f64; #jacobian_len] {
+                #jacobian_body
+                let mut jac = [0.0f64; #jacobian_len];
+                jac[1] = 1.0;
+                #( jac[#jacobian_slots] = #jacobian_outs; )*
+                jac
             }
 
             /// The normal force `g_n` at `state`, from the contact constraint
@@ -420,6 +457,12 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
                 #( dydt[#derivative_slots] = r.#derivative_idents; )*
             }
 
+            fn jacobian(&self, y: &[f64], jac: &mut [f64]) -> bool {
+                let j = #ident::jacobian(self, &<#state_ty>::from_slice(y));
+                jac.copy_from_slice(&j);
+                true
+            }
+
             fn outputs(&self, y: &[f64], out: &mut [f64]) {
                 debug_assert_eq!(out.len(), #output_count);
                 let state = <#state_ty>::from_slice(y);
@@ -458,7 +501,11 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
 
 /// The vector form's items: typed functions, the maps between the forms, a
 /// prepared type and `impl VectorForm`.
-pub fn vector_form(input: &BodyInput<'_>, d: &Derivation, v: &tt_symbolic::VectorForm) -> TokenStream {
+pub fn vector_form(
+    input: &BodyInput<'_>,
+    d: &Derivation,
+    v: &tt_symbolic::VectorForm,
+) -> TokenStream {
     use tt_symbolic::{Poly, Vec3};
     let ident = input.ident;
     let vis = input.vis;
@@ -475,6 +522,23 @@ pub fn vector_form(input: &BodyInput<'_>, d: &Derivation, v: &tt_symbolic::Vecto
     let (gn_body, gn_out) = plain.emit(&["g_n"]);
     let (den_body, den_out) = plain.emit(&["g_n_denominator"]);
     let (gn_out, den_out) = (&gn_out[0], &den_out[0]);
+
+    let inputs: Vec<Var> = tt_symbolic::VecCoord::ALL
+        .iter()
+        .map(|&c| Var::Vector(c))
+        .collect();
+    let mut with_jacobian = rates.clone();
+    with_jacobian.add_jacobian(&names, &inputs);
+    let jacobian_names: Vec<String> = names
+        .iter()
+        .flat_map(|n| inputs.iter().map(move |x| format!("d({n})/d({x})")))
+        .collect();
+    let jacobian_refs: Vec<&str> = jacobian_names.iter().map(String::as_str).collect();
+    let je = Emitter {
+        program: &with_jacobian,
+        hoisted: None,
+    };
+    let (jacobian_body, jacobian_outs) = je.emit(&jacobian_refs);
 
     let hoisted = rates.hoisted(&with_g_n);
     let slots: HashMap<NodeId, usize> = hoisted.iter().enumerate().map(|(i, &k)| (k, i)).collect();
@@ -509,7 +573,8 @@ pub fn vector_form(input: &BodyInput<'_>, d: &Derivation, v: &tt_symbolic::Vecto
     let (jellett_body, jellett_out) = fe.emit(&["jellett"]);
     let (back_body, back_out) = fe.emit(&["wxa_x", "wxa_y", "I1", "I3"]);
     let (energy_out, jellett_out) = (&energy_out[0], &jellett_out[0]);
-    let (wxa_x, wxa_y, inertia1, inertia3) = (&back_out[0], &back_out[1], &back_out[2], &back_out[3]);
+    let (wxa_x, wxa_y, inertia1, inertia3) =
+        (&back_out[0], &back_out[1], &back_out[2], &back_out[3]);
 
     // Euler -> vector with the frame K at phi = 0: X = x, Y = y, Z = ez
     let (x, y, ez) = (Vec3::x(), Vec3::y(), Vec3::ez());
@@ -523,7 +588,8 @@ pub fn vector_form(input: &BodyInput<'_>, d: &Derivation, v: &tt_symbolic::Vecto
         ("r_dot_x".into(), d.cm_velocity.dot(&x)),
         ("r_dot_y".into(), d.cm_velocity.dot(&y)),
     ];
-    let to_vector_refs: Vec<(&str, &Poly)> = to_vector.iter().map(|(n, p)| (n.as_str(), p)).collect();
+    let to_vector_refs: Vec<(&str, &Poly)> =
+        to_vector.iter().map(|(n, p)| (n.as_str(), p)).collect();
     let map = Program::functions(d, &to_vector_refs);
     let me = Emitter {
         program: &map,
@@ -546,6 +612,13 @@ pub fn vector_form(input: &BodyInput<'_>, d: &Derivation, v: &tt_symbolic::Vecto
             pub fn vector_rates(&self, state: &::tt_model::VectorState) -> ::tt_model::VectorRates {
                 #rates_body
                 ::tt_model::VectorRates { #( #rate_idents: #rates_outs ),* }
+            }
+
+            /// The Jacobian of the vector form's right-hand side, row-major 8 x 8.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn vector_jacobian(&self, state: &::tt_model::VectorState) -> [f64; 64] {
+                #jacobian_body
+                [#(#jacobian_outs),*]
             }
 
             /// g_n at a vector state.
@@ -653,6 +726,10 @@ pub fn vector_form(input: &BodyInput<'_>, d: &Derivation, v: &tt_symbolic::Vecto
             fn vector_rhs(&self, y: &[f64], dydt: &mut [f64]) {
                 let r = self.vector_rates(&::tt_model::VectorState::from_slice(y));
                 dydt.copy_from_slice(&r.to_array());
+            }
+
+            fn vector_jacobian(&self, y: &[f64], jac: &mut [f64]) {
+                jac.copy_from_slice(&#ident::vector_jacobian(self, &::tt_model::VectorState::from_slice(y)));
             }
 
             fn vector_normal_force(&self, y: &[f64]) -> f64 {

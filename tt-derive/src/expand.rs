@@ -57,7 +57,8 @@ pub fn derive(input: &DeriveInput) -> syn::Result<TokenStream> {
             e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid description"))
         })?;
     let derivation = Derivation::new(model).map_err(|e| to_syn(&e, &locs, body.attr))?;
-    let vector = VectorForm::new(&description, &derivation.model).map_err(|e| to_syn(&e, &locs, body.attr))?;
+    let vector = VectorForm::new(&description, &derivation.model)
+        .map_err(|e| to_syn(&e, &locs, body.attr))?;
     let mut items = codegen::body(&body, &description, &derivation);
     if let Some(vector) = &vector {
         items.extend(codegen::vector_form(&body, &derivation, vector));

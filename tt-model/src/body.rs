@@ -39,6 +39,14 @@ pub trait ContactBody: Sized {
     /// The explicit first-order right-hand side: writes `dy/dt` at `y`.
     fn rhs(&self, y: &[f64], dydt: &mut [f64]);
 
+    /// Writes the Jacobian of [`ContactBody::rhs`] at `y`, row-major (`jac[i * n + j]
+    /// = d(dy_i/dt)/dy_j`), and returns true; bodies without a generated Jacobian
+    /// return false and leave `jac` alone.
+    fn jacobian(&self, y: &[f64], jac: &mut [f64]) -> bool {
+        let _ = (y, jac);
+        false
+    }
+
     /// Writes the quantities named by [`ContactBody::OUTPUTS`] at `y`.
     fn outputs(&self, y: &[f64], out: &mut [f64]);
 
@@ -69,6 +77,9 @@ pub trait VectorForm: ContactBody {
 
     /// The vector form's right-hand side at `y` (8 coordinates).
     fn vector_rhs(&self, y: &[f64], dydt: &mut [f64]);
+
+    /// Writes the Jacobian of [`VectorForm::vector_rhs`] at `y`, row-major 8 x 8.
+    fn vector_jacobian(&self, y: &[f64], jac: &mut [f64]);
 
     /// g_n at the vector state `y`.
     fn vector_normal_force(&self, y: &[f64]) -> f64;

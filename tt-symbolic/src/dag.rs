@@ -383,7 +383,11 @@ pub struct Program {
 }
 
 impl Program {
-    fn bind_aux(&mut self, auxiliaries: &[crate::description::Aux], bound: &mut HashMap<Var, NodeId>) {
+    fn bind_aux(
+        &mut self,
+        auxiliaries: &[crate::description::Aux],
+        bound: &mut HashMap<Var, NodeId>,
+    ) {
         for (k, aux) in auxiliaries.iter().enumerate() {
             let base = self.dag.poly(&aux.base, bound);
             let id = self.dag.intern(Node::InvSqrt(base));
@@ -438,7 +442,10 @@ impl Program {
     }
 
     /// Programs for scalar functions of the vector state.
-    pub fn vector_functions(v: &crate::vector_form::VectorForm, functions: &[(&str, &Poly)]) -> Program {
+    pub fn vector_functions(
+        v: &crate::vector_form::VectorForm,
+        functions: &[(&str, &Poly)],
+    ) -> Program {
         let mut p = Program::default();
         let mut bound = HashMap::new();
         p.bind_aux(&v.aux, &mut bound);
@@ -565,6 +572,68 @@ impl Program {
             p.outputs.push((name.to_string(), id));
         }
         p
+    }
+
+    /// Adds the partial derivatives of the outputs `names` with respect to
+    /// each of `inputs` (forward-mode differentiation on the DAG: every node's
+    /// derivative is a node, and equal derivatives are shared). `Var::Theta`
+    /// stands for the angle, through `sin(theta)` and `cos(theta)`. The new
+    /// outputs are named `d(name)/d(input)`.
+    pub fn add_jacobian(&mut self, names: &[&str], inputs: &[Var]) {
+        let roots: Vec<(String, NodeId)> = self
+            .outputs
+            .iter()
+            .filter(|(n, _)| names.contains(&n.as_str()))
+            .cloned()
+            .collect();
+        let ids: Vec<NodeId> = roots.iter().map(|(_, id)| *id).collect();
+        let live = self.live_from(&ids);
+        let count = self.dag.nodes.len();
+        for x in inputs {
+            let zero = self.dag.constant(0.0);
+            let one = self.dag.constant(1.0);
+            let mut d = vec![zero; count];
+            for k in 0..count {
+                if !live[k] {
+                    continue;
+                }
+                d[k] = match self.dag.nodes[k].clone() {
+                    Node::Const(_) => zero,
+                    Node::Input(v) if &v == x => one,
+                    Node::Input(Var::Sin) if *x == Var::Theta => self.dag.input(Var::Cos),
+                    Node::Input(Var::Cos) if *x == Var::Theta => {
+                        let s = self.dag.input(Var::Sin);
+                        self.dag.neg(s)
+                    }
+                    Node::Input(_) => zero,
+                    Node::Binary(Op::Add, a, b) => self.dag.add(d[a], d[b]),
+                    Node::Binary(Op::Sub, a, b) => self.dag.sub(d[a], d[b]),
+                    Node::Binary(Op::Mul, a, b) => {
+                        let l = self.dag.mul(d[a], b);
+                        let r = self.dag.mul(a, d[b]);
+                        self.dag.add(l, r)
+                    }
+                    Node::Binary(Op::Div, a, b) => {
+                        // (a/b)' = (a' - (a/b) b') / b
+                        let t = self.dag.mul(k, d[b]);
+                        let n = self.dag.sub(d[a], t);
+                        self.dag.div(n, b)
+                    }
+                    Node::Neg(a) => self.dag.neg(d[a]),
+                    Node::InvSqrt(a) => {
+                        // (a^(-1/2))' = -1/2 a^(-3/2) a'
+                        let k2 = self.dag.mul(k, k);
+                        let k3 = self.dag.mul(k2, k);
+                        let half = self.dag.constant(-0.5);
+                        let c = self.dag.mul(half, k3);
+                        self.dag.mul(c, d[a])
+                    }
+                };
+            }
+            for (name, id) in &roots {
+                self.outputs.push((format!("d({name})/d({x})"), d[*id]));
+            }
+        }
     }
 
     /// The output named `name`.

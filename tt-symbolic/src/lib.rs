@@ -52,6 +52,6 @@ pub use expr::Expr;
 pub use mechanics::Derivation;
 pub use poly::Poly;
 pub use rational::RationalFn;
-pub use var::{Coord, VecCoord, Var};
+pub use var::{Coord, Var, VecCoord};
 pub use vector::Vec3;
 pub use vector_form::VectorForm;

@@ -4,7 +4,7 @@
 use crate::error::{did_you_mean, Error};
 use crate::expr::{BinOp, Expr, ExprKind};
 use crate::poly::Poly;
-use crate::var::{VecCoord, Var};
+use crate::var::{Var, VecCoord};
 use crate::vector::Vec3;
 use num_traits::{ToPrimitive, Zero};
 
@@ -219,7 +219,10 @@ impl Scope<'_> {
                     return if name == "cos" && args[0].as_symbol() == Some("theta") {
                         Ok(Value::Scalar(Poly::var(Var::Vector(VecCoord::E3Z))))
                     } else {
-                        Err(Error::at(e.loc, "the vector form has cos(theta) = e3 . ez but no sin(theta)"))
+                        Err(Error::at(
+                            e.loc,
+                            "the vector form has cos(theta) = e3 . ez but no sin(theta)",
+                        ))
                     };
                 }
                 if args[0].as_symbol() != Some("theta") {

@@ -16,7 +16,7 @@ use crate::error::Error;
 use crate::poly::{ratio, Poly};
 use crate::solve::{solve, Equation, Solution};
 use crate::value::{Frame, Scope};
-use crate::var::{Coord, VecCoord, Var};
+use crate::var::{Coord, Var, VecCoord};
 use crate::vector::Vec3;
 
 /// The derived vector form of a body.
@@ -68,7 +68,9 @@ impl VectorForm {
         let e3 = Vec3::new(var(VecCoord::E3X), var(VecCoord::E3Y), var(VecCoord::E3Z));
         let l = Vec3::new(var(VecCoord::LX), var(VecCoord::LY), var(VecCoord::LZ));
         let r_dot = Vec3::new(var(VecCoord::VX), var(VecCoord::VY), Poly::zero());
-        let omega = l.scale(&inv_i1).add(&e3.scale(&(&l.dot(&e3) * &(&inv_i3 - &inv_i1))));
+        let omega = l
+            .scale(&inv_i1)
+            .add(&e3.scale(&(&l.dot(&e3) * &(&inv_i3 - &inv_i1))));
         let omega_cross_a = omega.cross(&a);
         let horizontal = |v: &Vec3| Vec3::new(v.0[0].clone(), v.0[1].clone(), Poly::zero());
         let v_a = horizontal(&r_dot.add(&omega_cross_a));
@@ -137,7 +139,8 @@ impl VectorForm {
         let constraint = &(&(m * &s_z_acc) - &g_n) + &(m * g);
         let solution = solve(
             &[Equation {
-                name: "Newton's equation along ez (the contact constraint differentiated twice)".into(),
+                name: "Newton's equation along ez (the contact constraint differentiated twice)"
+                    .into(),
                 poly: constraint,
             }],
             &[Var::NormalForce],
