@@ -184,7 +184,14 @@ impl VectorState {
     /// The coordinates as an array.
     pub fn to_array(&self) -> [f64; 8] {
         [
-            self.L_x, self.L_y, self.L_z, self.e3_x, self.e3_y, self.e3_z, self.r_dot_x, self.r_dot_y,
+            self.L_x,
+            self.L_y,
+            self.L_z,
+            self.e3_x,
+            self.e3_y,
+            self.e3_z,
+            self.r_dot_x,
+            self.r_dot_y,
         ]
     }
 
