@@ -109,6 +109,24 @@ fn rhs(c: &mut Criterion) {
         })
     });
     group.finish();
+
+    // the vector form (L, e3, r'), the form integrations use
+    let vector_states: Vec<[f64; 8]> = states.iter().map(|s| top.to_vector_state(s).to_array()).collect();
+    let vector = top.prepare_vector();
+    let mut group = c.benchmark_group("tippe_top_vector_rhs");
+    group.throughput(Throughput::Elements(STATES as u64));
+    group.bench_function("generated_prepared", |b| {
+        let mut dydt = [0.0; 8];
+        b.iter(|| {
+            let mut acc = 0.0;
+            for y in &vector_states {
+                black_box(&vector).rhs(black_box(y), &mut dydt);
+                acc += dydt[0] + dydt[7];
+            }
+            acc
+        })
+    });
+    group.finish();
 }
 
 criterion_group!(benches, rhs);
