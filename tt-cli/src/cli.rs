@@ -1,14 +1,15 @@
 //! The command line: `tt <SUBCOMMAND> ...`, parsed with clap's derive API.
 //!
-//! Each subcommand is a variant of [`Command`] with its own arguments struct;
-//! a new one (such as `simulate`) is another variant beside [`Command::Eval`]
-//! and another arm in [`crate::run`].
+//! Each subcommand is a variant of [`Command`] with its own arguments struct,
+//! and an arm in [`crate::run`].
 
-use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use crate::bodies::BodyName;
 
-/// Rigid bodies touching a plane: evaluate their derived equations of motion.
+/// Rigid bodies touching a plane: evaluate and integrate their derived equations of motion.
 #[derive(Debug, Parser)]
 #[command(name = "tt", version, about, propagate_version = true)]
 pub struct Cli {
@@ -27,6 +28,94 @@ pub enum Command {
     /// line on stdout: the outputs by name, or {"error": "line N: ..."}.
     /// Exits with 2 if any line was bad, 0 otherwise.
     Eval(EvalArgs),
+    /// Integrate a body's equations of motion from an initial state.
+    ///
+    /// The defaults are the paper's tippe top (m = 0.02 kg, R = 0.02 m,
+    /// alpha = 0.3, I1 = 235/625 m R^2, I3 = 2/5 m R^2, mu = 0.3, g = 9.81)
+    /// started at theta = 0.1 rad, omega3 = 155 rad/s, everything else 0,
+    /// from t = 0 to 12 s at rtol 1e-10. Prints a summary; --output writes
+    /// the samples (every --dt seconds) as CSV or JSON, --plot an SVG.
+    /// Exits with 0 if the run reached --t-end, 3 if it stopped early (the
+    /// body left the plane, the model stopped being defined, the solver
+    /// failed: the samples up to then are still written), 2 for a bad
+    /// argument, 1 for an I/O error.
+    Simulate(SimulateArgs),
+}
+
+/// The integration method of `tt simulate`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodName {
+    /// DOP853: explicit Runge-Kutta of order 8 with dense output (non-stiff).
+    Dop853,
+    /// Radau5: implicit Runge-Kutta of order 5 (stiff cases, large mu).
+    Radau5,
+}
+
+/// The arguments of `tt simulate`.
+#[derive(Debug, Clone, Args)]
+pub struct SimulateArgs {
+    /// The body.
+    #[arg(long, value_enum, default_value = "tippe-top")]
+    pub body: BodyName,
+    /// A parameter, KEY=VALUE (repeatable; the keys of `tt eval`'s "params").
+    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = key_value)]
+    pub params: Vec<(String, f64)>,
+    /// An initial coordinate, KEY=VALUE (repeatable; the keys of `tt eval`'s "state").
+    #[arg(long = "init", value_name = "KEY=VALUE", value_parser = key_value)]
+    pub init: Vec<(String, f64)>,
+    /// The end time (s).
+    #[arg(long, default_value_t = 12.0, value_parser = positive)]
+    pub t_end: f64,
+    /// The relative tolerance.
+    #[arg(long, default_value_t = 1e-10, value_parser = positive)]
+    pub rtol: f64,
+    /// The absolute tolerance.
+    #[arg(long, default_value_t = 1e-12, value_parser = positive)]
+    pub atol: f64,
+    /// The output sampling interval (s).
+    #[arg(long, default_value_t = 0.01, value_parser = positive)]
+    pub dt: f64,
+    /// The integration method.
+    #[arg(long, value_enum, default_value = "dop853")]
+    pub method: MethodName,
+    /// Write the samples to PATH: CSV if it ends in .csv, JSON if in .json.
+    #[arg(long, value_name = "PATH")]
+    pub output: Option<PathBuf>,
+    /// Write an SVG plot of theta, energy, g_n and omega3 against t to PATH (.svg).
+    #[arg(long, value_name = "PATH")]
+    pub plot: Option<PathBuf>,
+}
+
+/// Parses `KEY=VALUE` with a finite number as the value.
+fn key_value(text: &str) -> Result<(String, f64), String> {
+    let (key, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("expected KEY=VALUE, got {text:?}"))?;
+    let key = key.trim();
+    if key.is_empty() {
+        return Err(format!("expected KEY=VALUE, got {text:?} (no key)"));
+    }
+    let number: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("the value of {key} is not a number (got {value:?})"))?;
+    if !number.is_finite() {
+        return Err(format!("the value of {key} is not finite (got {value:?})"));
+    }
+    Ok((key.to_string(), number))
+}
+
+/// Parses a finite number > 0.
+fn positive(text: &str) -> Result<f64, String> {
+    let number: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("not a number: {text:?}"))?;
+    if number.is_finite() && number > 0.0 {
+        Ok(number)
+    } else {
+        Err(format!("must be a finite number > 0, got {text:?}"))
+    }
 }
 
 /// The arguments of `tt eval`.
@@ -50,10 +139,14 @@ mod tests {
     #[test]
     fn eval_with_and_without_body() {
         let cli = Cli::try_parse_from(["tt", "eval", "--body", "gliding-hst"]).unwrap();
-        let Command::Eval(args) = cli.command;
+        let Command::Eval(args) = cli.command else {
+            panic!("not eval")
+        };
         assert_eq!(args.body, Some(BodyName::GlidingHst));
         let cli = Cli::try_parse_from(["tt", "eval"]).unwrap();
-        let Command::Eval(args) = cli.command;
+        let Command::Eval(args) = cli.command else {
+            panic!("not eval")
+        };
         assert_eq!(args.body, None);
     }
 
@@ -62,6 +155,60 @@ mod tests {
         let error = Cli::try_parse_from(["tt", "eval", "--body", "spinning-egg"]).unwrap_err();
         assert_eq!(error.kind(), clap::error::ErrorKind::InvalidValue);
         assert_eq!(error.exit_code(), 2);
+    }
+
+    #[test]
+    fn simulate_defaults() {
+        let cli = Cli::try_parse_from(["tt", "simulate"]).unwrap();
+        let Command::Simulate(args) = cli.command else {
+            panic!("not simulate")
+        };
+        assert_eq!(args.body, BodyName::TippeTop);
+        assert_eq!(
+            (args.t_end, args.rtol, args.atol, args.dt),
+            (12.0, 1e-10, 1e-12, 0.01)
+        );
+        assert_eq!(args.method, MethodName::Dop853);
+        assert!(args.params.is_empty() && args.init.is_empty());
+        assert!(args.output.is_none() && args.plot.is_none());
+    }
+
+    #[test]
+    fn simulate_key_values() {
+        let cli = Cli::try_parse_from([
+            "tt",
+            "simulate",
+            "--param",
+            "mu=0.5",
+            "--param",
+            " m = 2e-2",
+            "--init",
+            "theta=1",
+        ])
+        .unwrap();
+        let Command::Simulate(args) = cli.command else {
+            panic!("not simulate")
+        };
+        assert_eq!(
+            args.params,
+            [("mu".to_string(), 0.5), ("m".to_string(), 0.02)]
+        );
+        assert_eq!(args.init, [("theta".to_string(), 1.0)]);
+        for bad in ["mu", "=1", "mu=x", "mu=inf", "mu=NaN"] {
+            let error = Cli::try_parse_from(["tt", "simulate", "--param", bad]).unwrap_err();
+            assert_eq!(error.exit_code(), 2, "{bad}");
+        }
+        for bad in [
+            ["--t-end", "0"],
+            ["--dt", "-1"],
+            ["--rtol", "x"],
+            ["--method", "rk4"],
+        ] {
+            let mut argv = vec!["tt", "simulate"];
+            argv.extend(bad);
+            let error = Cli::try_parse_from(argv).unwrap_err();
+            assert_eq!(error.exit_code(), 2, "{bad:?}");
+        }
     }
 
     #[test]

@@ -1,11 +1,15 @@
 //! The `tt` command's logic: the command line ([`cli`]), the line-by-line
-//! evaluator ([`eval`], generic over [`tt_model::ContactBody`]) and the table
-//! of known bodies ([`bodies`]). The binary only parses the arguments and
-//! calls [`run`].
+//! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
+//! integration command ([`simulate`], with its [`output`] files and [`plot`])
+//! and the table of known bodies ([`bodies`]). The binary only parses the
+//! arguments and calls [`run`].
 
 pub mod bodies;
 pub mod cli;
 pub mod eval;
+pub mod output;
+pub mod plot;
+pub mod simulate;
 
 use std::io::{self, Write};
 use std::process::ExitCode;
@@ -16,6 +20,7 @@ use cli::{Cli, Command, EvalArgs};
 pub fn run(cli: Cli) -> ExitCode {
     match cli.command {
         Command::Eval(args) => run_eval(&args),
+        Command::Simulate(args) => simulate::run_simulate(&args),
     }
 }
 

@@ -1,1 +1,39 @@
-//! Integration of the generated equations of motion (work in progress: see issue 3).
+//! Integration of the generated equations of motion.
+//!
+//! A model implements the thin trait [`Dynamics`] (the Euler-angle form of any
+//! generated body does through [`EulerForm`]); [`simulate`] integrates it with
+//! the `differential-equations` crate's DOP853 (explicit, order 8, dense
+//! output of order 7) or Radau5 (implicit, for stiff runs), samples the dense
+//! output at every `k * dt`, evaluates the invariant monitors at every sample
+//! (the Jellett integral's drift, the energy never increasing, `|e3| = 1`),
+//! and stops at the events that end the model's validity: `g_n` reaching 0
+//! (the body leaves the plane), the denominator of `g_n` reaching 0 (the
+//! equations are not defined), or a non-finite value. `theta` crossing
+//! `pi/2` is recorded. See docs/integration.md.
+//!
+//! ```
+//! use tt_model::simulate::{simulate, EulerForm, Options, StopReason};
+//! use tt_model::TippeTop;
+//! let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
+//! let options = Options { t_end: 0.05, ..Options::default() };
+//! let outcome = simulate(&EulerForm::new(top), &[0.1, 0.0, 0.0, 155.0, 0.0, 0.0], &options)?;
+//! assert_eq!(outcome.stop, StopReason::Completed);
+//! assert_eq!(outcome.samples.len(), 6);
+//! # Ok::<(), tt_model::simulate::InputError>(())
+//! ```
+
+mod dense;
+mod dynamics;
+mod euler;
+mod options;
+mod outcome;
+mod recorder;
+mod roots;
+mod run;
+mod system;
+
+pub use dynamics::Dynamics;
+pub use euler::EulerForm;
+pub use options::{InputError, Method, Options, MAX_SAMPLES};
+pub use outcome::{Monitors, Outcome, Sample, Stats, StopReason};
+pub use run::{simulate, simulate_observed};

@@ -1,0 +1,207 @@
+//! Integration of the Euler-angle form (`tt_model::simulate`) of the paper's
+//! tippe top: the invariant monitors along a run, the validity event for
+//! large friction, and Radau5 against DOP853.
+//!
+//! The full 12 s inversion is not tested here: the Euler form is nearly
+//! singular where theta comes close to 0 (about 1e-4 rad at t = 3.2 s); the
+//! singularity-free vector form carries that test.
+
+use tt_model::simulate::{simulate, Dynamics, EulerForm, Method, Options, Outcome, StopReason};
+use tt_model::TippeTop;
+
+/// The paper's tippe top with friction `mu`.
+fn paper_top(mu: f64) -> TippeTop {
+    let (m, r) = (0.02, 0.02);
+    TippeTop {
+        m,
+        g: 9.81,
+        R: r,
+        alpha: 0.3,
+        I1: 235.0 / 625.0 * m * r * r,
+        I3: 0.4 * m * r * r,
+        mu,
+    }
+}
+
+/// The paper's initial state: theta = 0.1 rad, omega3 = 155 rad/s.
+const PAPER_START: [f64; 6] = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
+
+fn run(top: TippeTop, y0: &[f64], options: &Options) -> Outcome {
+    simulate(&EulerForm::new(top), y0, options).expect("valid inputs")
+}
+
+#[test]
+fn the_default_top_keeps_its_invariants_for_a_second() {
+    let options = Options {
+        t_end: 1.0,
+        ..Options::default()
+    };
+    let outcome = run(paper_top(0.3), &PAPER_START, &options);
+    assert_eq!(outcome.stop, StopReason::Completed);
+    assert_eq!(outcome.samples.len(), 101);
+    let drift = outcome
+        .monitors
+        .jellett_drift
+        .expect("the tippe top has one");
+    assert!(drift < 1e-9, "Jellett drift {drift:e}");
+    let increase = outcome.monitors.energy_increase_relative;
+    assert!(increase <= 1e-12, "energy increase {increase:e}");
+    // Sample by sample, too.
+    let e0 = outcome.samples[0].energy;
+    for pair in outcome.samples.windows(2) {
+        assert!(
+            pair[1].energy <= pair[0].energy + 1e-12 * e0.abs(),
+            "the energy increases at t = {}",
+            pair[1].t
+        );
+    }
+    // The top loses energy to friction and does not cross pi/2 in a second.
+    assert!(outcome.energy_lost() > 0.0);
+    assert_eq!(outcome.theta_crosses_half_pi, None);
+    assert!(outcome.samples.iter().all(|s| s.g_n > 0.0));
+}
+
+#[test]
+fn large_friction_stops_with_the_validity_message() {
+    // mu = 50 s/m with the contact point gliding at 0.1 m/s: the denominator
+    // of g_n has the sign opposite to the frictionless one, so the model is
+    // not defined at this state.
+    let top = paper_top(50.0);
+    let y0 = [0.5, 0.0, 0.0, 155.0, 0.1, 0.0];
+    let form = EulerForm::new(top);
+    assert!(form.normal_force_denominator(&y0) > 0.0);
+    assert_eq!(form.valid_denominator_sign(&y0), Some(-1.0));
+    let outcome = run(top, &y0, &Options::default());
+    let StopReason::InvalidModel { t, state } = &outcome.stop else {
+        panic!("{:?}", outcome.stop)
+    };
+    assert_eq!(*t, 0.0);
+    assert_eq!(state, &y0);
+    let message = outcome.stop.to_string();
+    assert!(
+        message.starts_with(
+            "the model is not defined past t = 0.000000000 s: the denominator of g_n vanishes \
+             (the friction mu is too large for this state)"
+        ),
+        "{message}"
+    );
+    // No NaN anywhere in what was kept.
+    for sample in &outcome.samples {
+        assert!(sample.y.iter().all(|v| v.is_finite()));
+        assert!(sample.g_n.is_finite() && sample.energy.is_finite());
+    }
+}
+
+#[test]
+fn large_friction_in_the_valid_branch_runs_without_nan() {
+    // mu = 200 s/m, gliding against the spin: stiff (thousands of steps a
+    // second) but valid; any stop must be a typed one, never NaN.
+    let y0 = [0.5, 0.0, 0.0, 155.0, -0.1, 0.0];
+    let options = Options {
+        t_end: 0.2,
+        ..Options::default()
+    };
+    let outcome = run(paper_top(200.0), &y0, &options);
+    assert!(
+        matches!(
+            outcome.stop,
+            StopReason::Completed | StopReason::LiftOff { .. }
+        ),
+        "{}",
+        outcome.stop
+    );
+    assert!(outcome
+        .samples
+        .iter()
+        .all(|s| s.y.iter().all(|v| v.is_finite())));
+    assert!(outcome.monitors.jellett_drift.unwrap() < 1e-9);
+    assert!(outcome.monitors.energy_increase_relative <= 1e-12);
+}
+
+#[test]
+fn radau5_agrees_with_dop853_on_a_stiff_run() {
+    let y0 = [0.5, 0.0, 0.0, 155.0, -0.1, 0.0];
+    let top = paper_top(200.0);
+    let short = Options {
+        t_end: 0.05,
+        dt: 0.01,
+        ..Options::default()
+    };
+    let explicit = run(top, &y0, &short);
+    let implicit = run(
+        top,
+        &y0,
+        &Options {
+            method: Method::Radau5,
+            // Radau5 turns rtol into 0.1 rtol^(2/3) (Hairer's convention):
+            // 1e-12 asks it for about 1e-9.
+            rtol: 1e-12,
+            atol: 1e-14,
+            ..short
+        },
+    );
+    assert_eq!(explicit.stop, StopReason::Completed);
+    assert_eq!(implicit.stop, StopReason::Completed, "{}", implicit.stop);
+    assert_eq!(explicit.samples.len(), implicit.samples.len());
+    // Radau5 uses a finite-difference Jacobian with the Euler form.
+    assert!(implicit.stats.jacobian_evaluations > 0);
+    // The scale of each coordinate over the run.
+    let scale: Vec<f64> = (0..6)
+        .map(|i| {
+            explicit
+                .samples
+                .iter()
+                .map(|s| s.y[i].abs())
+                .fold(1e-3, f64::max)
+        })
+        .collect();
+    for (a, b) in explicit.samples.iter().zip(&implicit.samples) {
+        for (i, scale) in scale.iter().enumerate() {
+            // Radau5 of differential-equations 0.7.0 stays near 1e-5 here
+            // whatever the tolerance (40 steps at rtol 1e-10, 51 at 1e-14,
+            // while DOP853 is converged to 1e-12): its error estimate is
+            // optimistic on this problem (docs/integration.md).
+            let difference = (a.y[i] - b.y[i]).abs() / scale;
+            assert!(
+                difference < 5e-5,
+                "t = {}, coordinate {i}: {} vs {} ({difference:e})",
+                a.t,
+                a.y[i],
+                b.y[i]
+            );
+        }
+    }
+}
+
+/// The figures of docs/integration.md: `cargo test --release --test inversion
+/// -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement, not a check"]
+fn measure_the_default_run() {
+    let form = EulerForm::new(paper_top(0.3));
+    let mut best = f64::INFINITY;
+    let mut outcome = None;
+    for _ in 0..20 {
+        let o = simulate(&form, &PAPER_START, &Options::default()).unwrap();
+        best = best.min(o.stats.wall_time);
+        outcome = Some(o);
+    }
+    let o = outcome.unwrap();
+    println!(
+        "{}; theta(12) = {}, omega3(12) = {}, crossing {:?}, {:?}, {:?}, best wall time {:.2} ms",
+        o.stop,
+        o.last.theta(),
+        o.last.omega3(),
+        o.theta_crosses_half_pi,
+        o.stats,
+        o.monitors,
+        best * 1e3
+    );
+    let min_theta = o
+        .samples
+        .iter()
+        .map(|s| s.theta())
+        .fold(f64::INFINITY, f64::min);
+    let at = o.samples.iter().find(|s| s.theta() == min_theta).unwrap().t;
+    println!("smallest sampled theta {min_theta:e} at t = {at}");
+}

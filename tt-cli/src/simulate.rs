@@ -1,0 +1,382 @@
+//! `tt simulate`: integrate a body from an initial state (tt_model::simulate)
+//! and report, write and plot the run.
+
+use std::fmt;
+use std::io::{self, IsTerminal, Write};
+use std::path::Path;
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+use indicatif::ProgressBar;
+use tt_model::simulate::{simulate_observed, EulerForm, Method, Options, Outcome, Sample};
+use tt_model::{ContactBody, EccentricCylinder, GlidingHst, TippeTop};
+
+use crate::bodies::BodyName;
+use crate::cli::{MethodName, SimulateArgs};
+use crate::output::{self, Format};
+use crate::plot;
+
+/// Exit status when the run stopped before `--t-end`.
+pub const EXIT_STOPPED_EARLY: u8 = 3;
+
+/// How long a run goes before it shows a progress bar (on a terminal).
+const PROGRESS_AFTER: Duration = Duration::from_millis(500);
+
+/// A run that was made: what it was made from and its outcome.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// The body's name.
+    pub body: &'static str,
+    /// The parameters, in the body's order.
+    pub parameters: Vec<(&'static str, f64)>,
+    /// The initial state, in the body's order.
+    pub initial: Vec<(&'static str, f64)>,
+    /// The options.
+    pub options: Options,
+    /// The outcome.
+    pub outcome: Outcome,
+}
+
+/// Why `tt simulate` could not do its job.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimulateError {
+    /// A bad argument (exit status 2).
+    Usage(String),
+    /// Writing an output failed (exit status 1).
+    Io(String),
+}
+
+impl SimulateError {
+    /// The exit status.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            SimulateError::Usage(_) => 2,
+            SimulateError::Io(_) => 1,
+        }
+    }
+}
+
+impl fmt::Display for SimulateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimulateError::Usage(message) | SimulateError::Io(message) => f.write_str(message),
+        }
+    }
+}
+
+/// The default parameters of `body`, as a function of the parameters given
+/// so far (the moments of inertia default to the paper's fractions of
+/// `m R^2` with the `m` and `R` in force).
+fn default_parameter(body: BodyName, name: &str, given: &dyn Fn(&str) -> f64) -> Option<f64> {
+    let m = || given("m");
+    Some(match (body, name) {
+        (_, "m") => 0.02,
+        (_, "g") => 9.81,
+        (_, "mu") => 0.3,
+        (BodyName::TippeTop | BodyName::EccentricCylinder, "R") => 0.02,
+        (BodyName::TippeTop | BodyName::EccentricCylinder, "alpha") => 0.3,
+        (BodyName::TippeTop, "I1") => 235.0 / 625.0 * m() * given("R").powi(2),
+        (BodyName::TippeTop, "I3") => 0.4 * m() * given("R").powi(2),
+        (BodyName::GlidingHst, "l") => 0.02,
+        (BodyName::GlidingHst, "I1") => 235.0 / 625.0 * m() * given("l").powi(2),
+        (BodyName::GlidingHst, "I3") => 0.4 * m() * given("l").powi(2),
+        (BodyName::EccentricCylinder, "I") => 0.4 * m() * given("R").powi(2),
+        _ => return None,
+    })
+}
+
+/// The default initial value of a state coordinate.
+fn default_initial(name: &str) -> f64 {
+    match name {
+        "theta" => 0.1,
+        "omega3" => 155.0,
+        _ => 0.0,
+    }
+}
+
+/// A default value: `default(name, given)` with `given` giving the values
+/// of the other keys, explicit or default.
+type Default<'a> = &'a dyn Fn(&str, &dyn Fn(&str) -> f64) -> Option<f64>;
+
+/// The values for `names`: the `given` ones, the defaults for the others.
+/// `what` names the flag in messages.
+fn values(
+    names: &'static [&'static str],
+    given: &[(String, f64)],
+    what: &str,
+    body: BodyName,
+    default: Default<'_>,
+) -> Result<Vec<(&'static str, f64)>, SimulateError> {
+    if let Some((key, _)) = given.iter().find(|(key, _)| !names.contains(&key.as_str())) {
+        return Err(SimulateError::Usage(format!(
+            "unknown {what} key {key:?} for {}; expected one of {}",
+            body.name(),
+            names.join(", ")
+        )));
+    }
+    let explicit = |name: &str| {
+        given
+            .iter()
+            .rev()
+            .find(|(key, _)| key == name)
+            .map(|(_, v)| *v)
+    };
+    // Defaults may depend on other parameters (given or default, one level).
+    let lookup = |name: &str| {
+        explicit(name)
+            .or_else(|| default(name, &|_| f64::NAN))
+            .unwrap_or(f64::NAN)
+    };
+    names
+        .iter()
+        .map(|name| {
+            let value = explicit(name)
+                .or_else(|| default(name, &lookup))
+                .ok_or_else(|| {
+                    SimulateError::Usage(format!(
+                        "{what} {name} has no default for {}; pass --{what} {name}=VALUE",
+                        body.name()
+                    ))
+                })?;
+            Ok((*name, value))
+        })
+        .collect()
+}
+
+/// The output format of `--output`, checked before the run.
+fn output_format(path: &Path) -> Result<Format, SimulateError> {
+    Format::from_path(path).ok_or_else(|| {
+        SimulateError::Usage(format!(
+            "--output {}: unknown extension; use .csv or .json",
+            path.display()
+        ))
+    })
+}
+
+/// `tt simulate`: runs, writes, prints; the exit status.
+pub fn run_simulate(args: &SimulateArgs) -> ExitCode {
+    match simulate_command(args) {
+        Ok(simulation) => {
+            if simulation.outcome.stop.completed() {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(EXIT_STOPPED_EARLY)
+            }
+        }
+        Err(error) => {
+            // Not eprintln!, which panics if stderr is gone.
+            let _ = writeln!(io::stderr(), "tt simulate: {error}");
+            ExitCode::from(error.exit_code())
+        }
+    }
+}
+
+/// Everything `tt simulate` does but choosing the exit status.
+pub fn simulate_command(args: &SimulateArgs) -> Result<Simulation, SimulateError> {
+    let format = args.output.as_deref().map(output_format).transpose()?;
+    if let Some(path) = &args.plot {
+        if !path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+        {
+            return Err(SimulateError::Usage(format!(
+                "--plot {}: the plot is an SVG file; use a path ending in .svg",
+                path.display()
+            )));
+        }
+    }
+    let simulation = match args.body {
+        BodyName::TippeTop => simulate_body::<TippeTop>(args)?,
+        BodyName::GlidingHst => simulate_body::<GlidingHst>(args)?,
+        BodyName::EccentricCylinder => simulate_body::<EccentricCylinder>(args)?,
+    };
+    if let (Some(path), Some(format)) = (&args.output, format) {
+        output::write_file(path, format, &simulation)
+            .map_err(|e| SimulateError::Io(format!("--output {}: {e}", path.display())))?;
+    }
+    if let Some(path) = &args.plot {
+        plot::write_svg(path, &simulation)
+            .map_err(|e| SimulateError::Io(format!("--plot {}: {e}", path.display())))?;
+    }
+    let summary = output::summary(&simulation);
+    let mut stdout = io::stdout().lock();
+    match stdout
+        .write_all(summary.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
+            return Err(SimulateError::Io(format!("stdout: {e}")))
+        }
+        _ => {}
+    }
+    if !simulation.outcome.stop.completed() {
+        let _ = writeln!(
+            io::stderr(),
+            "tt simulate: stopped early: {}",
+            simulation.outcome.stop
+        );
+    }
+    Ok(simulation)
+}
+
+/// Builds the body `B` and its initial state from the arguments, and runs.
+pub fn simulate_body<B: ContactBody>(args: &SimulateArgs) -> Result<Simulation, SimulateError> {
+    let parameters = values(
+        B::PARAMETERS,
+        &args.params,
+        "param",
+        args.body,
+        &|name, given| default_parameter(args.body, name, given),
+    )?;
+    let initial = values(B::STATE, &args.init, "init", args.body, &|name, _| {
+        Some(default_initial(name))
+    })?;
+    let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
+    let body = B::from_parameters(&numbers)
+        .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
+    let y0: Vec<f64> = initial.iter().map(|(_, v)| *v).collect();
+    let options = Options {
+        t_end: args.t_end,
+        rtol: args.rtol,
+        atol: args.atol,
+        dt: args.dt,
+        method: match args.method {
+            MethodName::Dop853 => Method::Dop853,
+            MethodName::Radau5 => Method::Radau5,
+        },
+        ..Options::default()
+    };
+    let form = EulerForm::new(body);
+    let mut progress = Progress::new(options.sample_count());
+    let outcome = simulate_observed(&form, &y0, &options, &mut |sample| progress.update(sample))
+        .map_err(|e| SimulateError::Usage(e.to_string()))?;
+    progress.finish();
+    Ok(Simulation {
+        body: args.body.name(),
+        parameters,
+        initial,
+        options,
+        outcome,
+    })
+}
+
+/// A progress bar on stderr, shown only on a terminal and only once the run
+/// has lasted [`PROGRESS_AFTER`].
+struct Progress {
+    start: Instant,
+    total: usize,
+    done: u64,
+    terminal: bool,
+    bar: Option<ProgressBar>,
+}
+
+impl Progress {
+    fn new(total: usize) -> Self {
+        Progress {
+            start: Instant::now(),
+            total,
+            done: 0,
+            terminal: io::stderr().is_terminal(),
+            bar: None,
+        }
+    }
+
+    fn update(&mut self, _sample: &Sample) {
+        self.done += 1;
+        if !self.terminal {
+            return;
+        }
+        if self.bar.is_none() && self.start.elapsed() >= PROGRESS_AFTER {
+            self.bar = Some(ProgressBar::new(self.total as u64));
+        }
+        if let Some(bar) = &self.bar {
+            bar.set_position(self.done);
+        }
+    }
+
+    fn finish(&mut self) {
+        if let Some(bar) = self.bar.take() {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tippe_top_defaults_are_the_papers() {
+        let parameters = values(
+            TippeTop::PARAMETERS,
+            &[],
+            "param",
+            BodyName::TippeTop,
+            &|n, g| default_parameter(BodyName::TippeTop, n, g),
+        )
+        .unwrap();
+        let get = |name: &str| parameters.iter().find(|(n, _)| *n == name).unwrap().1;
+        assert_eq!(get("m"), 0.02);
+        assert_eq!(get("R"), 0.02);
+        assert_eq!(get("alpha"), 0.3);
+        assert_eq!(get("mu"), 0.3);
+        assert_eq!(get("g"), 9.81);
+        assert!((get("I1") - 235.0 / 625.0 * 0.02 * 0.0004).abs() < 1e-20);
+        assert!((get("I3") - 0.4 * 0.02 * 0.0004).abs() < 1e-20);
+    }
+
+    #[test]
+    fn inertia_follows_the_given_mass_and_radius() {
+        let given = [("m".to_string(), 0.1), ("R".to_string(), 0.03)];
+        let parameters = values(
+            TippeTop::PARAMETERS,
+            &given,
+            "param",
+            BodyName::TippeTop,
+            &|n, g| default_parameter(BodyName::TippeTop, n, g),
+        )
+        .unwrap();
+        let get = |name: &str| parameters.iter().find(|(n, _)| *n == name).unwrap().1;
+        assert!((get("I3") - 0.4 * 0.1 * 0.0009).abs() < 1e-18);
+    }
+
+    #[test]
+    fn unknown_keys_are_named() {
+        let given = [("mass".to_string(), 1.0)];
+        let error = values(
+            TippeTop::PARAMETERS,
+            &given,
+            "param",
+            BodyName::TippeTop,
+            &|n, g| default_parameter(BodyName::TippeTop, n, g),
+        )
+        .unwrap_err();
+        assert_eq!(
+            error,
+            SimulateError::Usage(
+                "unknown param key \"mass\" for tippe-top; expected one of m, g, R, alpha, I1, I3, mu"
+                    .into()
+            )
+        );
+        assert_eq!(error.exit_code(), 2);
+    }
+
+    #[test]
+    fn every_body_has_defaults() {
+        for body in BodyName::ALL {
+            let names = match body {
+                BodyName::TippeTop => TippeTop::PARAMETERS,
+                BodyName::GlidingHst => GlidingHst::PARAMETERS,
+                BodyName::EccentricCylinder => EccentricCylinder::PARAMETERS,
+            };
+            let parameters = values(names, &[], "param", body, &|n, g| {
+                default_parameter(body, n, g)
+            })
+            .unwrap();
+            assert!(
+                parameters.iter().all(|(_, v)| v.is_finite() && *v > 0.0),
+                "{parameters:?}"
+            );
+        }
+    }
+}

@@ -1,0 +1,210 @@
+//! End-to-end tests of `tt simulate`: the real binary, short runs.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+/// Runs `tt` with `args`.
+fn tt(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tt"))
+        .args(args)
+        .output()
+        .expect("start tt")
+}
+
+/// A fresh path in a per-test temporary directory.
+fn temp_path(test: &str, file: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tt-simulate-cli-{}-{test}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("create the temporary directory");
+    let path = dir.join(file);
+    let _ = std::fs::remove_file(&path);
+    path
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+/// Asserts a usage error: exit status 2, a message, no panic.
+fn assert_usage_error(output: &Output, expected: &str) {
+    let message = stderr(output);
+    assert_eq!(output.status.code(), Some(2), "{message}");
+    assert!(message.contains(expected), "{message}");
+    assert!(!message.contains("panicked"), "{message}");
+}
+
+const HEADER: &str = "t,theta,theta_dot,phi_dot,omega3,nu_x,nu_y,g_n,energy,jellett";
+
+#[test]
+fn csv_has_the_header_and_one_row_per_sample() {
+    let path = temp_path("csv", "run.csv");
+    let output = tt(&[
+        "simulate",
+        "--t-end",
+        "0.05",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = std::fs::read_to_string(&path).expect("the CSV was written");
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines[0].starts_with(HEADER), "{}", lines[0]);
+    // t_end / dt + 1 rows.
+    assert_eq!(lines.len() - 1, 6, "{text}");
+    let columns = lines[0].split(',').count();
+    for (k, line) in lines[1..].iter().enumerate() {
+        let fields: Vec<f64> = line.split(',').map(|f| f.parse().unwrap()).collect();
+        assert_eq!(fields.len(), columns);
+        assert!((fields[0] - 0.01 * k as f64).abs() < 1e-12, "{line}");
+    }
+    // The first row is the initial state.
+    assert!(lines[1].starts_with("0,0.1,0,0,155,0,0,"), "{}", lines[1]);
+    // The summary is printed too.
+    assert!(stdout(&output).contains("stop: the run reached its end time"));
+}
+
+#[test]
+fn summary_without_output() {
+    let output = tt(&["simulate", "--t-end", "0.05", "--dt", "0.025"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = stdout(&output);
+    for expected in [
+        "theta does not cross pi/2",
+        "final (t = 0.050000 s): theta = ",
+        "energy lost: ",
+        "largest relative drift of the Jellett integral: ",
+        "steps: ",
+        "rhs evaluations: ",
+        "wall time: ",
+        "stop: the run reached its end time",
+    ] {
+        assert!(text.contains(expected), "{expected:?} not in\n{text}");
+    }
+}
+
+#[test]
+fn json_has_the_columns_and_the_outcome() {
+    let path = temp_path("json", "run.json");
+    let output = tt(&[
+        "simulate",
+        "--t-end",
+        "0.05",
+        "--param",
+        "mu=0.5",
+        "--init",
+        "theta=0.2",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let value: Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).expect("JSON");
+    assert_eq!(value["body"], "tippe-top");
+    assert_eq!(value["parameters"]["mu"], 0.5);
+    assert_eq!(value["initial_state"]["theta"], 0.2);
+    assert_eq!(value["options"]["dt"], 0.01);
+    for column in HEADER.split(',') {
+        let values = value["samples"][column].as_array().expect(column);
+        assert_eq!(values.len(), 6, "{column}");
+    }
+    assert_eq!(value["outcome"]["stop"], "completed");
+    assert!(value["summary"]["rhs_evaluations"].as_u64().unwrap() > 0);
+    assert!(value["summary"]["jellett_drift"].as_f64().unwrap() < 1e-9);
+}
+
+#[test]
+fn plot_writes_an_svg() {
+    let path = temp_path("plot", "run.svg");
+    let output = tt(&[
+        "simulate",
+        "--t-end",
+        "0.05",
+        "--plot",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let svg = std::fs::read_to_string(&path).expect("the SVG was written");
+    assert!(svg.contains("<svg"));
+    for label in [
+        "theta [rad]",
+        "energy [J]",
+        "g_n [N]",
+        "omega3 [rad/s]",
+        "t [s]",
+    ] {
+        assert!(svg.contains(label), "{label}");
+    }
+}
+
+#[test]
+fn other_bodies_and_radau5() {
+    for args in [
+        &["simulate", "--body", "gliding-hst", "--t-end", "0.02"][..],
+        &[
+            "simulate",
+            "--body",
+            "eccentric-cylinder",
+            "--t-end",
+            "0.02",
+        ],
+        &["simulate", "--method", "radau5", "--t-end", "0.02"],
+    ] {
+        let output = tt(args);
+        assert_eq!(
+            output.status.code(),
+            Some(0),
+            "{args:?}: {}",
+            stderr(&output)
+        );
+    }
+}
+
+#[test]
+fn an_early_stop_keeps_the_samples_and_exits_with_3() {
+    // Large friction and gliding: the denominator of g_n has the wrong sign.
+    let path = temp_path("stop", "run.csv");
+    let output = tt(&[
+        "simulate",
+        "--param",
+        "mu=50",
+        "--init",
+        "nu_x=0.1",
+        "--init",
+        "theta=0.5",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
+    assert!(stderr(&output).contains("the denominator of g_n vanishes"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert_eq!(text.lines().count(), 2, "{text}");
+}
+
+#[test]
+fn bad_flags_and_values_are_usage_errors() {
+    assert_usage_error(&tt(&["simulate", "--no-such-flag"]), "--no-such-flag");
+    assert_usage_error(
+        &tt(&["simulate", "--param", "mass=1"]),
+        "unknown param key \"mass\"",
+    );
+    assert_usage_error(
+        &tt(&["simulate", "--init", "psi=1"]),
+        "unknown init key \"psi\"",
+    );
+    assert_usage_error(&tt(&["simulate", "--param", "mu=abc"]), "not a number");
+    assert_usage_error(&tt(&["simulate", "--param", "mu"]), "KEY=VALUE");
+    assert_usage_error(&tt(&["simulate", "--t-end", "ten"]), "not a number");
+    assert_usage_error(&tt(&["simulate", "--dt", "0"]), "> 0");
+    assert_usage_error(&tt(&["simulate", "--method", "euler"]), "euler");
+    assert_usage_error(&tt(&["simulate", "--body", "egg"]), "egg");
+    assert_usage_error(
+        &tt(&["simulate", "--output", "run.txt"]),
+        "use .csv or .json",
+    );
+    assert_usage_error(&tt(&["simulate", "--plot", "run.png"]), ".svg");
+}

@@ -1,0 +1,64 @@
+//! [`Dynamics`]: what an integrator needs from a model.
+
+/// A first-order system `dy/dt = f(y)` (autonomous: the generated bodies do
+/// not depend on time) together with the quantities monitored along a run.
+///
+/// Every form of a body's equations implements it (the Euler-angle form
+/// through [`crate::simulate::EulerForm`]); [`crate::simulate::simulate`]
+/// integrates any implementation with no further code. All methods take a
+/// state slice of length [`Dynamics::dim`] and must not panic on any finite or
+/// non-finite input: a quantity that is not defined at `y` comes out as a
+/// non-finite number, which the integrator reports.
+pub trait Dynamics {
+    /// The dimension of the state vector.
+    fn dim(&self) -> usize;
+
+    /// Writes `dy/dt` at `y` (both of length [`Dynamics::dim`]).
+    fn rhs(&self, y: &[f64], dydt: &mut [f64]);
+
+    /// Writes the Jacobian `d(dy/dt)/dy` at `y`, row-major, `dim x dim`
+    /// (`jac[i * dim + j] = d f_i / d y_j`), and returns `true`; returns
+    /// `false` (leaving `jac` unspecified) if the model has no Jacobian, in
+    /// which case the integrator uses finite differences of [`Dynamics::rhs`].
+    fn jacobian(&self, y: &[f64], jac: &mut [f64]) -> bool;
+
+    /// The normal force `g_n` at `y` (N); the body leaves the plane where it
+    /// reaches 0.
+    fn normal_force(&self, y: &[f64]) -> f64;
+
+    /// The denominator of `g_n`: where it vanishes the equations are not
+    /// defined (the contact constraint cannot be satisfied).
+    fn normal_force_denominator(&self, y: &[f64]) -> f64;
+
+    /// The sign the denominator of `g_n` has where the model is valid (for
+    /// instance at `y` with the contact point at rest, where friction does
+    /// not enter it), `1.0` or `-1.0`; `None` (the default) if the model does
+    /// not know it, in which case the sign at the initial state is taken as
+    /// the valid one. A run whose initial denominator has the other sign
+    /// stops at once with [`crate::simulate::StopReason::InvalidModel`].
+    fn valid_denominator_sign(&self, _y: &[f64]) -> Option<f64> {
+        None
+    }
+
+    /// The total energy at `y` (J); friction can only decrease it.
+    fn energy(&self, y: &[f64]) -> f64;
+
+    /// The Jellett integral `lambda = -L . a` at `y` (kg m^3/s), for bodies
+    /// that conserve it; `None` otherwise.
+    fn jellett(&self, y: &[f64]) -> Option<f64>;
+
+    /// The state in Euler coordinates `[theta, theta_dot, phi_dot, omega3,
+    /// nu_x, nu_y]` (radians, SI units), for output; a planar body writes its
+    /// `theta, theta_dot, nu_x` there and zeros elsewhere.
+    fn euler_state(&self, y: &[f64]) -> [f64; 6];
+
+    /// `|e3|` for forms whose state carries the symmetry axis `e3` (it must
+    /// stay 1); `None` for forms without it.
+    fn axis_norm(&self, y: &[f64]) -> Option<f64>;
+
+    /// The names of the state coordinates, for messages (`"theta"`, ...);
+    /// by default none, and messages say `y[i]`.
+    fn state_names(&self) -> &[&str] {
+        &[]
+    }
+}

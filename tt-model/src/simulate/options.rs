@@ -1,0 +1,238 @@
+//! [`Options`] of a run and the [`InputError`]s that keep it from starting.
+
+use std::fmt;
+
+/// The integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Dormand and Prince's explicit Runge-Kutta method of order 8(5,3) with
+    /// its dense output of order 7: the default, for non-stiff runs.
+    #[default]
+    Dop853,
+    /// Radau IIA of order 5 (implicit, L-stable), for stiff runs (large
+    /// friction): uses [`crate::simulate::Dynamics::jacobian`] when the model
+    /// has one, finite differences otherwise.
+    Radau5,
+}
+
+impl Method {
+    /// The method's name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Dop853 => "dop853",
+            Method::Radau5 => "radau5",
+        }
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// How to run an integration from `t = 0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// The end time (s), `> 0`.
+    pub t_end: f64,
+    /// The relative tolerance of the local error, `> 0`.
+    pub rtol: f64,
+    /// The absolute tolerance of the local error, `> 0`.
+    pub atol: f64,
+    /// The output sampling interval (s), `> 0`: the run is sampled at every
+    /// `k * dt <= t_end` (from the solver's dense output).
+    pub dt: f64,
+    /// The integration method.
+    pub method: Method,
+    /// The most steps (accepted and rejected) before the run stops.
+    pub max_steps: usize,
+}
+
+impl Default for Options {
+    /// The defaults of `tt simulate`: 12 s, rtol 1e-10, atol 1e-12, samples
+    /// every 0.01 s, DOP853, at most ten million steps.
+    fn default() -> Self {
+        Options {
+            t_end: 12.0,
+            rtol: 1e-10,
+            atol: 1e-12,
+            dt: 0.01,
+            method: Method::Dop853,
+            max_steps: 10_000_000,
+        }
+    }
+}
+
+/// The most samples one run may produce (`t_end / dt`), to keep a typing
+/// mistake from exhausting the memory.
+pub const MAX_SAMPLES: f64 = 1.0e8;
+
+impl Options {
+    /// Checks the options: every number finite and positive, `dt <= t_end`
+    /// and not too many samples.
+    pub fn validate(&self) -> Result<(), InputError> {
+        let positive = [
+            ("t_end", self.t_end),
+            ("rtol", self.rtol),
+            ("atol", self.atol),
+            ("dt", self.dt),
+        ];
+        for (name, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(InputError::NotPositive { name, value });
+            }
+        }
+        if self.t_end / self.dt > MAX_SAMPLES {
+            return Err(InputError::TooManySamples {
+                t_end: self.t_end,
+                dt: self.dt,
+            });
+        }
+        if self.max_steps == 0 {
+            return Err(InputError::NoSteps);
+        }
+        Ok(())
+    }
+
+    /// The number of sample times `k * dt` in `[0, t_end]` (with a tolerance
+    /// of a millionth of `dt`, so that `t_end = 0.05, dt = 0.01` gives 6).
+    pub fn sample_count(&self) -> usize {
+        // Validated options keep this below MAX_SAMPLES + 2.
+        (self.t_end / self.dt + 1e-6).floor() as usize + 1
+    }
+
+    /// The `k`-th sample time.
+    pub fn sample_time(&self, k: usize) -> f64 {
+        (k as f64 * self.dt).min(self.t_end)
+    }
+}
+
+/// Why a run could not start.
+#[derive(Debug, Clone, PartialEq)]
+pub enum InputError {
+    /// An option that must be a finite positive number is not.
+    NotPositive {
+        /// The option's name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// `t_end / dt` is beyond [`MAX_SAMPLES`].
+    TooManySamples {
+        /// The end time.
+        t_end: f64,
+        /// The sampling interval.
+        dt: f64,
+    },
+    /// `max_steps` is 0.
+    NoSteps,
+    /// The initial state does not have the model's dimension.
+    WrongDimension {
+        /// The model's dimension.
+        expected: usize,
+        /// The length of the initial state.
+        got: usize,
+    },
+    /// The model's dimension is beyond what [`crate::simulate::simulate`]
+    /// supports (16).
+    UnsupportedDimension {
+        /// The model's dimension.
+        dim: usize,
+    },
+    /// A coordinate of the initial state is not finite.
+    NotFinite {
+        /// The coordinate's name (or `y[i]`).
+        name: String,
+        /// Its value.
+        value: f64,
+    },
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            InputError::NotPositive { name, value } => {
+                write!(f, "{name} must be a finite number > 0, got {value}")
+            }
+            InputError::TooManySamples { t_end, dt } => write!(
+                f,
+                "t_end / dt = {} samples is too many (at most {MAX_SAMPLES:e}); increase dt",
+                t_end / dt
+            ),
+            InputError::NoSteps => write!(f, "max_steps must be at least 1"),
+            InputError::WrongDimension { expected, got } => write!(
+                f,
+                "the initial state has {got} coordinates, the model has {expected}"
+            ),
+            InputError::UnsupportedDimension { dim } => write!(
+                f,
+                "models of dimension {dim} are not supported (at most 16)"
+            ),
+            InputError::NotFinite { name, value } => {
+                write!(f, "the initial {name} is not finite ({value})")
+            }
+        }
+    }
+}
+
+impl std::error::Error for InputError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        assert_eq!(Options::default().validate(), Ok(()));
+        assert_eq!(Options::default().sample_count(), 1201);
+    }
+
+    #[test]
+    fn sample_count_tolerates_rounding() {
+        let options = Options {
+            t_end: 0.05,
+            dt: 0.01,
+            ..Options::default()
+        };
+        assert_eq!(options.sample_count(), 6);
+        let options = Options {
+            t_end: 0.055,
+            dt: 0.01,
+            ..Options::default()
+        };
+        assert_eq!(options.sample_count(), 6);
+        assert_eq!(options.sample_time(5), 0.05);
+    }
+
+    #[test]
+    fn bad_options() {
+        for (t_end, rtol, atol, dt) in [
+            (0.0, 1e-6, 1e-6, 0.1),
+            (1.0, -1e-6, 1e-6, 0.1),
+            (1.0, 1e-6, f64::NAN, 0.1),
+            (1.0, 1e-6, 1e-6, f64::INFINITY),
+        ] {
+            let options = Options {
+                t_end,
+                rtol,
+                atol,
+                dt,
+                ..Options::default()
+            };
+            assert!(matches!(
+                options.validate(),
+                Err(InputError::NotPositive { .. })
+            ));
+        }
+        let options = Options {
+            t_end: 1e10,
+            dt: 1e-3,
+            ..Options::default()
+        };
+        assert!(matches!(
+            options.validate(),
+            Err(InputError::TooManySamples { .. })
+        ));
+    }
+}

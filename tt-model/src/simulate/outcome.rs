@@ -1,0 +1,279 @@
+//! What a run gives: the [`Outcome`], with its samples, [`StopReason`],
+//! [`Stats`] and [`Monitors`].
+
+use std::fmt;
+
+/// The state and the monitored quantities at one time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    /// The time (s).
+    pub t: f64,
+    /// The model's state vector.
+    pub y: Vec<f64>,
+    /// The state in Euler coordinates, [`crate::simulate::Dynamics::euler_state`].
+    pub euler: [f64; 6],
+    /// The normal force `g_n` (N).
+    pub g_n: f64,
+    /// The denominator of `g_n`.
+    pub g_n_denominator: f64,
+    /// The total energy (J).
+    pub energy: f64,
+    /// The Jellett integral, if the model has one.
+    pub jellett: Option<f64>,
+    /// `|e3|`, if the model's state carries `e3`.
+    pub axis_norm: Option<f64>,
+}
+
+impl Sample {
+    /// The nutation angle `theta` (rad).
+    pub fn theta(&self) -> f64 {
+        self.euler[0]
+    }
+
+    /// The spin `omega3` (rad/s).
+    pub fn omega3(&self) -> f64 {
+        self.euler[3]
+    }
+}
+
+/// Why a run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StopReason {
+    /// The run reached `t_end`.
+    Completed,
+    /// `g_n` reached 0: the body leaves the plane (the contact model no
+    /// longer applies).
+    LiftOff {
+        /// When (s).
+        t: f64,
+        /// The state there (the model's coordinates).
+        state: Vec<f64>,
+    },
+    /// The denominator of `g_n` reached 0: the equations are not defined
+    /// past this point.
+    InvalidModel {
+        /// When (s).
+        t: f64,
+        /// The state there.
+        state: Vec<f64>,
+    },
+    /// A state coordinate, a rate or a monitored quantity stopped being finite.
+    NonFinite {
+        /// Which quantity (`theta`, `d(theta_dot)/dt`, `g_n`, `energy`, ...).
+        quantity: String,
+        /// When (s): the last time at which everything was finite.
+        t: f64,
+    },
+    /// The solver's step size became too small to make progress.
+    StepSizeUnderflow {
+        /// When (s).
+        t: f64,
+        /// The state there.
+        state: Vec<f64>,
+    },
+    /// The explicit method detected stiffness (use Radau5).
+    Stiff {
+        /// When (s).
+        t: f64,
+    },
+    /// The run used up [`crate::simulate::Options::max_steps`].
+    MaxSteps {
+        /// When (s).
+        t: f64,
+    },
+    /// The solver failed in another way (its message).
+    SolverError {
+        /// When (s): the last accepted time.
+        t: f64,
+        /// The solver's message.
+        message: String,
+    },
+}
+
+impl StopReason {
+    /// Whether the run reached its end time.
+    pub fn completed(&self) -> bool {
+        matches!(self, StopReason::Completed)
+    }
+
+    /// A short machine-readable name (`completed`, `lift_off`,
+    /// `invalid_model`, `non_finite`, `step_size_underflow`, `stiff`,
+    /// `max_steps`, `solver_error`).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            StopReason::Completed => "completed",
+            StopReason::LiftOff { .. } => "lift_off",
+            StopReason::InvalidModel { .. } => "invalid_model",
+            StopReason::NonFinite { .. } => "non_finite",
+            StopReason::StepSizeUnderflow { .. } => "step_size_underflow",
+            StopReason::Stiff { .. } => "stiff",
+            StopReason::MaxSteps { .. } => "max_steps",
+            StopReason::SolverError { .. } => "solver_error",
+        }
+    }
+
+    /// The time the run stopped at, `None` if it completed.
+    pub fn time(&self) -> Option<f64> {
+        match self {
+            StopReason::Completed => None,
+            StopReason::LiftOff { t, .. }
+            | StopReason::InvalidModel { t, .. }
+            | StopReason::NonFinite { t, .. }
+            | StopReason::StepSizeUnderflow { t, .. }
+            | StopReason::Stiff { t }
+            | StopReason::MaxSteps { t }
+            | StopReason::SolverError { t, .. } => Some(*t),
+        }
+    }
+}
+
+/// `[a, b, c]` with each number in `{:.6e}`.
+struct ShownState<'a>(&'a [f64]);
+
+impl fmt::Display for ShownState<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("[")?;
+        for (i, value) in self.0.iter().enumerate() {
+            if i > 0 {
+                f.write_str(", ")?;
+            }
+            write!(f, "{value:.6e}")?;
+        }
+        f.write_str("]")
+    }
+}
+
+impl fmt::Display for StopReason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StopReason::Completed => write!(f, "the run reached its end time"),
+            StopReason::LiftOff { t, state } => write!(
+                f,
+                "the body leaves the plane at t = {t:.9} s (g_n reaches 0), state {}",
+                ShownState(state)
+            ),
+            StopReason::InvalidModel { t, state } => write!(
+                f,
+                "the model is not defined past t = {t:.9} s: the denominator of g_n vanishes \
+                 (the friction mu is too large for this state), state {}",
+                ShownState(state)
+            ),
+            StopReason::NonFinite { quantity, t } => {
+                write!(f, "{quantity} is not finite after t = {t:.9} s")
+            }
+            StopReason::StepSizeUnderflow { t, state } => write!(
+                f,
+                "the step size became too small at t = {t:.9} s (state {}); \
+                 relax the tolerances or try --method radau5",
+                ShownState(state)
+            ),
+            StopReason::Stiff { t } => write!(
+                f,
+                "the problem became stiff at t = {t:.9} s; use --method radau5"
+            ),
+            StopReason::MaxSteps { t } => {
+                write!(
+                    f,
+                    "the run used up its maximum number of steps at t = {t:.9} s"
+                )
+            }
+            StopReason::SolverError { t, message } => {
+                write!(f, "the solver failed after t = {t:.9} s: {message}")
+            }
+        }
+    }
+}
+
+/// The work a run did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Stats {
+    /// Accepted steps.
+    pub accepted_steps: usize,
+    /// Rejected steps.
+    pub rejected_steps: usize,
+    /// Evaluations of the right-hand side (those for finite-difference
+    /// Jacobians included).
+    pub rhs_evaluations: usize,
+    /// Evaluations of the Jacobian.
+    pub jacobian_evaluations: usize,
+    /// Wall time of the integration (s).
+    pub wall_time: f64,
+}
+
+impl Stats {
+    /// Accepted and rejected steps.
+    pub fn steps(&self) -> usize {
+        self.accepted_steps + self.rejected_steps
+    }
+}
+
+/// The invariant monitors, over every sample and every accepted step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Monitors {
+    /// The largest `|lambda(t) - lambda(0)| / |lambda(0)|` of the Jellett
+    /// integral (absolute if `lambda(0) = 0`); `None` if the model has none.
+    pub jellett_drift: Option<f64>,
+    /// The largest increase of the energy over its smallest earlier value
+    /// (J), `>= 0`: friction only dissipates, so this measures the error.
+    pub energy_increase: f64,
+    /// [`Monitors::energy_increase`] relative to `|E(0)|`.
+    pub energy_increase_relative: f64,
+    /// The largest `| |e3| - 1 |`; `None` if the state has no `e3`.
+    pub axis_norm_deviation: Option<f64>,
+}
+
+/// Everything a run gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    /// The samples at `k * dt`, every one computed before the run stopped.
+    pub samples: Vec<Sample>,
+    /// The state where the run ended: at `t_end`, or at the event or failure.
+    pub last: Sample,
+    /// Why the run ended.
+    pub stop: StopReason,
+    /// The first time `theta` crossed `pi/2` (recorded, the run goes on).
+    pub theta_crosses_half_pi: Option<f64>,
+    /// The work done.
+    pub stats: Stats,
+    /// The invariant monitors.
+    pub monitors: Monitors,
+}
+
+impl Outcome {
+    /// The energy lost between the start and the end of the run (J).
+    pub fn energy_lost(&self) -> f64 {
+        match self.samples.first() {
+            Some(first) => first.energy - self.last.energy,
+            None => 0.0,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages() {
+        let lift = StopReason::LiftOff {
+            t: 1.5,
+            state: vec![0.1, 2.0],
+        };
+        assert_eq!(
+            lift.to_string(),
+            "the body leaves the plane at t = 1.500000000 s (g_n reaches 0), \
+             state [1.000000e-1, 2.000000e0]"
+        );
+        let invalid = StopReason::InvalidModel {
+            t: 0.25,
+            state: vec![],
+        };
+        assert!(invalid
+            .to_string()
+            .starts_with("the model is not defined past t = 0.250000000 s: the denominator"));
+        assert_eq!(invalid.kind(), "invalid_model");
+        assert_eq!(invalid.time(), Some(0.25));
+        assert!(StopReason::Completed.completed());
+        assert_eq!(StopReason::Completed.time(), None);
+    }
+}
