@@ -111,7 +111,10 @@ fn rhs(c: &mut Criterion) {
     group.finish();
 
     // the vector form (L, e3, r'), the form integrations use
-    let vector_states: Vec<[f64; 8]> = states.iter().map(|s| top.to_vector_state(s).to_array()).collect();
+    let vector_states: Vec<[f64; 8]> = states
+        .iter()
+        .map(|s| top.to_vector_state(s).to_array())
+        .collect();
     let vector = top.prepare_vector();
     let mut group = c.benchmark_group("tippe_top_vector_rhs");
     group.throughput(Throughput::Elements(STATES as u64));

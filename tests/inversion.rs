@@ -1,13 +1,11 @@
-//! Integration of the Euler-angle form (`tt_model::simulate`) of the paper's
-//! tippe top: the invariant monitors along a run, the validity event for
-//! large friction, and Radau5 against DOP853.
-//!
-//! The full 12 s inversion is not tested here: the Euler form is nearly
-//! singular where theta comes close to 0 (about 1e-4 rad at t = 3.2 s); the
-//! singularity-free vector form carries that test.
+//! Integration (`tt_model::simulate`) of the paper's tippe top: the full
+//! inversion in the vector form, the invariant monitors along runs of both
+//! forms, the validity event for large friction, and Radau5 against DOP853.
 
-use tt_model::simulate::{simulate, Dynamics, EulerForm, Method, Options, Outcome, StopReason};
-use tt_model::TippeTop;
+use tt_model::simulate::{
+    simulate, Dynamics, EulerForm, Method, Options, Outcome, StopReason, VectorEquations,
+};
+use tt_model::{EulerState, TippeTop, VectorForm};
 
 /// The paper's tippe top with friction `mu`.
 fn paper_top(mu: f64) -> TippeTop {
@@ -28,6 +26,60 @@ const PAPER_START: [f64; 6] = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
 
 fn run(top: TippeTop, y0: &[f64], options: &Options) -> Outcome {
     simulate(&EulerForm::new(top), y0, options).expect("valid inputs")
+}
+
+/// The default run (t from 0 to 12 s, rtol 1e-10) in the vector form, which
+/// goes through theta close to 0 without a coordinate singularity.
+#[test]
+fn the_default_tippe_top_inverts_onto_the_state_jellett_predicts() {
+    let top = paper_top(0.3);
+    let y0 = top.euler_to_vector(&PAPER_START);
+    let outcome =
+        simulate(&VectorEquations::new(top), &y0, &Options::default()).expect("valid inputs");
+    assert_eq!(outcome.stop, StopReason::Completed, "{}", outcome.stop);
+    assert_eq!(outcome.samples.len(), 1201);
+    let end = &outcome.last;
+    assert!(
+        (end.theta() - std::f64::consts::PI).abs() < 0.01,
+        "final theta {}",
+        end.theta()
+    );
+    // spinning on the handle, theta = pi: lambda = -R (1 + alpha) I3 omega3
+    let lambda = top.vector_jellett_integral(&y0);
+    let omega3 = -lambda / (top.R * top.I3 * (1.0 + top.alpha));
+    let d = (end.omega3() - omega3).abs() / omega3.abs();
+    assert!(
+        d < 1e-4,
+        "final omega3 {} vs {omega3} predicted ({d:e})",
+        end.omega3()
+    );
+    let inverted = EulerState {
+        theta: std::f64::consts::PI,
+        omega3,
+        ..Default::default()
+    };
+    let energy = top.energy(&inverted);
+    let d = (end.energy - energy).abs() / energy;
+    assert!(
+        d < 1e-4,
+        "final energy {} vs {energy} of the inverted spinning state ({d:e})",
+        end.energy
+    );
+    // the invariants along the whole run
+    let drift = outcome
+        .monitors
+        .jellett_drift
+        .expect("the tippe top has one");
+    assert!(drift < 1e-9, "Jellett drift {drift:e}");
+    assert!(outcome.monitors.energy_increase_relative <= 1e-12);
+    assert!(
+        outcome
+            .monitors
+            .axis_norm_deviation
+            .expect("e3 is in the state")
+            < 1e-9
+    );
+    assert!(outcome.theta_crosses_half_pi.is_some());
 }
 
 #[test]
@@ -171,37 +223,4 @@ fn radau5_agrees_with_dop853_on_a_stiff_run() {
             );
         }
     }
-}
-
-/// The figures of docs/integration.md: `cargo test --release --test inversion
-/// -- --ignored --nocapture`.
-#[test]
-#[ignore = "a measurement, not a check"]
-fn measure_the_default_run() {
-    let form = EulerForm::new(paper_top(0.3));
-    let mut best = f64::INFINITY;
-    let mut outcome = None;
-    for _ in 0..20 {
-        let o = simulate(&form, &PAPER_START, &Options::default()).unwrap();
-        best = best.min(o.stats.wall_time);
-        outcome = Some(o);
-    }
-    let o = outcome.unwrap();
-    println!(
-        "{}; theta(12) = {}, omega3(12) = {}, crossing {:?}, {:?}, {:?}, best wall time {:.2} ms",
-        o.stop,
-        o.last.theta(),
-        o.last.omega3(),
-        o.theta_crosses_half_pi,
-        o.stats,
-        o.monitors,
-        best * 1e3
-    );
-    let min_theta = o
-        .samples
-        .iter()
-        .map(|s| s.theta())
-        .fold(f64::INFINITY, f64::min);
-    let at = o.samples.iter().find(|s| s.theta() == min_theta).unwrap().t;
-    println!("smallest sampled theta {min_theta:e} at t = {at}");
 }

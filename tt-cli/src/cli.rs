@@ -51,6 +51,17 @@ pub enum MethodName {
     Radau5,
 }
 
+/// Which form of the equations to integrate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormName {
+    /// The vector form (L, e3, r'): no coordinate singularity; the default for
+    /// bodies that have it (the tippe top, the gliding top).
+    Vector,
+    /// The Euler-angle form: singular at theta = 0 and pi; the only form of
+    /// planar bodies (the eccentric cylinder).
+    Euler,
+}
+
 /// The arguments of `tt simulate`.
 #[derive(Debug, Clone, Args)]
 pub struct SimulateArgs {
@@ -78,6 +89,9 @@ pub struct SimulateArgs {
     /// The integration method.
     #[arg(long, value_enum, default_value = "dop853")]
     pub method: MethodName,
+    /// The form of the equations integrated (default: vector where the body has it).
+    #[arg(long, value_enum)]
+    pub form: Option<FormName>,
     /// Write the samples to PATH: CSV if it ends in .csv, JSON if in .json.
     #[arg(long, value_name = "PATH")]
     pub output: Option<PathBuf>,

@@ -8,11 +8,13 @@ use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 use indicatif::ProgressBar;
-use tt_model::simulate::{simulate_observed, EulerForm, Method, Options, Outcome, Sample};
-use tt_model::{ContactBody, EccentricCylinder, GlidingHst, TippeTop};
+use tt_model::simulate::{
+    simulate_observed, EulerForm, InputError, Method, Options, Outcome, Sample, VectorEquations,
+};
+use tt_model::{ContactBody, EccentricCylinder, GlidingHst, TippeTop, VectorForm};
 
 use crate::bodies::BodyName;
-use crate::cli::{MethodName, SimulateArgs};
+use crate::cli::{FormName, MethodName, SimulateArgs};
 use crate::output::{self, Format};
 use crate::plot;
 
@@ -186,9 +188,18 @@ pub fn simulate_command(args: &SimulateArgs) -> Result<Simulation, SimulateError
         }
     }
     let simulation = match args.body {
-        BodyName::TippeTop => simulate_body::<TippeTop>(args)?,
-        BodyName::GlidingHst => simulate_body::<GlidingHst>(args)?,
-        BodyName::EccentricCylinder => simulate_body::<EccentricCylinder>(args)?,
+        BodyName::TippeTop => simulate_body::<TippeTop>(args, vector_runner::<TippeTop>(args))?,
+        BodyName::GlidingHst => {
+            simulate_body::<GlidingHst>(args, vector_runner::<GlidingHst>(args))?
+        }
+        BodyName::EccentricCylinder => {
+            if args.form == Some(FormName::Vector) {
+                return Err(SimulateError::Usage(
+                    "--form vector: the eccentric cylinder moves in a plane and has only the Euler form".into(),
+                ));
+            }
+            simulate_body::<EccentricCylinder>(args, None)?
+        }
     };
     if let (Some(path), Some(format)) = (&args.output, format) {
         output::write_file(path, format, &simulation)
@@ -219,8 +230,26 @@ pub fn simulate_command(args: &SimulateArgs) -> Result<Simulation, SimulateError
     Ok(simulation)
 }
 
-/// Builds the body `B` and its initial state from the arguments, and runs.
-pub fn simulate_body<B: ContactBody>(args: &SimulateArgs) -> Result<Simulation, SimulateError> {
+/// Runs a body's vector form from an Euler initial state.
+type Runner<B> = fn(B, &[f64], &Options, &mut dyn FnMut(&Sample)) -> Result<Outcome, InputError>;
+
+/// The vector form's runner, unless `--form euler` asks for the Euler form.
+fn vector_runner<B: VectorForm>(args: &SimulateArgs) -> Option<Runner<B>> {
+    if args.form == Some(FormName::Euler) {
+        return None;
+    }
+    Some(|body, y0, options, observe| {
+        let v0 = body.euler_to_vector(y0);
+        simulate_observed(&VectorEquations::new(body), &v0, options, observe)
+    })
+}
+
+/// Builds the body `B` and its initial state (Euler coordinates) from the
+/// arguments, and runs the vector form through `vector` if given, else the Euler form.
+pub fn simulate_body<B: ContactBody>(
+    args: &SimulateArgs,
+    vector: Option<Runner<B>>,
+) -> Result<Simulation, SimulateError> {
     let parameters = values(
         B::PARAMETERS,
         &args.params,
@@ -246,10 +275,13 @@ pub fn simulate_body<B: ContactBody>(args: &SimulateArgs) -> Result<Simulation, 
         },
         ..Options::default()
     };
-    let form = EulerForm::new(body);
     let mut progress = Progress::new(options.sample_count());
-    let outcome = simulate_observed(&form, &y0, &options, &mut |sample| progress.update(sample))
-        .map_err(|e| SimulateError::Usage(e.to_string()))?;
+    let mut observe = |sample: &Sample| progress.update(sample);
+    let outcome = match vector {
+        Some(run) => run(body, &y0, &options, &mut observe),
+        None => simulate_observed(&EulerForm::new(body), &y0, &options, &mut observe),
+    }
+    .map_err(|e| SimulateError::Usage(e.to_string()))?;
     progress.finish();
     Ok(Simulation {
         body: args.body.name(),

@@ -62,8 +62,19 @@ fn csv_has_the_header_and_one_row_per_sample() {
         assert_eq!(fields.len(), columns);
         assert!((fields[0] - 0.01 * k as f64).abs() < 1e-12, "{line}");
     }
-    // The first row is the initial state.
-    assert!(lines[1].starts_with("0,0.1,0,0,155,0,0,"), "{}", lines[1]);
+    // The first row is the initial state (integrated in the vector form and
+    // mapped back to Euler coordinates: equal up to rounding).
+    let first: Vec<f64> = lines[1].split(',').map(|f| f.parse().unwrap()).collect();
+    for (k, expected) in [0.0, 0.1, 0.0, 0.0, 155.0, 0.0, 0.0]
+        .into_iter()
+        .enumerate()
+    {
+        assert!(
+            (first[k] - expected).abs() <= 1e-12 * (1.0 + expected),
+            "column {k}: {}",
+            lines[1]
+        );
+    }
     // The summary is printed too.
     assert!(stdout(&output).contains("stop: the run reached its end time"));
 }

@@ -472,7 +472,7 @@ impl Program {
                 block
                     .matrix
                     .iter()
-                    .map(|row| row.iter().map(|e| p.dag.poly(e, &bound)).collect())
+                    .map(|row| row.iter().map(|e| p.dag.poly(e, bound)).collect())
                     .collect()
             })
             .collect();
@@ -503,12 +503,12 @@ impl Program {
                 bound.insert(inverse.clone(), inverses[b]);
                 let value = p
                     .dag
-                    .poly(&(&quotient + &(&rest * &Poly::var(inverse))), &bound);
+                    .poly(&(&quotient + &(&rest * &Poly::var(inverse))), bound);
                 solved.insert(*u, value);
                 bound.insert(sol.unknowns[*u].clone(), value);
                 continue;
             }
-            let rhs: Vec<NodeId> = block.rhs.iter().map(|r| p.dag.poly(r, &bound)).collect();
+            let rhs: Vec<NodeId> = block.rhs.iter().map(|r| p.dag.poly(r, bound)).collect();
             for (j, &uj) in block.unknowns.iter().enumerate() {
                 let mut num = p.dag.constant(0.0);
                 for (i, &r) in rhs.iter().enumerate() {

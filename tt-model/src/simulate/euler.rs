@@ -16,8 +16,9 @@ const STACK_OUTPUTS: usize = 32;
 /// functions.
 ///
 /// The Euler form is singular at `theta = 0` and `theta = pi` (the precession
-/// angle is undefined there): near them the step size collapses. It has no
-/// generated Jacobian, so stiff methods use finite differences.
+/// angle is undefined there): near them the step size collapses; the vector
+/// form ([`crate::simulate::VectorEquations`]) has no such singularity. Stiff
+/// methods use the body's generated Jacobian.
 ///
 /// ```
 /// use tt_model::simulate::{Dynamics, EulerForm};
@@ -87,8 +88,8 @@ impl<B: ContactBody> Dynamics for EulerForm<B> {
         self.prepared.rhs(y, dydt);
     }
 
-    fn jacobian(&self, _y: &[f64], _jac: &mut [f64]) -> bool {
-        false
+    fn jacobian(&self, y: &[f64], jac: &mut [f64]) -> bool {
+        self.body.jacobian(y, jac)
     }
 
     fn normal_force(&self, y: &[f64]) -> f64 {

@@ -31,9 +31,11 @@ mod recorder;
 mod roots;
 mod run;
 mod system;
+mod vector;
 
 pub use dynamics::Dynamics;
 pub use euler::EulerForm;
 pub use options::{InputError, Method, Options, MAX_SAMPLES};
 pub use outcome::{Monitors, Outcome, Sample, Stats, StopReason};
 pub use run::{simulate, simulate_observed};
+pub use vector::VectorEquations;

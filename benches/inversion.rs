@@ -1,0 +1,45 @@
+//! The whole default inversion: the paper's tippe top from theta = 0.1 rad,
+//! omega3 = 155 rad/s, t from 0 to 12 s at rtol 1e-10, integrated in the
+//! vector form with DOP853 and sampled every 0.01 s (the run `tt simulate`
+//! does on its defaults). Run with `cargo bench --bench inversion`.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use tt_model::simulate::{simulate, EulerForm, Options, VectorEquations};
+use tt_model::{TippeTop, VectorForm};
+
+fn paper_top() -> TippeTop {
+    let (m, r) = (0.02, 0.02);
+    TippeTop {
+        m,
+        g: 9.81,
+        R: r,
+        alpha: 0.3,
+        I1: 235.0 / 625.0 * m * r * r,
+        I3: 0.4 * m * r * r,
+        mu: 0.3,
+    }
+}
+
+const PAPER_START: [f64; 6] = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
+
+fn inversion(c: &mut Criterion) {
+    let top = paper_top();
+    let options = Options::default();
+    let vector = VectorEquations::new(top);
+    let v0 = top.euler_to_vector(&PAPER_START);
+    let euler = EulerForm::new(top);
+    let mut group = c.benchmark_group("default_inversion_12s");
+    group.sample_size(30);
+    group.bench_function("vector_form", |b| {
+        b.iter(|| simulate(black_box(&vector), black_box(&v0), &options).map(|o| o.last.theta()))
+    });
+    group.bench_function("euler_form", |b| {
+        b.iter(|| {
+            simulate(black_box(&euler), black_box(&PAPER_START), &options).map(|o| o.last.theta())
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, inversion);
+criterion_main!(benches);

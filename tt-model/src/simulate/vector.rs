@@ -1,0 +1,105 @@
+//! [`VectorEquations`]: the vector form (L, e3, r') of a generated body as
+//! [`Dynamics`], the form without coordinate singularity.
+
+use crate::simulate::Dynamics;
+use crate::{PreparedBody, VectorForm};
+
+/// The names of the vector form's coordinates.
+const VECTOR_NAMES: [&str; 8] = [
+    "L_x", "L_y", "L_z", "e3_x", "e3_y", "e3_z", "r_dot_x", "r_dot_y",
+];
+
+/// The vector form of a generated body, ready for integration: the prepared
+/// right-hand side, the generated Jacobian, and the body's own functions as
+/// monitors. It passes through theta = 0 and theta = pi, where the Euler form
+/// is singular; only the Euler coordinates written out at the samples are
+/// singular there (phi_dot is not finite where sin(theta) = 0).
+///
+/// ```
+/// use tt_model::simulate::{Dynamics, VectorEquations};
+/// use tt_model::{TippeTop, VectorForm};
+/// let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
+/// let form = VectorEquations::new(top);
+/// let y = top.euler_to_vector(&[0.1, 0.0, 0.0, 155.0, 0.0, 0.0]);
+/// assert_eq!(form.dim(), 8);
+/// assert!((form.axis_norm(&y).unwrap() - 1.0).abs() < 1e-15);
+/// assert!((form.euler_state(&y)[3] - 155.0).abs() < 1e-9);
+/// ```
+#[derive(Debug, Clone)]
+pub struct VectorEquations<B: VectorForm> {
+    body: B,
+    prepared: B::VectorPrepared,
+}
+
+impl<B: VectorForm> VectorEquations<B> {
+    /// The vector form of `body`: prepares it once.
+    pub fn new(body: B) -> Self {
+        let prepared = body.prepare_vector();
+        VectorEquations { body, prepared }
+    }
+
+    /// The body.
+    pub fn body(&self) -> &B {
+        &self.body
+    }
+}
+
+impl<B: VectorForm> Dynamics for VectorEquations<B> {
+    fn dim(&self) -> usize {
+        8
+    }
+
+    #[inline]
+    fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
+        self.prepared.rhs(y, dydt);
+    }
+
+    fn jacobian(&self, y: &[f64], jac: &mut [f64]) -> bool {
+        self.body.vector_jacobian(y, jac);
+        true
+    }
+
+    fn normal_force(&self, y: &[f64]) -> f64 {
+        self.body.vector_normal_force(y)
+    }
+
+    fn normal_force_denominator(&self, y: &[f64]) -> f64 {
+        self.body.vector_normal_force_denominator(y)
+    }
+
+    /// The sign of the denominator at the same (L, e3) with the contact point
+    /// at rest (v_A = 0), where friction drops out of it.
+    fn valid_denominator_sign(&self, y: &[f64]) -> Option<f64> {
+        let mut euler = self.body.vector_to_euler(y);
+        if !euler.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        euler[4] = 0.0;
+        euler[5] = 0.0;
+        let mut at_rest = self.body.euler_to_vector(&euler);
+        // keep (L, e3) exactly; only r' changes
+        at_rest[..6].copy_from_slice(&y[..6]);
+        let d = self.body.vector_normal_force_denominator(&at_rest);
+        (d != 0.0 && d.is_finite()).then(|| d.signum())
+    }
+
+    fn energy(&self, y: &[f64]) -> f64 {
+        self.body.vector_total_energy(y)
+    }
+
+    fn jellett(&self, y: &[f64]) -> Option<f64> {
+        Some(self.body.vector_jellett_integral(y))
+    }
+
+    fn euler_state(&self, y: &[f64]) -> [f64; 6] {
+        self.body.vector_to_euler(y)
+    }
+
+    fn axis_norm(&self, y: &[f64]) -> Option<f64> {
+        Some((y[3] * y[3] + y[4] * y[4] + y[5] * y[5]).sqrt())
+    }
+
+    fn state_names(&self) -> &[&str] {
+        &VECTOR_NAMES
+    }
+}
