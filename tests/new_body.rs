@@ -138,6 +138,47 @@ fn coulomb_friction_dissipates_as_its_law_says() {
 }
 
 #[test]
+fn coulomb_friction_has_the_same_vector_form() {
+    use tt_model::VectorForm;
+    let mut r = rng(0xC4);
+    for case in 0..CASES {
+        let t = random_tippe_top(&mut r);
+        let body = coulomb(&t, r.random_range(0.0..0.5), 1e-3);
+        let s = random_state(&mut r);
+        let v = body.to_vector_state(&s);
+        for (name, a, b) in [
+            ("g_n", body.vector_g_n(&v), body.g_n(&s)),
+            ("energy", body.vector_energy(&v), body.energy(&s)),
+        ] {
+            assert!(
+                relative_difference(a, b, 0.0) < 1e-11,
+                "case {case}: {name}: vector {a}, Euler {b}"
+            );
+        }
+        // the vector rates carried back by the map's derivative equal the Euler rates:
+        // here through omega3' = (L . e3)' / I3 = (L' . e3 + L . e3') / I3
+        let rv = body.vector_rates(&v);
+        let l_dot_e3 = rv.L_x_dot * v.e3_x
+            + rv.L_y_dot * v.e3_y
+            + rv.L_z_dot * v.e3_z
+            + v.L_x * rv.e3_x_dot
+            + v.L_y * rv.e3_y_dot
+            + v.L_z * rv.e3_z_dot;
+        let omega3_dot = l_dot_e3 / body.I3;
+        let scale = body.R * body.mu_c.max(body.mu) * body.m * body.g / body.I3;
+        assert!(
+            relative_difference(omega3_dot, body.rates(&s).omega3_dot, scale) < 1e-9,
+            "case {case}: omega3' {omega3_dot} vs {}",
+            body.rates(&s).omega3_dot
+        );
+        assert_eq!(
+            VectorForm::vector_total_energy(&body, &v.to_array()),
+            body.vector_energy(&v)
+        );
+    }
+}
+
+#[test]
 fn without_friction_energy_is_conserved() {
     let mut r = rng(0xC2);
     for case in 0..CASES {
