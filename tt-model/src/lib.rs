@@ -18,6 +18,7 @@
 
 extern crate self as tt_model;
 
+pub mod analysis;
 mod bodies;
 mod body;
 pub mod simulate;
