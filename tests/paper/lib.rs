@@ -30,6 +30,7 @@
 pub mod eccentric_cylinder;
 pub mod gliding_hst;
 pub mod reference;
+pub mod rolling_tippe_top;
 pub mod tippe_top;
 
 /// The state `(θ, θ̇, φ̇, ω3, ν_x, ν_y)` of an axisymmetric body in space in the

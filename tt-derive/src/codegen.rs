@@ -43,7 +43,11 @@ impl Emitter<'_> {
             Var::Cos => quote!(cos_theta),
             Var::Theta => quote!(theta),
             // Unknowns and auxiliaries are always bound to nodes.
-            Var::Rate(_) | Var::NormalForce | Var::Aux(_) | Var::Inverse(_) => {
+            Var::Rate(_)
+            | Var::NormalForce
+            | Var::ContactForce(_)
+            | Var::Aux(_)
+            | Var::Inverse(_) => {
                 quote!(::core::f64::NAN)
             }
         }
@@ -166,6 +170,8 @@ impl Emitter<'_> {
 
 /// All generated items for a body.
 pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) -> TokenStream {
+    // a declared quantity of the same name replaces the generated function
+    let declared = |name: &str| description.quantities.iter().any(|q| q.name == name);
     let ident = input.ident;
     let planar = d.model.motion == Motion::Planar;
     let rates = Program::rates(d);
@@ -183,17 +189,22 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         hoisted: None,
     };
 
-    let (state_ty, rates_ty) = if planar {
-        (
+    let (state_ty, rates_ty) = match (planar, d.model.rolling) {
+        (true, _) => (
             quote!(::tt_model::PlanarState),
             quote!(::tt_model::PlanarRates),
-        )
-    } else {
-        (
+        ),
+        (false, true) => (
+            quote!(::tt_model::RollingState),
+            quote!(::tt_model::RollingRates),
+        ),
+        (false, false) => (
             quote!(::tt_model::EulerState),
             quote!(::tt_model::EulerRates),
-        )
+        ),
     };
+    // the rates of the state's velocity coordinates (not g_n, nor a rolling body's contact force)
+    let coordinate_rates: Vec<&str> = d.coords.iter().map(|c| c.rate_name()).collect();
     let unknown_names: Vec<String> = rates
         .outputs
         .iter()
@@ -208,11 +219,7 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
 
     let (rates_body, rates_outs) = re.emit(&unknown_refs);
     // the Jacobian of the first-order right-hand side, by differentiating the program
-    let derivative_names: Vec<&str> = unknown_refs
-        .iter()
-        .copied()
-        .filter(|n| *n != "g_n")
-        .collect();
+    let derivative_names: Vec<&str> = coordinate_rates.clone();
     let inputs: Vec<Var> = std::iter::once(Var::Theta)
         .chain(d.coords.iter().map(|&c| Var::State(c)))
         .collect();
@@ -278,7 +285,21 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         blocks.join(" -> ")
     );
 
-    let jellett_item = if d.jellett.is_some() {
+    let energy_item = if declared("energy") {
+        quote!()
+    } else {
+        quote! {
+            /// The total energy `E = 1/2 m |s'|^2 + 1/2 omega . L + m g s . ez`, with the
+            /// height of the centre of mass `s . ez = -a . ez` from the contact constraint.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn energy(&self, state: &#state_ty) -> f64 {
+                #energy_body
+                #energy_out
+            }
+        }
+    };
+    let jellett_item = if d.jellett.is_some() && !declared("jellett") {
         let (jb, jo) = fe.emit(&["jellett"]);
         let jo = &jo[0];
         quote! {
@@ -302,7 +323,7 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
     let state_names = d.state_names();
     let dim = state_names.len();
     let rate_names: Vec<String> = std::iter::once("theta_dot".to_string())
-        .chain(unknown_names.iter().filter(|n| *n != "g_n").cloned())
+        .chain(coordinate_rates.iter().map(|n| n.to_string()))
         .collect();
     let mut output_names: Vec<String> = unknown_names.clone();
     output_names.push("energy".into());
@@ -310,7 +331,10 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         output_names.push("jellett".into());
     }
     let output_count = output_names.len();
-    let derivative_idents: Vec<&Ident> = unknown_idents.iter().filter(|i| *i != "g_n").collect();
+    let derivative_idents: Vec<Ident> = coordinate_rates
+        .iter()
+        .map(|n| format_ident!("{}", n))
+        .collect();
     let derivative_slots = 1..(1 + derivative_idents.len());
     let derivative_slots_prepared = derivative_slots.clone();
     let output_slots = 0..unknown_idents.len();
@@ -363,14 +387,7 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
                 #den_out
             }
 
-            /// The total energy `E = 1/2 m |s'|^2 + 1/2 omega . L + m g s . ez`, with the
-            /// height of the centre of mass `s . ez = -a . ez` from the contact constraint.
-            #[allow(non_snake_case, unused_variables, clippy::all)]
-            #[inline]
-            pub fn energy(&self, state: &#state_ty) -> f64 {
-                #energy_body
-                #energy_out
-            }
+            #energy_item
 
             #jellett_item
         }
@@ -755,6 +772,89 @@ pub fn vector_form(
             fn vector_to_euler(&self, y: &[f64]) -> [f64; 6] {
                 self.to_euler_state(&::tt_model::VectorState::from_slice(y)).to_array()
             }
+        }
+    }
+}
+
+/// The declared quantities: `name(&self, state)` and `name_rate(&self, state)`,
+/// the value and its time derivative along the derived flow.
+pub fn quantities(
+    input: &BodyInput<'_>,
+    d: &Derivation,
+    quantities: &[tt_symbolic::mechanics::DerivedQuantity],
+) -> TokenStream {
+    if quantities.is_empty() {
+        return quote!();
+    }
+    let ident = input.ident;
+    let state_ty = match (d.model.motion == Motion::Planar, d.model.rolling) {
+        (true, _) => quote!(::tt_model::PlanarState),
+        (false, true) => quote!(::tt_model::RollingState),
+        (false, false) => quote!(::tt_model::EulerState),
+    };
+    let values: Vec<(&str, &tt_symbolic::Poly)> = quantities
+        .iter()
+        .map(|q| (q.name.as_str(), &q.value))
+        .collect();
+    let rates: Vec<(&str, &tt_symbolic::Poly)> = quantities
+        .iter()
+        .map(|q| (q.name.as_str(), &q.rate))
+        .collect();
+    let value_program = Program::functions(d, &values);
+    let rate_program = Program::rates_of(d, &rates);
+    let ve = Emitter {
+        program: &value_program,
+        hoisted: None,
+    };
+    let re = Emitter {
+        program: &rate_program,
+        hoisted: None,
+    };
+    let mut items = TokenStream::new();
+    for q in quantities {
+        let (vb, vo) = ve.emit(&[q.name.as_str()]);
+        let (rb, ro) = re.emit(&[q.name.as_str()]);
+        let (vo, ro) = (&vo[0], &ro[0]);
+        let name = format_ident!("{}", q.name);
+        let rate_name = format_ident!("{}_rate", q.name);
+        let doc = if q.conserved {
+            format!(
+                "The declared quantity `{}`, proven conserved at compile time.",
+                q.name
+            )
+        } else {
+            format!("The declared quantity `{}`.", q.name)
+        };
+        let rate_doc = if q.conserved {
+            format!(
+                "The time derivative of `{}` along the flow: identically zero (kept for checks).",
+                q.name
+            )
+        } else {
+            format!(
+                "The time derivative of `{}` along the derived flow.",
+                q.name
+            )
+        };
+        items.extend(quote! {
+            #[doc = #doc]
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn #name(&self, state: &#state_ty) -> f64 {
+                #vb
+                #vo
+            }
+
+            #[doc = #rate_doc]
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn #rate_name(&self, state: &#state_ty) -> f64 {
+                #rb
+                #ro
+            }
+        });
+    }
+    quote! {
+        impl #ident {
+            #items
         }
     }
 }

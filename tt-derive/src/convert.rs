@@ -56,7 +56,16 @@ pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
             Some(id) if p.qself.is_none() => ExprKind::Symbol(id.to_string()),
             _ => return Err(unsupported(e, "a path")),
         },
+        syn::Expr::Paren(p) if matches!(*p.expr, syn::Expr::Assign(_)) => {
+            ExprKind::List(vec![expr(&p.expr, locs)?])
+        }
         syn::Expr::Paren(p) => return expr(&p.expr, locs),
+        syn::Expr::Tuple(t) => ExprKind::List(
+            t.elems
+                .iter()
+                .map(|a| expr(a, locs))
+                .collect::<syn::Result<Vec<_>>>()?,
+        ),
         syn::Expr::Group(g) => return expr(&g.expr, locs),
         syn::Expr::Unary(u) => match u.op {
             syn::UnOp::Neg(_) => ExprKind::Neg(Box::new(expr(&u.expr, locs)?)),

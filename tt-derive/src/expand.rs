@@ -56,10 +56,17 @@ pub fn derive(input: &DeriveInput) -> syn::Result<TokenStream> {
         .map_err(|e| {
             e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid description"))
         })?;
-    let derivation = Derivation::new(model).map_err(|e| to_syn(&e, &locs, body.attr))?;
+    let mut derivation = Derivation::new(model).map_err(|e| to_syn(&e, &locs, body.attr))?;
+    let quantities = derivation
+        .quantities(&description)
+        .map_err(|errs| combine(errs.iter().map(|e| to_syn(e, &locs, body.attr))))
+        .map_err(|e| {
+            e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid quantities"))
+        })?;
     let vector = VectorForm::new(&description, &derivation.model)
         .map_err(|e| to_syn(&e, &locs, body.attr))?;
     let mut items = codegen::body(&body, &description, &derivation);
+    items.extend(codegen::quantities(&body, &derivation, &quantities));
     if let Some(vector) = &vector {
         items.extend(codegen::vector_form(&body, &derivation, vector));
     }

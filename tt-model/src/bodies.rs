@@ -11,6 +11,11 @@ use crate::ContactBody;
     contact = R * (alpha * e3 - ez),
     inertia = axisymmetric(I1, I3),
     friction = viscous(mu),
+    conserved = (jellett = -dot(L, a)),
+    quantities = (
+        rolling_energy = 0.5 * m * dot(cross(omega, a), cross(omega, a)) + 0.5 * dot(omega, L) + m * g * dot(s, ez),
+        routh = omega3 * sqrt(I1 * I3 + m * R.powi(2) * I3 * (alpha - cos(theta)).powi(2) + m * R.powi(2) * I1 * sin(theta).powi(2)),
+    ),
 )]
 pub struct TippeTop {
     /// Mass (kg).
@@ -36,6 +41,8 @@ pub struct TippeTop {
     contact = -l * e3,
     inertia = axisymmetric(I1, I3),
     friction = viscous(mu),
+    conserved = (l3 = I3 * omega3),
+    quantities = (lz = (I1 + m * l.powi(2)) * phi_dot * sin(theta).powi(2) + I3 * omega3 * cos(theta)),
 )]
 pub struct GlidingHst {
     /// Mass (kg).
@@ -75,4 +82,32 @@ pub struct EccentricCylinder {
     pub I: f64,
     /// Viscous friction coefficient (s/m).
     pub mu: f64,
+}
+
+/// The tippe top rolling without gliding (v_A = 0): the paper's rolling TT,
+/// for which the energy, the Jellett integral and Routh's function are integrals.
+#[derive(ContactBody, Debug, Clone, Copy, PartialEq)]
+#[body(
+    contact = R * (alpha * e3 - ez),
+    inertia = axisymmetric(I1, I3),
+    friction = rolling,
+    conserved = (
+        energy = 0.5 * m * dot(cross(omega, a), cross(omega, a)) + 0.5 * dot(omega, L) + m * g * dot(s, ez),
+        jellett = -dot(L, a),
+        routh = omega3 * sqrt(I1 * I3 + m * R.powi(2) * I3 * (alpha - cos(theta)).powi(2) + m * R.powi(2) * I1 * sin(theta).powi(2)),
+    ),
+)]
+pub struct RollingTippeTop {
+    /// Mass (kg).
+    pub m: f64,
+    /// Gravitational acceleration (m/s^2).
+    pub g: f64,
+    /// Radius of the spherical part (m).
+    pub R: f64,
+    /// Eccentricity of the centre of mass, 0 <= alpha < 1.
+    pub alpha: f64,
+    /// Moment of inertia about the axes perpendicular to e3 (kg m^2).
+    pub I1: f64,
+    /// Moment of inertia about the symmetry axis e3 (kg m^2).
+    pub I3: f64,
 }

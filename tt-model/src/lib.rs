@@ -25,10 +25,13 @@ pub mod simulate;
 mod state;
 
 pub use bodies::{
-    EccentricCylinder, EccentricCylinderPrepared, GlidingHst, GlidingHstPrepared, TippeTop,
-    TippeTopPrepared,
+    EccentricCylinder, EccentricCylinderPrepared, GlidingHst, GlidingHstPrepared, RollingTippeTop,
+    RollingTippeTopPrepared, TippeTop, TippeTopPrepared,
 };
 pub use body::{ContactBody, ParameterError, PreparedBody, VectorForm};
-pub use state::{EulerRates, EulerState, PlanarRates, PlanarState, VectorRates, VectorState};
+pub use state::{
+    EulerRates, EulerState, PlanarRates, PlanarState, RollingRates, RollingState, VectorRates,
+    VectorState,
+};
 /// The derive macro: `#[derive(ContactBody)]` with a `#[body(...)]` description.
 pub use tt_derive::ContactBody;

@@ -240,3 +240,65 @@ impl VectorRates {
         ]
     }
 }
+
+/// The state of a body rolling without gliding (v_A = 0), in Euler angles.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RollingState {
+    /// The angle between the vertical and the symmetry axis e3.
+    pub theta: f64,
+    /// Its rate.
+    pub theta_dot: f64,
+    /// The precession rate.
+    pub phi_dot: f64,
+    /// The angular velocity about e3.
+    pub omega3: f64,
+}
+
+impl RollingState {
+    /// The number of coordinates.
+    pub const DIM: usize = 4;
+
+    /// Reads `[theta, theta_dot, phi_dot, omega3]`.
+    ///
+    /// # Panics
+    /// If `y` does not have 4 entries (a caller's mistake, not a user's input).
+    #[inline]
+    pub fn from_slice(y: &[f64]) -> RollingState {
+        let Ok(y): Result<&[f64; 4], _> = y.try_into() else {
+            panic!(
+                "a RollingState has 4 coordinates, the slice has {}",
+                y.len()
+            )
+        };
+        RollingState {
+            theta: y[0],
+            theta_dot: y[1],
+            phi_dot: y[2],
+            omega3: y[3],
+        }
+    }
+
+    /// The coordinates as an array.
+    pub fn to_array(&self) -> [f64; 4] {
+        [self.theta, self.theta_dot, self.phi_dot, self.omega3]
+    }
+}
+
+/// The highest derivatives of a [`RollingState`], the normal force and the
+/// horizontal contact force that keeps the contact point at rest.
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RollingRates {
+    /// d(theta_dot)/dt.
+    pub theta_ddot: f64,
+    /// d(phi_dot)/dt.
+    pub phi_ddot: f64,
+    /// d(omega3)/dt.
+    pub omega3_dot: f64,
+    /// The normal force.
+    pub g_n: f64,
+    /// The contact force along x.
+    pub F_x: f64,
+    /// The contact force along y.
+    pub F_y: f64,
+}

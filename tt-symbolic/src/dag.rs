@@ -390,7 +390,13 @@ impl Program {
     ) {
         for (k, aux) in auxiliaries.iter().enumerate() {
             let base = self.dag.poly(&aux.base, bound);
-            let id = self.dag.intern(Node::InvSqrt(base));
+            let inverse = self.dag.intern(Node::InvSqrt(base));
+            // a root is b * b^(-1/2); its reciprocal, the next auxiliary, shares the node
+            let id = if aux.root {
+                self.dag.mul(base, inverse)
+            } else {
+                inverse
+            };
             bound.insert(Var::Aux(k as u16), id);
         }
     }
@@ -437,6 +443,20 @@ impl Program {
         }
         if let Some(den) = g_n_den {
             p.outputs.push(("g_n_denominator".to_string(), den));
+        }
+        p
+    }
+
+    /// Programs for the time derivatives of functions of the state along the
+    /// flow: the unknowns they contain are solved and bound first.
+    pub fn rates_of(d: &Derivation, functions: &[(&str, &Poly)]) -> Program {
+        let mut p = Program::default();
+        let mut bound = HashMap::new();
+        p.bind_aux(&d.model.aux, &mut bound);
+        p.solve_blocks(&d.solution, &mut bound);
+        for (name, f) in functions {
+            let id = p.dag.poly(f, &bound);
+            p.outputs.push((name.to_string(), id));
         }
         p
     }

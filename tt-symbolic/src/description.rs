@@ -18,9 +18,30 @@ use crate::vector::Vec3;
 use std::fmt;
 
 /// The keys a description may have.
-pub const KEYS: [&str; 6] = [
-    "contact", "inertia", "friction", "motion", "mass", "gravity",
+pub const KEYS: [&str; 8] = [
+    "contact",
+    "inertia",
+    "friction",
+    "motion",
+    "mass",
+    "gravity",
+    "quantities",
+    "conserved",
 ];
+
+/// A quantity the description declares: a function of the state, and whether
+/// it is claimed conserved (which the macro then proves, or refuses).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Quantity {
+    /// Its name: the generated function's.
+    pub name: String,
+    /// Where it is declared.
+    pub loc: Loc,
+    /// Its expression.
+    pub expr: Expr,
+    /// Whether the description claims it conserved.
+    pub conserved: bool,
+}
 
 /// A body description: the struct's name and fields and the entries about them.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,7 +54,8 @@ pub struct Description {
     pub contact: Expr,
     /// The inertia about the centre of mass: `axisymmetric(I1, I3)` or, for planar motion, `planar(I)`.
     pub inertia: Expr,
-    /// The friction law at the contact: `viscous(mu)`, `coulomb(mu_c, smooth = eps)`, a sum of them, or `none`.
+    /// The friction law at the contact: `viscous(mu)`, `coulomb(mu_c, smooth = eps)`, a sum of them,
+    /// `none`, or `rolling` (no gliding: v_A = 0).
     pub friction: Expr,
     /// `spatial` (the default) or `planar` (the reduction phi_dot = omega3 = nu_y = 0).
     pub motion: Expr,
@@ -41,6 +63,8 @@ pub struct Description {
     pub mass: Expr,
     /// The gravitational acceleration (default: the field `g`).
     pub gravity: Expr,
+    /// The declared quantities (`quantities = (...)`, `conserved = (...)`).
+    pub quantities: Vec<Quantity>,
 }
 
 /// One `key = value` entry as written.
@@ -65,7 +89,7 @@ impl Description {
         whole: Loc,
     ) -> Result<Description, Vec<Error>> {
         let mut errors = Vec::new();
-        let mut slots: [Option<Expr>; 6] = Default::default();
+        let mut slots: [Option<Expr>; 8] = Default::default();
         // keys an unknown key looks like: not reported missing as well
         let mut suggested: Vec<&str> = Vec::new();
         for entry in entries {
@@ -91,7 +115,34 @@ impl Description {
                 }
             }
         }
-        let [contact, inertia, friction, motion, mass, gravity] = slots;
+        let [contact, inertia, friction, motion, mass, gravity, quantities, conserved] = slots;
+        let mut declared = Vec::new();
+        for (list, is_conserved) in [(quantities, false), (conserved, true)] {
+            let Some(list) = list else { continue };
+            let items = match list.kind {
+                ExprKind::List(items) => items,
+                _ => vec![list],
+            };
+            for item in items {
+                match item.kind {
+                    ExprKind::Named(name, expr) => {
+                        if declared.iter().any(|q: &Quantity| q.name == name) {
+                            errors.push(Error::at(item.loc, format!("the quantity `{name}` is declared twice")));
+                        }
+                        declared.push(Quantity {
+                            name,
+                            loc: item.loc,
+                            expr: *expr,
+                            conserved: is_conserved,
+                        })
+                    }
+                    _ => errors.push(Error::at(
+                        item.loc,
+                        "declare each quantity by name: quantities = (routh = I3 * omega3 * sqrt(...), ...)",
+                    )),
+                }
+            }
+        }
         let mut required = |slot: Option<Expr>, key: &str, what: &str| {
             slot.unwrap_or_else(|| {
                 if !suggested.contains(&key) {
@@ -128,6 +179,7 @@ impl Description {
                 motion,
                 mass,
                 gravity,
+                quantities: declared,
             })
         } else {
             Err(errors)
@@ -196,6 +248,8 @@ impl Description {
             params: &self.params,
             body: &self.name,
             frame: crate::value::Frame::Body,
+            extra: &[],
+            roots: None,
         };
         let mut errors = Vec::new();
         let contact = scope
@@ -291,6 +345,7 @@ impl Description {
                     contact_loc: self.contact.loc,
                     inertia,
                     friction,
+                    rolling: self.friction.as_symbol() == Some("rolling"),
                     friction_loc: self.friction.loc,
                     mass,
                     gravity,
@@ -311,13 +366,31 @@ fn shift_locs(e: &mut Expr, by: Loc) {
             shift_locs(a, by);
             shift_locs(b, by);
         }
-        ExprKind::Call(_, args) => args.iter_mut().for_each(|a| shift_locs(a, by)),
+        ExprKind::Call(_, args) | ExprKind::List(args) => {
+            args.iter_mut().for_each(|a| shift_locs(a, by))
+        }
         ExprKind::Number(_) | ExprKind::Symbol(_) => {}
     }
 }
 
 impl fmt::Display for Description {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let list = |conserved: bool| {
+            let items: Vec<String> = self
+                .quantities
+                .iter()
+                .filter(|q| q.conserved == conserved)
+                .map(|q| format!("{} = {}", q.name, q.expr))
+                .collect();
+            items.join(", ")
+        };
+        let (quantities, conserved) = (list(false), list(true));
+        if !quantities.is_empty() {
+            write!(f, "quantities = ({quantities}); ")?;
+        }
+        if !conserved.is_empty() {
+            write!(f, "conserved = ({conserved}); ")?;
+        }
         write!(
             f,
             "name = {}; params = {}; contact = {}; inertia = {}; friction = {}; motion = {}; mass = {}; gravity = {}",
@@ -373,8 +446,11 @@ pub enum FrictionTerm {
 /// treated as a variable by the algebra.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Aux {
-    /// The polynomial under the inverse square root.
+    /// The polynomial under the square root.
     pub base: Poly,
+    /// `false`: the auxiliary is `base^(-1/2)`; `true`: it is `base^(1/2)`,
+    /// and the next auxiliary is its reciprocal `base^(-1/2)`.
+    pub root: bool,
     /// What it is, for documentation.
     pub meaning: String,
 }
@@ -392,8 +468,10 @@ pub struct Model {
     pub contact_loc: Loc,
     /// The inertia.
     pub inertia: Inertia,
-    /// The friction law (empty: frictionless).
+    /// The friction law (empty: frictionless, or rolling).
     pub friction: Vec<FrictionTerm>,
+    /// Rolling without gliding: v_A = 0, the horizontal contact force whatever keeps it so.
+    pub rolling: bool,
     /// Where the friction law was written.
     pub friction_loc: Loc,
     /// The mass.

@@ -47,6 +47,8 @@ pub enum ExprKind {
     Call(String, Vec<Expr>),
     /// `key = value` inside a call's arguments, as in `coulomb(mu_c, smooth = eps)`.
     Named(String, Box<Expr>),
+    /// `(a = ..., b = ...)`: a list of named entries, as in `quantities = (...)`.
+    List(Vec<Expr>),
 }
 
 impl Expr {
@@ -145,6 +147,16 @@ impl fmt::Display for Expr {
                 f.write_str(")")
             }
             ExprKind::Named(k, v) => write!(f, "{k} = {v}"),
+            ExprKind::List(items) => {
+                f.write_str("(")?;
+                for (i, a) in items.iter().enumerate() {
+                    if i > 0 {
+                        f.write_str(", ")?;
+                    }
+                    write!(f, "{a}")?;
+                }
+                f.write_str(")")
+            }
         }
     }
 }
@@ -364,11 +376,25 @@ impl Parser {
             }
             Some((Tok::Op('('), _)) => {
                 self.pos += 1;
-                let e = self.expr()?;
+                let first = self.argument()?;
+                if matches!(first.kind, ExprKind::Named(..)) || self.peek() == Some(&Tok::Op(',')) {
+                    // a list of entries
+                    let mut items = vec![first];
+                    while self.eat(',') {
+                        if self.peek() == Some(&Tok::Op(')')) {
+                            break;
+                        }
+                        items.push(self.argument()?);
+                    }
+                    if !self.eat(')') {
+                        return Err(Error::at(self.loc(), "expected `)`"));
+                    }
+                    return Ok(Expr::new(ExprKind::List(items), loc));
+                }
                 if !self.eat(')') {
                     return Err(Error::at(self.loc(), "expected `)`"));
                 }
-                Ok(e)
+                Ok(first)
             }
             _ => Err(Error::at(loc, "expected a number, a name or `(`")),
         }

@@ -9,7 +9,7 @@ use crate::value::Scope;
 use crate::var::{Coord, Var};
 
 /// The friction laws, for messages.
-pub const LAWS: [&str; 3] = ["viscous", "coulomb", "none"];
+pub const LAWS: [&str; 4] = ["viscous", "coulomb", "none", "rolling"];
 
 /// Interprets the friction expression; auxiliary variables the law needs are
 /// appended to `aux`.
@@ -20,7 +20,7 @@ pub fn interpret(
 ) -> Result<Vec<FrictionTerm>, Vec<Error>> {
     let mut terms = Vec::new();
     let mut errors = Vec::new();
-    collect(scope, e, aux, &mut terms, &mut errors);
+    collect(scope, e, e, aux, &mut terms, &mut errors);
     if errors.is_empty() {
         Ok(terms)
     } else {
@@ -30,6 +30,7 @@ pub fn interpret(
 
 fn collect(
     scope: &Scope<'_>,
+    top: &Expr,
     e: &Expr,
     aux: &mut Vec<Aux>,
     terms: &mut Vec<FrictionTerm>,
@@ -37,10 +38,12 @@ fn collect(
 ) {
     match &e.kind {
         ExprKind::Binary(BinOp::Add, a, b) => {
-            collect(scope, a, aux, terms, errors);
-            collect(scope, b, aux, terms, errors);
+            collect(scope, top, a, aux, terms, errors);
+            collect(scope, top, b, aux, terms, errors);
         }
         ExprKind::Symbol(s) if s == "none" => {}
+        // rolling: no friction law, the constraint v_A = 0 (see mechanics)
+        ExprKind::Symbol(s) if s == "rolling" && std::ptr::eq(e, top) => {}
         ExprKind::Call(name, args) if name == "viscous" => {
             if args.len() != 1 {
                 errors.push(Error::at(
@@ -95,6 +98,7 @@ fn collect(
                     let index = aux.len() as u16;
                     aux.push(Aux {
                         base,
+                        root: false,
                         meaning: "the regularised 1/|v_A| = (nu_x^2 + nu_y^2 + eps^2)^(-1/2)"
                             .into(),
                     });
@@ -113,7 +117,7 @@ fn collect(
             errors.push(Error::at(
                 e.loc,
                 format!(
-                    "unknown friction law `{name}`: write viscous(mu), coulomb(mu_c, smooth = eps), their sum, or none{hint}"
+                    "unknown friction law `{name}`: write viscous(mu), coulomb(mu_c, smooth = eps), their sum, none, or rolling{hint}"
                 ),
             ));
         }

@@ -14,7 +14,7 @@
 //! `F = g_n ez + F_f`, are linear in `(theta'', phi'', omega3', nu_x', nu_y', g_n)`
 //! and are solved by [`crate::solve`].
 
-use crate::description::{FrictionTerm, Model, Motion};
+use crate::description::{Description, FrictionTerm, Model, Motion};
 use crate::error::Error;
 use crate::poly::{ratio, Poly};
 use crate::rational::RationalFn;
@@ -49,6 +49,60 @@ pub struct Derivation {
     pub force: Vec3,
 }
 
+/// A declared quantity, derived.
+#[derive(Debug, Clone)]
+pub struct DerivedQuantity {
+    /// Its name.
+    pub name: String,
+    /// Its value, a polynomial in the state (square roots as auxiliaries).
+    pub value: Poly,
+    /// Its time derivative with the unknowns (highest derivatives, g_n) left in.
+    pub rate: Poly,
+    /// Whether it was declared, and proven, conserved.
+    pub conserved: bool,
+}
+
+/// The normal form modulo the square-root relations: with w = sqrt(b) and
+/// u = 1/sqrt(b) (consecutive auxiliaries), multiplies by b^K to replace u^j
+/// by w^j b^(K-j), then w^2 by b. Zero exactly when `p` vanishes wherever b > 0.
+pub fn reduce_roots(p: &Poly, aux: &[crate::description::Aux]) -> Poly {
+    let mut p = p.clone();
+    for (k, def) in aux.iter().enumerate() {
+        if !def.root || k + 1 >= aux.len() {
+            continue;
+        }
+        let (w, u) = (Var::Aux(k as u16), Var::Aux(k as u16 + 1));
+        let big_k = p.degree_in(&u);
+        let mut out = Poly::zero();
+        for (j, coeff) in p.collect_in(&u) {
+            let term = &(&coeff * &Poly::var(w.clone()).pow(j)) * &def.base.pow(big_k - j);
+            out = &out + &term;
+        }
+        // w^2 = b
+        let mut reduced = Poly::zero();
+        for (n, coeff) in out.collect_in(&w) {
+            let term = &(&coeff * &Poly::var(w.clone()).pow(n % 2)) * &def.base.pow(n / 2);
+            reduced = &reduced + &term;
+        }
+        p = reduced;
+    }
+    p
+}
+
+/// A polynomial for a message: its first terms and how many there are.
+fn abbreviate(p: &Poly) -> String {
+    let text = p.to_string();
+    if text.len() <= 160 {
+        return text;
+    }
+    let cut = text
+        .char_indices()
+        .nth(160)
+        .map(|(i, _)| i)
+        .unwrap_or(text.len());
+    format!("{} ... ({} terms)", &text[..cut], p.len())
+}
+
 /// The time derivative along the motion, by the chain rule over the state:
 /// `theta' = theta_dot`, and each velocity coordinate's derivative is its unknown.
 pub fn time_derivative(p: &Poly, model: &Model) -> Result<Poly, Error> {
@@ -64,11 +118,20 @@ pub fn time_derivative(p: &Poly, model: &Model) -> Result<Poly, Error> {
                     .ok_or_else(|| Error::whole(format!("internal: undefined auxiliary aux{k}")))?;
                 let base_rate = time_derivative(&def.base, model)?;
                 let a = Poly::var(v.clone());
-                let rate = &(&a.pow(3) * &base_rate) * &Poly::constant(ratio(-1, 2));
+                let rate = if def.root {
+                    // sqrt(b)' = 1/2 b' / sqrt(b), the reciprocal being the next auxiliary
+                    &(&base_rate * &Poly::var(Var::Aux(k + 1))) * &Poly::constant(ratio(1, 2))
+                } else {
+                    &(&a.pow(3) * &base_rate) * &Poly::constant(ratio(-1, 2))
+                };
                 out = &out + &(&p.partial(&v) * &rate);
             }
             Var::Param(_) | Var::Reciprocal(_) | Var::Sin | Var::Cos | Var::Theta => {}
-            Var::Rate(_) | Var::NormalForce | Var::Inverse(_) | Var::Vector(_) => {
+            Var::Rate(_)
+            | Var::NormalForce
+            | Var::ContactForce(_)
+            | Var::Inverse(_)
+            | Var::Vector(_) => {
                 return Err(Error::whole(format!(
                     "internal: cannot differentiate the unknown {v} in time"
                 )))
@@ -100,10 +163,17 @@ impl Derivation {
         let s = Poly::var(Var::Sin);
         let c = Poly::var(Var::Cos);
         let planar = model.motion == Motion::Planar;
-        let coords: Vec<Coord> = if planar {
-            vec![Coord::ThetaDot, Coord::NuX]
-        } else {
-            Coord::ALL.to_vec()
+        let coords: Vec<Coord> = match (planar, model.rolling) {
+            (true, false) => vec![Coord::ThetaDot, Coord::NuX],
+            (true, true) => {
+                return Err(Error::at(
+                    model.friction_loc,
+                    "rolling planar motion is not supported yet: a planar body glides (viscous, coulomb or none)",
+                ))
+            }
+            // rolling: v_A = 0, no gliding coordinates
+            (false, true) => vec![Coord::ThetaDot, Coord::PhiDot, Coord::Omega3],
+            (false, false) => Coord::ALL.to_vec(),
         };
         let coord = |k: Coord| {
             if coords.contains(&k) {
@@ -149,6 +219,20 @@ impl Derivation {
 
         let g_n = Poly::var(Var::NormalForce);
         let mut force = ez.scale(&g_n);
+        // rolling: the horizontal contact force is whatever keeps v_A = 0
+        let contact_forces: Vec<Var> = match (model.rolling, planar) {
+            (false, _) => vec![],
+            (true, true) => vec![Var::ContactForce(0)],
+            (true, false) => vec![Var::ContactForce(0), Var::ContactForce(1)],
+        };
+        for f in &contact_forces {
+            let direction = if *f == Var::ContactForce(0) {
+                Vec3::x()
+            } else {
+                Vec3::y()
+            };
+            force = force.add(&direction.scale(&Poly::var(f.clone())));
+        }
         for term in &model.friction {
             let k = match term {
                 FrictionTerm::Viscous { mu } => mu.clone(),
@@ -188,12 +272,18 @@ impl Derivation {
         }
         let mut unknowns: Vec<Var> = coords.iter().map(|&k| Var::Rate(k)).collect();
         unknowns.push(Var::NormalForce);
+        unknowns.extend(contact_forces);
         if planar && equations.len() != unknowns.len() {
             return Err(Error::whole(format!(
                 "the planar reduction phi_dot = omega3 = nu_y = 0 is not invariant for this body: \
-                 {} equations of motion remain for the {} unknowns theta'', nu_x', g_n",
+                 {} equations of motion remain for the {} unknowns {}",
                 equations.len(),
-                unknowns.len()
+                unknowns.len(),
+                unknowns
+                    .iter()
+                    .map(|u| u.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )));
         }
         let solution = solve(&equations, &unknowns)?;
@@ -240,6 +330,94 @@ impl Derivation {
                 .position(|w| w == v)
                 .map(|i| solved[i].clone())
         }))
+    }
+
+    /// Interprets the description's declared quantities over the kinematics of
+    /// this derivation (L, omega, a, v_A, s, the Euler coordinates), proves those
+    /// declared conserved, and returns them with their time derivatives.
+    pub fn quantities(
+        &mut self,
+        description: &Description,
+    ) -> Result<Vec<DerivedQuantity>, Vec<Error>> {
+        use crate::value::{Frame, Scope, Value};
+        let ez = Vec3::ez();
+        let height = -&self.model.contact.dot(&ez);
+        let coord = |c: Coord| {
+            if self.coords.contains(&c) {
+                Poly::var(Var::State(c))
+            } else {
+                Poly::zero()
+            }
+        };
+        let extra: Vec<(&str, Value)> = vec![
+            ("L", Value::Vector(self.angular_momentum.clone())),
+            ("omega", Value::Vector(self.omega.clone())),
+            ("a", Value::Vector(self.model.contact.clone())),
+            ("v_A", Value::Vector(self.contact_velocity.clone())),
+            ("s", Value::Vector(ez.scale(&height))),
+            ("theta_dot", Value::Scalar(coord(Coord::ThetaDot))),
+            ("phi_dot", Value::Scalar(coord(Coord::PhiDot))),
+            ("omega3", Value::Scalar(coord(Coord::Omega3))),
+            ("nu_x", Value::Scalar(coord(Coord::NuX))),
+            ("nu_y", Value::Scalar(coord(Coord::NuY))),
+        ];
+        let roots = std::cell::RefCell::new(self.model.aux.clone());
+        let mut errors = Vec::new();
+        let mut values = Vec::new();
+        {
+            let scope = Scope {
+                params: &description.params,
+                body: &description.name,
+                frame: Frame::Body,
+                extra: &extra,
+                roots: Some(&roots),
+            };
+            for q in &description.quantities {
+                match scope.scalar(&q.expr, &format!("the quantity `{}`", q.name)) {
+                    Ok(p) => values.push((q, p)),
+                    Err(e) => errors.push(e),
+                }
+            }
+        }
+        self.model.aux = roots.into_inner();
+        let mut out = Vec::new();
+        for (q, value) in values {
+            let rate = match self.rate_along_flow(&value) {
+                Ok(r) => r,
+                Err(e) => {
+                    errors.push(e);
+                    continue;
+                }
+            };
+            if q.conserved {
+                let residue = reduce_roots(&rate.num, &self.model.aux);
+                if !residue.is_zero() {
+                    errors.push(Error::at(
+                        q.loc,
+                        format!(
+                            "`{}` is declared conserved, but its rate along the flow does not vanish: d{}/dt = ({}) / ({})",
+                            q.name,
+                            q.name,
+                            abbreviate(&residue),
+                            abbreviate(&rate.den)
+                        ),
+                    ));
+                    continue;
+                }
+            }
+            let rate_poly = time_derivative(&value, &self.model).map_err(|e| vec![e])?;
+            out.push(DerivedQuantity {
+                name: q.name.clone(),
+                value,
+                rate: rate_poly,
+                conserved: q.conserved,
+            });
+        }
+        if errors.is_empty() {
+            Ok(out)
+        } else {
+            Err(errors)
+        }
     }
 
     /// The names of the first-order state: `theta` and the velocity coordinates.

@@ -48,6 +48,11 @@ pub struct Scope<'a> {
     pub body: &'a str,
     /// The frame vectors are resolved in.
     pub frame: Frame,
+    /// Further symbols (the kinematic quantities L, omega, a, v_A, ... of
+    /// declared quantities), looked up before the parameters.
+    pub extra: &'a [(&'a str, Value)],
+    /// Where `sqrt(...)` registers its auxiliary variables; `None`: no `sqrt`.
+    pub roots: Option<&'a std::cell::RefCell<Vec<crate::description::Aux>>>,
 }
 
 impl Scope<'_> {
@@ -87,6 +92,10 @@ impl Scope<'_> {
             }),
             ExprKind::Binary(op, a, b) => self.binary(*op, a, b, e),
             ExprKind::Call(name, args) => self.call(name, args, e),
+            ExprKind::List(_) => Err(Error::at(
+                e.loc,
+                "a list of named quantities belongs only in quantities = (...) or conserved = (...)",
+            )),
             ExprKind::Named(k, _) => Err(Error::at(
                 e.loc,
                 format!("`{k} = ...` is an option, not a value; it belongs inside a friction law such as coulomb(mu_c, smooth = eps)"),
@@ -95,6 +104,9 @@ impl Scope<'_> {
     }
 
     fn symbol(&self, name: &str, e: &Expr) -> Result<Value, Error> {
+        if let Some((_, v)) = self.extra.iter().find(|(n, _)| *n == name) {
+            return Ok(v.clone());
+        }
         if self.params.iter().any(|p| p == name) {
             return Ok(Value::Scalar(Poly::param(name)));
         }
@@ -238,6 +250,43 @@ impl Scope<'_> {
                 } else {
                     Var::Cos
                 })))
+            }
+            "sqrt" => {
+                arity(1)?;
+                let Some(roots) = self.roots else {
+                    return Err(Error::at(
+                        e.loc,
+                        "sqrt is only available in declared quantities",
+                    ));
+                };
+                let base = self.scalar(&args[0], "the argument of sqrt")?;
+                if let Some(c) = base.as_constant() {
+                    if c < num_traits::Zero::zero() {
+                        return Err(Error::at(
+                            args[0].loc,
+                            "the square root of a negative number",
+                        ));
+                    }
+                }
+                // sqrt(b) and, next to it, 1/sqrt(b), for its time derivative
+                let mut list = roots.borrow_mut();
+                let index = match list.iter().position(|a| a.root && a.base == base) {
+                    Some(i) => i,
+                    None => {
+                        list.push(crate::description::Aux {
+                            base: base.clone(),
+                            root: true,
+                            meaning: format!("sqrt({})", args[0]),
+                        });
+                        list.push(crate::description::Aux {
+                            base,
+                            root: false,
+                            meaning: format!("1/sqrt({})", args[0]),
+                        });
+                        list.len() - 2
+                    }
+                };
+                Ok(Value::Scalar(Poly::var(Var::Aux(index as u16))))
             }
             "dot" => {
                 arity(2)?;

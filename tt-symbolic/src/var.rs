@@ -137,6 +137,9 @@ pub enum Var {
     Rate(Coord),
     /// The normal force `g_n`: an unknown of the equations of motion.
     NormalForce,
+    /// A horizontal component of the contact force of a rolling body (0: along
+    /// x, 1: along y): an unknown of the equations of motion.
+    ContactForce(u8),
     /// A parameter of the body, by its field name.
     Param(Arc<str>),
     /// The reciprocal of a parameter (parameters that divide are positive),
@@ -162,7 +165,7 @@ impl Var {
 
     /// Whether this variable is an unknown of the equations of motion.
     pub fn is_unknown(&self) -> bool {
-        matches!(self, Var::Rate(_) | Var::NormalForce)
+        matches!(self, Var::Rate(_) | Var::NormalForce | Var::ContactForce(_))
     }
 }
 
@@ -175,6 +178,8 @@ impl fmt::Display for Var {
             Var::Theta => f.write_str("theta"),
             Var::Rate(c) => f.write_str(c.rate_name()),
             Var::NormalForce => f.write_str("g_n"),
+            Var::ContactForce(0) => f.write_str("F_x"),
+            Var::ContactForce(_) => f.write_str("F_y"),
             Var::Param(p) => f.write_str(p),
             Var::Reciprocal(p) => write!(f, "(1/{p})"),
             Var::Vector(c) => f.write_str(c.name()),

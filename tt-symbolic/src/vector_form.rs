@@ -45,13 +45,15 @@ fn var(c: VecCoord) -> Poly {
 impl VectorForm {
     /// Derives the vector form; `Ok(None)` when the body has none (see the module docs).
     pub fn new(description: &Description, model: &Model) -> Result<Option<VectorForm>, Error> {
-        if model.motion == Motion::Planar {
+        if model.motion == Motion::Planar || model.rolling {
             return Ok(None);
         }
         let scope = Scope {
             params: &description.params,
             body: &description.name,
             frame: Frame::Inertial,
+            extra: &[],
+            roots: None,
         };
         let Ok(a) = scope.vector(&description.contact, "the contact vector a") else {
             return Ok(None);
@@ -94,6 +96,7 @@ impl VectorForm {
                     let k = aux.len() as u16;
                     aux.push(Aux {
                         base: &v_a.dot(&v_a) + &eps2,
+                        root: false,
                         meaning: "the regularised 1/|v_A| = (|v_A|^2 + eps^2)^(-1/2)".into(),
                     });
                     mu_c * &Poly::var(Var::Aux(k))
