@@ -40,6 +40,56 @@ pub enum Command {
     /// failed: the samples up to then are still written), 2 for a bad
     /// argument, 1 for an I/O error.
     Simulate(SimulateArgs),
+    /// Draw the minimal surface F(D, lambda) of the tippe top (the paper's Fig. 3) as SVG.
+    ///
+    /// F(D, lambda) = min over z = cos(theta) in (-1, 1) of the effective
+    /// potential V(z, D, lambda) of the main equation, as a heat map over
+    /// D (the Routh function) and lambda (the Jellett integral), from lambda = 0
+    /// to 1.25 times the --lambda of the marked inversion (default 10
+    /// lambda_thres). The spinning lines theta = 0 and theta = pi, the
+    /// inversion from D_0 to D_1 and lambda_thres are marked. The parameters
+    /// default to the paper's tippe top (mu plays no part). Exits with 2 for
+    /// a bad argument, 1 if the file cannot be written.
+    Surface(SurfaceArgs),
+    /// Draw the effective potential V(cos theta, D, lambda) against theta (the paper's Fig. 4) as SVG.
+    ///
+    /// One curve for each of --curves values of D from D_0 (spinning upright)
+    /// to D_1 (spinning inverted) at the Jellett integral --lambda (default 10
+    /// lambda_thres), and the path of the minimum of V. The parameters
+    /// default to the paper's tippe top (mu plays no part). Exits with 2 for
+    /// a bad argument, 1 if the file cannot be written.
+    Potential(PotentialArgs),
+}
+
+/// The arguments of `tt surface`.
+#[derive(Debug, Clone, Args)]
+pub struct SurfaceArgs {
+    /// Write the SVG to PATH (.svg).
+    #[arg(long, value_name = "PATH", default_value = "surface.svg")]
+    pub output: PathBuf,
+    /// A tippe top parameter, KEY=VALUE (repeatable; m, g, R, alpha, I1, I3, mu).
+    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = key_value)]
+    pub params: Vec<(String, f64)>,
+    /// The Jellett integral of the marked inversion (kg m^3/s; default 10 lambda_thres).
+    #[arg(long, value_parser = positive, allow_negative_numbers = true)]
+    pub lambda: Option<f64>,
+}
+
+/// The arguments of `tt potential`.
+#[derive(Debug, Clone, Args)]
+pub struct PotentialArgs {
+    /// Write the SVG to PATH (.svg).
+    #[arg(long, value_name = "PATH", default_value = "potential.svg")]
+    pub output: PathBuf,
+    /// A tippe top parameter, KEY=VALUE (repeatable; m, g, R, alpha, I1, I3, mu).
+    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = key_value)]
+    pub params: Vec<(String, f64)>,
+    /// The Jellett integral (kg m^3/s; default 10 lambda_thres).
+    #[arg(long, value_parser = positive, allow_negative_numbers = true)]
+    pub lambda: Option<f64>,
+    /// The number of curves, D evenly spaced from D_0 to D_1 (2 to 40).
+    #[arg(long, default_value_t = 9, value_parser = clap::value_parser!(u32).range(2..=40))]
+    pub curves: u32,
 }
 
 /// The integration method of `tt simulate`.
@@ -219,6 +269,36 @@ mod tests {
             ["--method", "rk4"],
         ] {
             let mut argv = vec!["tt", "simulate"];
+            argv.extend(bad);
+            let error = Cli::try_parse_from(argv).unwrap_err();
+            assert_eq!(error.exit_code(), 2, "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn figure_defaults_and_bad_values() {
+        let cli = Cli::try_parse_from(["tt", "surface"]).unwrap();
+        let Command::Surface(args) = cli.command else {
+            panic!("not surface")
+        };
+        assert_eq!(args.output, PathBuf::from("surface.svg"));
+        assert!(args.params.is_empty() && args.lambda.is_none());
+        let cli = Cli::try_parse_from(["tt", "potential", "--param", "alpha=0.2"]).unwrap();
+        let Command::Potential(args) = cli.command else {
+            panic!("not potential")
+        };
+        assert_eq!(args.output, PathBuf::from("potential.svg"));
+        assert_eq!(args.params, [("alpha".to_string(), 0.2)]);
+        assert_eq!(args.curves, 9);
+        for bad in [
+            &["surface", "--param", "m"][..],
+            &["surface", "--lambda", "-1"],
+            &["potential", "--curves", "1"],
+            &["potential", "--curves", "x"],
+            &["potential", "--lambda", "nan"],
+            &["potential", "--frobnicate"],
+        ] {
+            let mut argv = vec!["tt"];
             argv.extend(bad);
             let error = Cli::try_parse_from(argv).unwrap_err();
             assert_eq!(error.exit_code(), 2, "{bad:?}");

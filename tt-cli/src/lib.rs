@@ -1,15 +1,19 @@
 //! The `tt` command's logic: the command line ([`cli`]), the line-by-line
 //! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
-//! integration command ([`simulate`], with its [`output`] files and [`plot`])
-//! and the table of known bodies ([`bodies`]). The binary only parses the
+//! integration command ([`simulate`], with its [`output`] files and [`plot`]),
+//! the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
+//! sharing [`figures`]) and the table of known bodies ([`bodies`]). The binary only parses the
 //! arguments and calls [`run`].
 
 pub mod bodies;
 pub mod cli;
 pub mod eval;
+pub mod figures;
 pub mod output;
 pub mod plot;
+pub mod potential;
 pub mod simulate;
+pub mod surface;
 
 use std::io::{self, Write};
 use std::process::ExitCode;
@@ -21,6 +25,12 @@ pub fn run(cli: Cli) -> ExitCode {
     match cli.command {
         Command::Eval(args) => run_eval(&args),
         Command::Simulate(args) => simulate::run_simulate(&args),
+        Command::Surface(args) => {
+            figures::run_figure("surface", || surface::surface_command(&args))
+        }
+        Command::Potential(args) => {
+            figures::run_figure("potential", || potential::potential_command(&args))
+        }
     }
 }
 

@@ -1,0 +1,289 @@
+//! End-to-end tests of `tt surface` and `tt potential`: the real binary, the
+//! SVG's text read back (axis labels, tick labels, legend values), not its pixels.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use tt_model::analysis::TippeTopAnalysis;
+
+/// Runs `tt` with `args` in `dir`.
+fn tt_in(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tt"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("start tt")
+}
+
+/// A fresh per-test temporary directory.
+fn temp_dir(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tt-figures-cli-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create the temporary directory");
+    dir
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// A text element of the SVG: its text-anchor and its content.
+struct Text {
+    anchor: String,
+    content: String,
+}
+
+/// The text elements of an SVG written by plotters.
+fn texts(svg: &str) -> Vec<Text> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|chunk| {
+            let (attributes, rest) = chunk.split_once('>')?;
+            let (content, _) = rest.split_once("</text>")?;
+            let anchor = attributes
+                .split("text-anchor=\"")
+                .nth(1)
+                .and_then(|a| a.split('"').next())
+                .unwrap_or("")
+                .to_string();
+            Some(Text {
+                anchor,
+                content: content.trim().to_string(),
+            })
+        })
+        .collect()
+}
+
+/// The numeric labels with the given anchor: "middle" for the x axis' ticks,
+/// "end" for the y axes'.
+fn ticks(texts: &[Text], anchor: &str) -> Vec<f64> {
+    texts
+        .iter()
+        .filter(|t| t.anchor == anchor)
+        .filter_map(|t| t.content.parse().ok())
+        .collect()
+}
+
+fn min_max(values: &[f64]) -> (f64, f64) {
+    values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        })
+}
+
+/// The paper's top and its inversion at lambda = 10 lambda_thres.
+fn paper() -> (TippeTopAnalysis, f64) {
+    let analysis = TippeTopAnalysis::new(&TippeTopAnalysis::paper_top()).unwrap();
+    let lambda = 10.0 * analysis.lambda_threshold().unwrap();
+    (analysis, lambda)
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-4 * a.abs().max(b.abs())
+}
+
+#[test]
+fn surface_is_written_with_its_axes_and_the_inversion() {
+    let dir = temp_dir("surface");
+    let output = tt_in(&dir, &["surface"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let svg = std::fs::read_to_string(dir.join("surface.svg")).expect("surface.svg by default");
+    let texts = texts(&svg);
+    for label in [
+        "D [kg m^2/s]",
+        "lambda [kg m^3/s]",
+        "F [J] (log scale)",
+        "spinning line theta = 0 (upright)",
+        "spinning line theta = pi (inverted)",
+    ] {
+        assert!(
+            texts.iter().any(|t| t.content == label),
+            "no text {label:?}"
+        );
+    }
+    let (analysis, lambda) = paper();
+    let ends = analysis.inversion_at_jellett(lambda).unwrap();
+    // the D axis covers the inversion from D_1 to D_0
+    let (low, high) = min_max(&ticks(&texts, "middle"));
+    assert!(
+        low <= ends.d1 && high >= ends.d0,
+        "D ticks [{low}, {high}] do not cover [{}, {}]",
+        ends.d1,
+        ends.d0
+    );
+    // the lambda axis reaches the inversion's lambda and the threshold is marked
+    let lambda_ticks = ticks(&texts, "end");
+    assert!(lambda_ticks.iter().any(|&t| t >= lambda));
+    assert!(lambda_ticks.contains(&0.0));
+    let legend = texts
+        .iter()
+        .find(|t| t.content.starts_with("inversion at lambda = "))
+        .expect("the inversion's legend");
+    let numbers: Vec<f64> = legend
+        .content
+        .split([' ', ':'])
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    assert_eq!(numbers.len(), 3, "{}", legend.content);
+    assert!(close(numbers[0], lambda), "{}", legend.content);
+    assert!(close(numbers[1], ends.d0), "{}", legend.content);
+    assert!(close(numbers[2], ends.d1), "{}", legend.content);
+    let threshold = analysis.lambda_threshold().unwrap();
+    assert!(texts
+        .iter()
+        .any(|t| t.content == format!("lambda_thres = {threshold:.4e}")));
+    // the heat map: at least one cell per grid point
+    assert!(svg.matches("<rect").count() >= 120 * 80);
+    let summary = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        summary.starts_with("tt surface: wrote surface.svg"),
+        "{summary}"
+    );
+}
+
+#[test]
+fn potential_has_curves_from_d0_to_d1_and_the_path_of_the_minimum() {
+    let dir = temp_dir("potential");
+    let path = dir.join("fig4.svg");
+    let output = tt_in(
+        &dir,
+        &[
+            "potential",
+            "--output",
+            path.to_str().unwrap(),
+            "--curves",
+            "7",
+        ],
+    );
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let svg = std::fs::read_to_string(&path).expect("the figure was written");
+    let texts = texts(&svg);
+    for label in [
+        "theta [rad]",
+        "V(cos theta, D, lambda) [J]",
+        "minimum of V (theta_min, F(D, lambda))",
+    ] {
+        assert!(
+            texts.iter().any(|t| t.content == label),
+            "no text {label:?}"
+        );
+    }
+    let (analysis, lambda) = paper();
+    let ends = analysis.inversion_at_jellett(lambda).unwrap();
+    // one legend entry per curve, D from D_0 down to D_1
+    let ds: Vec<f64> = texts
+        .iter()
+        .filter_map(|t| t.content.strip_prefix("D = "))
+        .filter_map(|t| t.split(' ').next()?.parse().ok())
+        .collect();
+    assert_eq!(ds.len(), 7, "{ds:?}");
+    assert!(close(ds[0], ends.d0) && close(ds[6], ends.d1), "{ds:?}");
+    assert!(ds.windows(2).all(|w| w[1] < w[0]), "{ds:?}");
+    // theta over (0, pi)
+    let (low, high) = min_max(&ticks(&texts, "middle"));
+    assert!((0.0..0.5).contains(&low) && high > 2.5 && high <= std::f64::consts::PI);
+    // V spans the minima from F(D_1) (inverted) to F(D_0) (upright)
+    let f0 = analysis.minimal_surface(ends.d0, lambda).unwrap().value;
+    let f1 = analysis.minimal_surface(ends.d1, lambda).unwrap().value;
+    let span = f0 - f1;
+    let (low, high) = min_max(&ticks(&texts, "end"));
+    assert!(
+        high >= f0 && high <= f0 + 0.6 * span,
+        "V ticks up to {high}, F(D_0) = {f0}"
+    );
+    assert!(
+        low >= f1 - 0.1 * span && low <= f1 + 0.2 * span,
+        "V ticks from {low}, F(D_1) = {f1}"
+    );
+    let summary = String::from_utf8_lossy(&output.stdout);
+    assert!(summary.contains("7 curves"), "{summary}");
+}
+
+#[test]
+fn figures_follow_the_parameters_and_lambda() {
+    let dir = temp_dir("params");
+    let output = tt_in(
+        &dir,
+        &["potential", "--param", "alpha=0.2", "--lambda", "2e-5"],
+    );
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let svg = std::fs::read_to_string(dir.join("potential.svg")).expect("potential.svg by default");
+    let mut top = TippeTopAnalysis::paper_top();
+    top.alpha = 0.2;
+    let ends = TippeTopAnalysis::new(&top)
+        .unwrap()
+        .inversion_at_jellett(2e-5)
+        .unwrap();
+    assert!(svg.contains(&format!("D = {:.4e} kg m^2/s", ends.d0)));
+    assert!(svg.contains(&format!("D = {:.4e} kg m^2/s", ends.d1)));
+    // without a threshold, --lambda makes the surface all the same
+    let output = tt_in(
+        &dir,
+        &[
+            "surface", "--param", "I1=5e-6", "--lambda", "1e-5", "--output", "flat.svg",
+        ],
+    );
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(dir.join("flat.svg").exists());
+}
+
+/// Asserts a usage error: exit status 2, a message, no panic, no figure.
+fn assert_usage_error(dir: &Path, args: &[&str], expected: &str) {
+    let output = tt_in(dir, args);
+    let message = stderr(&output);
+    assert_eq!(output.status.code(), Some(2), "{args:?}: {message}");
+    assert!(message.contains(expected), "{args:?}: {message}");
+    assert!(!message.contains("panicked"), "{args:?}: {message}");
+}
+
+#[test]
+fn bad_input_is_a_usage_error() {
+    let dir = temp_dir("bad");
+    for figure in ["surface", "potential"] {
+        assert_usage_error(
+            &dir,
+            &[figure, "--param", "mass=1"],
+            "unknown param key \"mass\"",
+        );
+        assert_usage_error(
+            &dir,
+            &[figure, "--param", "alpha=1.5"],
+            "alpha = 1.5 must be in [0, 1)",
+        );
+        assert_usage_error(
+            &dir,
+            &[figure, "--param", "R=0"],
+            "R = 0 must be a finite number > 0",
+        );
+        assert_usage_error(
+            &dir,
+            &[figure, "--param", "m=x"],
+            "the value of m is not a number",
+        );
+        assert_usage_error(&dir, &[figure, "--param", "I1=5e-6"], "pass --lambda");
+        assert_usage_error(
+            &dir,
+            &[figure, "--lambda", "-1"],
+            "must be a finite number > 0",
+        );
+        assert_usage_error(
+            &dir,
+            &[figure, "--output", "figure.png"],
+            "use a path ending in .svg",
+        );
+        assert_usage_error(&dir, &[figure, "--bogus"], "--bogus");
+    }
+    assert_usage_error(&dir, &["potential", "--curves", "1"], "--curves");
+    assert_usage_error(&dir, &["potential", "--curves", "100"], "--curves");
+    let written: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+    assert!(written.is_empty(), "a bad command wrote {written:?}");
+}
+
+#[test]
+fn an_unwritable_output_is_an_io_error() {
+    let dir = temp_dir("io");
+    let output = tt_in(&dir, &["surface", "--output", "no/such/dir/surface.svg"]);
+    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
+    assert!(!stderr(&output).contains("panicked"));
+}
