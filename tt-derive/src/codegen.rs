@@ -288,7 +288,29 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
     let energy_item = if declared("energy") {
         quote!()
     } else {
+        let rate = match tt_symbolic::mechanics::time_derivative(&d.energy, &d.model) {
+            Ok(rate) => rate,
+            Err(e) => {
+                let message = e.message;
+                return quote!(::core::compile_error!(#message););
+            }
+        };
+        let rate_program = Program::rates_of(d, &[("energy_rate", &rate)]);
+        let rate_emitter = Emitter {
+            program: &rate_program,
+            hoisted: None,
+        };
+        let (rate_body, rate_out) = rate_emitter.emit(&["energy_rate"]);
+        let rate_out = &rate_out[0];
         quote! {
+            /// The time derivative of the total energy along the derived flow (for a
+            /// friction law F_f it is F_f . v_A).
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn energy_rate(&self, state: &#state_ty) -> f64 {
+                #rate_body
+                #rate_out
+            }
+
             /// The total energy `E = 1/2 m |s'|^2 + 1/2 omega . L + m g s . ez`, with the
             /// height of the centre of mass `s . ez = -a . ez` from the contact constraint.
             #[allow(non_snake_case, unused_variables, clippy::all)]
