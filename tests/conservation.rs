@@ -8,31 +8,6 @@ use support::*;
 use tt_model::{ContactBody, EulerState, GlidingHst, TippeTop};
 use tt_symbolic::{Derivation, Description, Poly, RationalFn, Var};
 
-/// d/dt q(y) along dy/dt = f(y) by central differences with one Richardson
-/// step (error O(h^4)), and the size of the change that h resolves, to scale
-/// the tolerance: `(rate, |q| / h)`.
-fn rate_along<B: ContactBody>(body: &B, y: &[f64; 6], q: impl Fn(&[f64; 6]) -> f64) -> (f64, f64) {
-    let mut f = [0.0; 6];
-    body.rhs(y, &mut f);
-    let speed = y
-        .iter()
-        .zip(&f)
-        .map(|(yi, fi)| fi.abs() / yi.abs().max(1e-2))
-        .fold(0.0, f64::max);
-    let h = 1e-3 / speed;
-    let central = |h: f64| {
-        let mut plus = *y;
-        let mut minus = *y;
-        for i in 0..6 {
-            plus[i] += h * f[i];
-            minus[i] -= h * f[i];
-        }
-        (q(&plus) - q(&minus)) / (2.0 * h)
-    };
-    let d = (4.0 * central(h / 2.0) - central(h)) / 3.0;
-    (d, q(y).abs() * speed)
-}
-
 fn speed_squared(s: &EulerState) -> f64 {
     s.nu_x * s.nu_x + s.nu_y * s.nu_y
 }

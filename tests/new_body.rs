@@ -90,30 +90,6 @@ fn without_coulomb_friction_it_is_the_tippe_top() {
     }
 }
 
-/// d/dt q along the flow by Richardson-extrapolated central differences.
-fn rate_along<B: ContactBody>(b: &B, y: &[f64; 6], q: impl Fn(&[f64; 6]) -> f64) -> (f64, f64) {
-    let mut f = [0.0; 6];
-    b.rhs(y, &mut f);
-    let speed = y
-        .iter()
-        .zip(&f)
-        .map(|(yi, fi)| fi.abs() / yi.abs().max(1e-2))
-        .fold(0.0, f64::max);
-    let h = 1e-3 / speed;
-    let central = |h: f64| {
-        let (mut p, mut m) = (*y, *y);
-        for i in 0..6 {
-            p[i] += h * f[i];
-            m[i] -= h * f[i];
-        }
-        (q(&p) - q(&m)) / (2.0 * h)
-    };
-    (
-        (4.0 * central(h / 2.0) - central(h)) / 3.0,
-        q(y).abs() * speed,
-    )
-}
-
 #[test]
 fn coulomb_friction_dissipates_as_its_law_says() {
     let mut r = rng(0xC1);

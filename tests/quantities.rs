@@ -48,7 +48,8 @@ fn routh_and_rolling_energy_change_as_eom_tt_diff_says() {
         }
         // the generated energy rate is -mu g_n |v_A|^2
         let expected = -b.mu * rates.g_n * (s.nu_x * s.nu_x + s.nu_y * s.nu_y);
-        let power = b.I3 * (s.omega3 * rates.omega3_dot).abs() + b.I1 * (s.theta_dot * rates.theta_ddot).abs();
+        let power = b.I3 * (s.omega3 * rates.omega3_dot).abs()
+            + b.I1 * (s.theta_dot * rates.theta_ddot).abs();
         assert!(
             relative_difference(b.energy_rate(&s), expected, power) < 1e-9,
             "case {case}: dE/dt generated {}, -mu g_n |v_A|^2 = {expected}",

@@ -5,7 +5,8 @@
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use tt_model::{
-    EccentricCylinder, EulerRates, EulerState, GlidingHst, PlanarRates, PlanarState, TippeTop,
+    ContactBody, EccentricCylinder, EulerRates, EulerState, GlidingHst, PlanarRates, PlanarState,
+    TippeTop,
 };
 
 /// The number of random cases each property is checked on.
@@ -180,4 +181,34 @@ pub fn relative_difference(a: f64, b: f64, scale: f64) -> f64 {
         return 0.0;
     }
     d / a.abs().max(b.abs()).max(scale)
+}
+
+/// d/dt q(y) along dy/dt = f(y) (the body's generated right-hand side), by
+/// central differences with one Richardson step (error O(h^4)), and the size
+/// of the change that h resolves, to scale tolerances: `(rate, |q| / h)`.
+pub fn rate_along<B: ContactBody>(
+    body: &B,
+    y: &[f64; 6],
+    q: impl Fn(&[f64; 6]) -> f64,
+) -> (f64, f64) {
+    let mut f = [0.0; 6];
+    body.rhs(y, &mut f);
+    let speed = y
+        .iter()
+        .zip(&f)
+        .map(|(yi, fi)| fi.abs() / yi.abs().max(1e-2))
+        .fold(0.0, f64::max);
+    let h = 1e-3 / speed;
+    let central = |h: f64| {
+        let (mut plus, mut minus) = (*y, *y);
+        for i in 0..6 {
+            plus[i] += h * f[i];
+            minus[i] -= h * f[i];
+        }
+        (q(&plus) - q(&minus)) / (2.0 * h)
+    };
+    (
+        (4.0 * central(h / 2.0) - central(h)) / 3.0,
+        q(y).abs() * speed,
+    )
 }

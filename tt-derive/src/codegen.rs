@@ -168,6 +168,23 @@ impl Emitter<'_> {
     }
 }
 
+/// The statements and the row-major entries of the Jacobian of the outputs
+/// `names` of `program` with respect to `inputs`.
+fn jacobian(program: &Program, names: &[&str], inputs: &[Var]) -> (TokenStream, Vec<TokenStream>) {
+    let mut with_jacobian = program.clone();
+    with_jacobian.add_jacobian(names, inputs);
+    let entries: Vec<String> = names
+        .iter()
+        .flat_map(|n| inputs.iter().map(move |x| format!("d({n})/d({x})")))
+        .collect();
+    let refs: Vec<&str> = entries.iter().map(String::as_str).collect();
+    Emitter {
+        program: &with_jacobian,
+        hoisted: None,
+    }
+    .emit(&refs)
+}
+
 /// All generated items for a body.
 pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) -> TokenStream {
     // a declared quantity of the same name replaces the generated function
@@ -223,18 +240,7 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
     let inputs: Vec<Var> = std::iter::once(Var::Theta)
         .chain(d.coords.iter().map(|&c| Var::State(c)))
         .collect();
-    let mut with_jacobian = rates.clone();
-    with_jacobian.add_jacobian(&derivative_names, &inputs);
-    let jacobian_names: Vec<String> = derivative_names
-        .iter()
-        .flat_map(|n| inputs.iter().map(move |x| format!("d({n})/d({x})")))
-        .collect();
-    let jacobian_refs: Vec<&str> = jacobian_names.iter().map(String::as_str).collect();
-    let je = Emitter {
-        program: &with_jacobian,
-        hoisted: None,
-    };
-    let (jacobian_body, jacobian_outs) = je.emit(&jacobian_refs);
+    let (jacobian_body, jacobian_outs) = jacobian(&rates, &derivative_names, &inputs);
     let n_state = inputs.len();
     let jacobian_len = n_state * n_state;
     // row 0 is d(theta)/dt = theta_dot
@@ -566,18 +572,7 @@ pub fn vector_form(
         .iter()
         .map(|&c| Var::Vector(c))
         .collect();
-    let mut with_jacobian = rates.clone();
-    with_jacobian.add_jacobian(&names, &inputs);
-    let jacobian_names: Vec<String> = names
-        .iter()
-        .flat_map(|n| inputs.iter().map(move |x| format!("d({n})/d({x})")))
-        .collect();
-    let jacobian_refs: Vec<&str> = jacobian_names.iter().map(String::as_str).collect();
-    let je = Emitter {
-        program: &with_jacobian,
-        hoisted: None,
-    };
-    let (jacobian_body, jacobian_outs) = je.emit(&jacobian_refs);
+    let (jacobian_body, jacobian_outs) = jacobian(&rates, &names, &inputs);
 
     let hoisted = rates.hoisted(&with_g_n);
     let slots: HashMap<NodeId, usize> = hoisted.iter().enumerate().map(|(i, &k)| (k, i)).collect();
