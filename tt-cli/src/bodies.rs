@@ -2,7 +2,7 @@
 //! concrete body types of `tt_model`.
 
 use clap::ValueEnum;
-use tt_model::{EccentricCylinder, GlidingHst, TippeTop};
+use tt_model::{EccentricCylinder, GlidingHst, RollingTippeTop, TippeTop};
 
 use crate::eval::{self, BodySet, Request};
 
@@ -19,14 +19,18 @@ pub enum BodyName {
     /// The eccentric cylinder, a planar body (tt_model::EccentricCylinder).
     #[value(name = "eccentric-cylinder")]
     EccentricCylinder,
+    /// The tippe top rolling without gliding (tt_model::RollingTippeTop).
+    #[value(name = "rolling-tippe-top")]
+    RollingTippeTop,
 }
 
 impl BodyName {
     /// Every body, in the order help and error messages list them.
-    pub const ALL: [BodyName; 3] = [
+    pub const ALL: [BodyName; 4] = [
         BodyName::TippeTop,
         BodyName::GlidingHst,
         BodyName::EccentricCylinder,
+        BodyName::RollingTippeTop,
     ];
 
     /// The body's name on the command line and in input lines.
@@ -35,13 +39,19 @@ impl BodyName {
             BodyName::TippeTop => "tippe-top",
             BodyName::GlidingHst => "gliding-hst",
             BodyName::EccentricCylinder => "eccentric-cylinder",
+            BodyName::RollingTippeTop => "rolling-tippe-top",
         }
     }
 }
 
 impl BodySet for BodyName {
     fn names() -> &'static [&'static str] {
-        &["tippe-top", "gliding-hst", "eccentric-cylinder"]
+        &[
+            "tippe-top",
+            "gliding-hst",
+            "eccentric-cylinder",
+            "rolling-tippe-top",
+        ]
     }
 
     fn from_name(name: &str) -> Option<Self> {
@@ -53,6 +63,7 @@ impl BodySet for BodyName {
             BodyName::TippeTop => eval::answer::<TippeTop>(request),
             BodyName::GlidingHst => eval::answer::<GlidingHst>(request),
             BodyName::EccentricCylinder => eval::answer::<EccentricCylinder>(request),
+            BodyName::RollingTippeTop => eval::answer::<RollingTippeTop>(request),
         }
     }
 }

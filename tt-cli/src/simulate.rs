@@ -11,7 +11,7 @@ use indicatif::ProgressBar;
 use tt_model::simulate::{
     simulate_observed, EulerForm, InputError, Method, Options, Outcome, Sample, VectorEquations,
 };
-use tt_model::{ContactBody, EccentricCylinder, GlidingHst, TippeTop, VectorForm};
+use tt_model::{ContactBody, EccentricCylinder, GlidingHst, RollingTippeTop, TippeTop, VectorForm};
 
 use crate::bodies::BodyName;
 use crate::cli::{FormName, MethodName, SimulateArgs};
@@ -75,10 +75,14 @@ fn default_parameter(body: BodyName, name: &str, given: &dyn Fn(&str) -> f64) ->
         (_, "m") => 0.02,
         (_, "g") => 9.81,
         (_, "mu") => 0.3,
-        (BodyName::TippeTop | BodyName::EccentricCylinder, "R") => 0.02,
-        (BodyName::TippeTop | BodyName::EccentricCylinder, "alpha") => 0.3,
-        (BodyName::TippeTop, "I1") => 235.0 / 625.0 * m() * given("R").powi(2),
-        (BodyName::TippeTop, "I3") => 0.4 * m() * given("R").powi(2),
+        (BodyName::TippeTop | BodyName::RollingTippeTop | BodyName::EccentricCylinder, "R") => 0.02,
+        (BodyName::TippeTop | BodyName::RollingTippeTop | BodyName::EccentricCylinder, "alpha") => {
+            0.3
+        }
+        (BodyName::TippeTop | BodyName::RollingTippeTop, "I1") => {
+            235.0 / 625.0 * m() * given("R").powi(2)
+        }
+        (BodyName::TippeTop | BodyName::RollingTippeTop, "I3") => 0.4 * m() * given("R").powi(2),
         (BodyName::GlidingHst, "l") => 0.02,
         (BodyName::GlidingHst, "I1") => 235.0 / 625.0 * m() * given("l").powi(2),
         (BodyName::GlidingHst, "I3") => 0.4 * m() * given("l").powi(2),
@@ -192,13 +196,18 @@ pub fn simulate_command(args: &SimulateArgs) -> Result<Simulation, SimulateError
         BodyName::GlidingHst => {
             simulate_body::<GlidingHst>(args, vector_runner::<GlidingHst>(args))?
         }
-        BodyName::EccentricCylinder => {
+        BodyName::EccentricCylinder | BodyName::RollingTippeTop => {
             if args.form == Some(FormName::Vector) {
-                return Err(SimulateError::Usage(
-                    "--form vector: the eccentric cylinder moves in a plane and has only the Euler form".into(),
-                ));
+                return Err(SimulateError::Usage(format!(
+                    "--form vector: the {} has only the Euler form",
+                    args.body.name()
+                )));
             }
-            simulate_body::<EccentricCylinder>(args, None)?
+            if args.body == BodyName::EccentricCylinder {
+                simulate_body::<EccentricCylinder>(args, None)?
+            } else {
+                simulate_body::<RollingTippeTop>(args, None)?
+            }
         }
     };
     if let (Some(path), Some(format)) = (&args.output, format) {
@@ -400,6 +409,7 @@ mod tests {
                 BodyName::TippeTop => TippeTop::PARAMETERS,
                 BodyName::GlidingHst => GlidingHst::PARAMETERS,
                 BodyName::EccentricCylinder => EccentricCylinder::PARAMETERS,
+                BodyName::RollingTippeTop => RollingTippeTop::PARAMETERS,
             };
             let parameters = values(names, &[], "param", body, &|n, g| {
                 default_parameter(body, n, g)

@@ -199,7 +199,7 @@ fn mixed_good_and_bad_lines() {
     assert_outputs(&lines[7], EccentricCylinder::OUTPUTS);
     assert_eq!(
         error_of(&lines[8]),
-        "line 10: unknown body \"egg\"; expected one of tippe-top, gliding-hst, eccentric-cylinder"
+        "line 10: unknown body \"egg\"; expected one of tippe-top, gliding-hst, eccentric-cylinder, rolling-tippe-top"
     );
     assert_eq!(error_of(&lines[9]), "line 11: missing \"params\"");
     assert_outputs(&lines[10], TippeTop::OUTPUTS);

@@ -219,3 +219,43 @@ fn bad_flags_and_values_are_usage_errors() {
     );
     assert_usage_error(&tt(&["simulate", "--plot", "run.png"]), ".svg");
 }
+
+#[test]
+fn the_rolling_top_simulates_and_keeps_its_energy() {
+    let output = tt(&[
+        "simulate",
+        "--body",
+        "rolling-tippe-top",
+        "--init",
+        "theta=1.0",
+        "--init",
+        "phi_dot=10",
+        "--init",
+        "omega3=20",
+        "--t-end",
+        "0.2",
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = stdout(&output);
+    assert!(
+        text.contains("stop: the run reached its end time"),
+        "{text}"
+    );
+    // rolling conserves the energy: the loss is rounding, far below a joule's millionth
+    let lost: f64 = text
+        .lines()
+        .find_map(|l| l.strip_prefix("energy lost: "))
+        .and_then(|l| l.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .expect("the summary gives the energy lost");
+    assert!(lost.abs() < 1e-12, "energy lost {lost}");
+    // it has no vector form
+    let output = tt(&[
+        "simulate",
+        "--body",
+        "rolling-tippe-top",
+        "--form",
+        "vector",
+    ]);
+    assert_eq!(output.status.code(), Some(2));
+}
