@@ -29,6 +29,31 @@ pub const KEYS: [&str; 8] = [
     "conserved",
 ];
 
+/// The generated functions a declared quantity may not be named like
+/// (`energy` and `jellett` may: they replace the generated ones).
+const TAKEN: [&str; 20] = [
+    "rates",
+    "g_n",
+    "g_n_denominator",
+    "prepare",
+    "jacobian",
+    "parameters",
+    "from_parameters",
+    "rhs",
+    "outputs",
+    "description",
+    "vector_rates",
+    "vector_g_n",
+    "vector_g_n_denominator",
+    "vector_energy",
+    "vector_jellett",
+    "vector_jacobian",
+    "to_vector_state",
+    "to_euler_state",
+    "prepare_vector",
+    "normal_force",
+];
+
 /// A quantity the description declares: a function of the state, and whether
 /// it is claimed conserved (which the macro then proves, or refuses).
 #[derive(Debug, Clone, PartialEq)]
@@ -126,6 +151,12 @@ impl Description {
             for item in items {
                 match item.kind {
                     ExprKind::Named(name, expr) => {
+                        if TAKEN.contains(&name.as_str()) || name.ends_with("_rate") {
+                            errors.push(Error::at(
+                                item.loc,
+                                format!("`{name}` names a generated function (or a quantity's rate); call the quantity something else"),
+                            ));
+                        }
                         if declared.iter().any(|q: &Quantity| q.name == name) {
                             errors.push(Error::at(item.loc, format!("the quantity `{name}` is declared twice")));
                         }
