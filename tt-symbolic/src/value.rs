@@ -26,6 +26,9 @@ impl Value {
     }
 }
 
+/// The largest exponent a description may write (the expansion is exact).
+pub const MAX_EXPONENT: u32 = 32;
+
 /// The frame vectors a description may use.
 pub const FRAME_VECTORS: [&str; 6] = ["e1", "e2", "e3", "ez", "x", "y"];
 
@@ -168,6 +171,12 @@ impl Scope<'_> {
                         "the exponent must be a non-negative integer constant",
                     )
                 })?;
+            if n > MAX_EXPONENT {
+                return Err(Error::at(
+                    b.loc,
+                    format!("the exponent {n} is too large: a description's powers go up to {MAX_EXPONENT}"),
+                ));
+            }
             return Ok(Value::Scalar(base.pow(n)));
         }
         if op == BinOp::Div {
