@@ -259,3 +259,17 @@ fn the_rolling_top_simulates_and_keeps_its_energy() {
     ]);
     assert_eq!(output.status.code(), Some(2));
 }
+
+#[test]
+fn an_impossible_parameter_is_refused_with_its_rule() {
+    let output = tt(&["simulate", "--param", "m=-1"]);
+    assert_eq!(output.status.code(), Some(2));
+    let message = stderr(&output);
+    assert!(
+        message.contains("the parameter m = -1 breaks the rule m > 0"),
+        "{message}"
+    );
+    let output = tt(&["simulate", "--param", "alpha=1.2"]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(stderr(&output).contains("alpha < 1"), "{}", stderr(&output));
+}

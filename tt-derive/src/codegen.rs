@@ -374,6 +374,52 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         quote!()
     };
     let text = description.to_string();
+    // the rules on the parameter values
+    let rule_polys: Vec<(String, &tt_symbolic::Poly)> = d
+        .model
+        .rules
+        .iter()
+        .enumerate()
+        .flat_map(|(i, r)| [(format!("l{i}"), &r.lhs), (format!("r{i}"), &r.rhs)])
+        .collect();
+    let rule_refs: Vec<(&str, &tt_symbolic::Poly)> =
+        rule_polys.iter().map(|(n, p)| (n.as_str(), *p)).collect();
+    let rule_program = Program::functions(d, &rule_refs);
+    let rule_emitter = Emitter {
+        program: &rule_program,
+        hoisted: None,
+    };
+    let mut rule_checks = TokenStream::new();
+    for (i, r) in d.model.rules.iter().enumerate() {
+        let (body, outs) = rule_emitter.emit(&[format!("l{i}").as_str(), format!("r{i}").as_str()]);
+        let (l, rr) = (&outs[0], &outs[1]);
+        let holds = match r.op {
+            tt_symbolic::expr::CmpOp::Lt => quote!(#l < #rr),
+            tt_symbolic::expr::CmpOp::Le => quote!(#l <= #rr),
+            tt_symbolic::expr::CmpOp::Gt => quote!(#l > #rr),
+            tt_symbolic::expr::CmpOp::Ge => quote!(#l >= #rr),
+        };
+        let subject = &r.subject;
+        let value = if d.model.params.contains(subject) {
+            let id = format_ident!("{}", subject);
+            quote!(self.#id)
+        } else {
+            quote!(::core::f64::NAN)
+        };
+        let rule = &r.text;
+        rule_checks.extend(quote! {
+            {
+                #body
+                if !(#holds) {
+                    return ::core::result::Result::Err(::tt_model::ParameterError::Invalid {
+                        parameter: #subject,
+                        value: #value,
+                        rule: #rule,
+                    });
+                }
+            }
+        });
+    }
 
     quote! {
         impl #ident {
@@ -395,6 +441,21 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
                 jac[1] = 1.0;
                 #( jac[#jacobian_slots] = #jacobian_outs; )*
                 jac
+            }
+
+            /// Checks the parameter values: every one finite, and the rules the physics
+            /// implies or the description requires (positive mass, gravity and moments of
+            /// inertia, I3 <= 2 I1, non-negative friction, ...). `from_parameters` calls it.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn validate(&self) -> ::core::result::Result<(), ::tt_model::ParameterError> {
+                #( if !self.#fields.is_finite() {
+                    return ::core::result::Result::Err(::tt_model::ParameterError::NotFinite {
+                        parameter: #field_names,
+                        value: self.#fields,
+                    });
+                } )*
+                #rule_checks
+                ::core::result::Result::Ok(())
             }
 
             /// The normal force `g_n` at `state`, from the contact constraint
@@ -481,7 +542,9 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
                         got: values.len(),
                     });
                 }
-                ::core::result::Result::Ok(Self { #( #fields: values[#indices] ),* })
+                let body = Self { #( #fields: values[#indices] ),* };
+                body.validate()?;
+                ::core::result::Result::Ok(body)
             }
 
             fn parameters(&self) -> ::std::vec::Vec<f64> {

@@ -4,7 +4,7 @@
 use proc_macro2::TokenStream;
 use quote::ToTokens;
 use tt_symbolic::error::Loc;
-use tt_symbolic::expr::{parse_decimal, BinOp, Expr, ExprKind};
+use tt_symbolic::expr::{parse_decimal, BinOp, CmpOp, Expr, ExprKind};
 
 /// The tokens each engine location stands for.
 #[derive(Default)]
@@ -77,6 +77,18 @@ pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
                 syn::BinOp::Sub(_) => BinOp::Sub,
                 syn::BinOp::Mul(_) => BinOp::Mul,
                 syn::BinOp::Div(_) => BinOp::Div,
+                syn::BinOp::Lt(_) | syn::BinOp::Le(_) | syn::BinOp::Gt(_) | syn::BinOp::Ge(_) => {
+                    let op = match b.op {
+                        syn::BinOp::Lt(_) => CmpOp::Lt,
+                        syn::BinOp::Le(_) => CmpOp::Le,
+                        syn::BinOp::Gt(_) => CmpOp::Gt,
+                        _ => CmpOp::Ge,
+                    };
+                    return Ok(Expr::new(
+                        ExprKind::Compare(op, Box::new(expr(&b.left, locs)?), Box::new(expr(&b.right, locs)?)),
+                        loc,
+                    ));
+                }
                 syn::BinOp::BitXor(_) => {
                     return Err(syn::Error::new_spanned(
                         b.op,

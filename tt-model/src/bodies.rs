@@ -11,6 +11,7 @@ use crate::ContactBody;
     contact = R * (alpha * e3 - ez),
     inertia = axisymmetric(I1, I3),
     friction = viscous(mu),
+    requires = (alpha >= 0, alpha < 1),
     conserved = (jellett = -dot(L, a)),
     quantities = (
         rolling_energy = 0.5 * m * dot(cross(omega, a), cross(omega, a)) + 0.5 * dot(omega, L) + m * g * dot(s, ez),
@@ -68,6 +69,7 @@ pub struct GlidingHst {
     inertia = planar(I),
     friction = viscous(mu),
     motion = planar,
+    requires = (alpha >= 0, alpha < 1),
 )]
 pub struct EccentricCylinder {
     /// Mass (kg).
@@ -91,6 +93,7 @@ pub struct EccentricCylinder {
     contact = R * (alpha * e3 - ez),
     inertia = axisymmetric(I1, I3),
     friction = rolling,
+    requires = (alpha >= 0, alpha < 1),
     conserved = (
         energy = 0.5 * m * dot(cross(omega, a), cross(omega, a)) + 0.5 * dot(omega, L) + m * g * dot(s, ez),
         jellett = -dot(L, a),

@@ -117,6 +117,22 @@ pub enum ParameterError {
         /// How many values were given.
         got: usize,
     },
+    /// A parameter is NaN or infinite.
+    NotFinite {
+        /// The parameter.
+        parameter: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A rule on the parameters does not hold.
+    Invalid {
+        /// The parameter the rule is about.
+        parameter: &'static str,
+        /// Its value.
+        value: f64,
+        /// The rule, as the description or the physics states it.
+        rule: &'static str,
+    },
 }
 
 impl fmt::Display for ParameterError {
@@ -124,6 +140,22 @@ impl fmt::Display for ParameterError {
         match self {
             ParameterError::WrongCount { expected, got } => {
                 write!(f, "expected {expected} parameter values, got {got}")
+            }
+            ParameterError::NotFinite { parameter, value } => {
+                write!(
+                    f,
+                    "the parameter {parameter} = {value} is not a finite number"
+                )
+            }
+            ParameterError::Invalid {
+                parameter,
+                value,
+                rule,
+            } => {
+                write!(
+                    f,
+                    "the parameter {parameter} = {value} breaks the rule {rule}"
+                )
             }
         }
     }

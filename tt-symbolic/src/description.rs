@@ -18,7 +18,7 @@ use crate::vector::Vec3;
 use std::fmt;
 
 /// The keys a description may have.
-pub const KEYS: [&str; 8] = [
+pub const KEYS: [&str; 9] = [
     "contact",
     "inertia",
     "friction",
@@ -27,7 +27,23 @@ pub const KEYS: [&str; 8] = [
     "gravity",
     "quantities",
     "conserved",
+    "requires",
 ];
+
+/// A rule on the parameter values, checked when a body is constructed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rule {
+    /// The left side.
+    pub lhs: Poly,
+    /// The comparison.
+    pub op: crate::expr::CmpOp,
+    /// The right side.
+    pub rhs: Poly,
+    /// The rule as a physicist reads it (`m > 0`, `I3 <= 2*I1`, `alpha < 1`).
+    pub text: String,
+    /// The parameter the rule is about, named in the error.
+    pub subject: String,
+}
 
 /// The generated functions a declared quantity may not be named like
 /// (`energy` and `jellett` may: they replace the generated ones).
@@ -90,6 +106,8 @@ pub struct Description {
     pub gravity: Expr,
     /// The declared quantities (`quantities = (...)`, `conserved = (...)`).
     pub quantities: Vec<Quantity>,
+    /// Further rules on the parameter values (`requires = (alpha >= 0, alpha < 1)`).
+    pub requires: Vec<Expr>,
 }
 
 /// One `key = value` entry as written.
@@ -114,7 +132,7 @@ impl Description {
         whole: Loc,
     ) -> Result<Description, Vec<Error>> {
         let mut errors = Vec::new();
-        let mut slots: [Option<Expr>; 8] = Default::default();
+        let mut slots: [Option<Expr>; 9] = Default::default();
         // keys an unknown key looks like: not reported missing as well
         let mut suggested: Vec<&str> = Vec::new();
         for entry in entries {
@@ -140,7 +158,16 @@ impl Description {
                 }
             }
         }
-        let [contact, inertia, friction, motion, mass, gravity, quantities, conserved] = slots;
+        let [contact, inertia, friction, motion, mass, gravity, quantities, conserved, requires] =
+            slots;
+        let requires: Vec<Expr> = match requires {
+            Some(Expr {
+                kind: ExprKind::List(items),
+                ..
+            }) => items,
+            Some(one) => vec![one],
+            None => Vec::new(),
+        };
         let mut declared = Vec::new();
         for (list, is_conserved) in [(quantities, false), (conserved, true)] {
             let Some(list) = list else { continue };
@@ -211,6 +238,7 @@ impl Description {
                 mass,
                 gravity,
                 quantities: declared,
+                requires,
             })
         } else {
             Err(errors)
@@ -369,7 +397,18 @@ impl Description {
             (Some(contact), Some(inertia), Some(friction), Some(mass), Some(gravity))
                 if errors.is_empty() =>
             {
+                let rules = self.rules(
+                    &scope, &contact, &inertia, &friction, &aux, &mass, &gravity, motion,
+                );
+                let rules = match rules {
+                    Ok(r) => r,
+                    Err(mut e) => {
+                        errors.append(&mut e);
+                        return Err(errors);
+                    }
+                };
                 Ok(Model {
+                    rules,
                     name: self.name.clone(),
                     params: self.params.clone(),
                     contact,
@@ -389,11 +428,158 @@ impl Description {
     }
 }
 
+impl Description {
+    /// The rules on the parameter values (see [`Model::rules`]).
+    #[allow(clippy::too_many_arguments)]
+    fn rules(
+        &self,
+        scope: &Scope<'_>,
+        contact: &Vec3,
+        inertia: &Inertia,
+        friction: &[FrictionTerm],
+        aux: &[Aux],
+        mass: &Poly,
+        gravity: &Poly,
+        motion: Motion,
+    ) -> Result<Vec<Rule>, Vec<Error>> {
+        use crate::expr::CmpOp;
+        let subject = |p: &Poly| {
+            p.vars()
+                .into_iter()
+                .find_map(|v| match v {
+                    Var::Param(n) => Some(n.to_string()),
+                    _ => None,
+                })
+                .unwrap_or_default()
+        };
+        let mut rules: Vec<Rule> = Vec::new();
+        let mut push = |lhs: Poly, op: CmpOp, rhs: Poly, text: String| {
+            if (lhs.as_constant().is_some() && rhs.as_constant().is_some())
+                || rules.iter().any(|r| r.text == text)
+            {
+                return;
+            }
+            let who = if lhs.as_constant().is_some() {
+                subject(&rhs)
+            } else {
+                subject(&lhs)
+            };
+            rules.push(Rule {
+                lhs,
+                op,
+                rhs,
+                text,
+                subject: who,
+            });
+        };
+        push(
+            mass.clone(),
+            CmpOp::Gt,
+            Poly::zero(),
+            format!("{} > 0", self.mass),
+        );
+        push(
+            gravity.clone(),
+            CmpOp::Gt,
+            Poly::zero(),
+            format!("{} > 0", self.gravity),
+        );
+        if let ExprKind::Call(_, args) = &self.inertia.kind {
+            for (poly, arg) in [&inertia.i1, &inertia.i3].into_iter().zip(args.iter()) {
+                push(poly.clone(), CmpOp::Gt, Poly::zero(), format!("{arg} > 0"));
+            }
+            if motion == Motion::Spatial && args.len() >= 2 {
+                push(
+                    inertia.i3.clone(),
+                    CmpOp::Le,
+                    inertia.i1.scale(&crate::poly::int(2)),
+                    format!("{} <= 2*{} (the moments of inertia of a rigid body obey the triangle inequality)", args[args.len() - 1], args[0]),
+                );
+            }
+        }
+        for term in friction {
+            match term {
+                FrictionTerm::Viscous { mu } => {
+                    push(mu.clone(), CmpOp::Ge, Poly::zero(), format!("{mu} >= 0"))
+                }
+                FrictionTerm::Coulomb { mu_c, aux: k } => {
+                    push(
+                        mu_c.clone(),
+                        CmpOp::Ge,
+                        Poly::zero(),
+                        format!("{mu_c} >= 0"),
+                    );
+                    if let Some(def) = aux.get(*k as usize) {
+                        let eps2 = def
+                            .base
+                            .substitute(&Var::State(crate::var::Coord::NuX), &Poly::zero())
+                            .substitute(&Var::State(crate::var::Coord::NuY), &Poly::zero());
+                        push(
+                            eps2.clone(),
+                            CmpOp::Gt,
+                            Poly::zero(),
+                            format!("{eps2} > 0 (the regularisation speed of Coulomb friction)"),
+                        );
+                    }
+                }
+            }
+        }
+        // a parameter that every term of the contact vector carries is its length scale
+        let terms: Vec<&crate::poly::Monomial> = contact
+            .0
+            .iter()
+            .flat_map(|c| c.terms().map(|(m, _)| m))
+            .collect();
+        for p in &self.params {
+            let v = Var::param(p);
+            if !terms.is_empty() && terms.iter().all(|m| m.degree_in(&v) > 0) {
+                push(Poly::var(v), CmpOp::Gt, Poly::zero(), format!("{p} > 0"));
+            }
+        }
+        let mut errors = Vec::new();
+        for r in &self.requires {
+            let ExprKind::Compare(op, a, b) = &r.kind else {
+                errors.push(Error::at(
+                    r.loc,
+                    "a rule compares two expressions of the parameters, e.g. alpha < 1",
+                ));
+                continue;
+            };
+            match (
+                scope.scalar(a, "a side of the rule"),
+                scope.scalar(b, "a side of the rule"),
+            ) {
+                (Ok(lhs), Ok(rhs)) => {
+                    if lhs
+                        .vars()
+                        .iter()
+                        .chain(rhs.vars().iter())
+                        .any(|v| !v.is_parameter())
+                    {
+                        errors.push(Error::at(r.loc, "a rule may use the parameters only: it is checked when the body is built"));
+                        continue;
+                    }
+                    push(lhs, *op, rhs, r.to_string());
+                }
+                (x, y) => {
+                    errors.extend(x.err());
+                    errors.extend(y.err());
+                }
+            }
+        }
+        if errors.is_empty() {
+            Ok(rules)
+        } else {
+            Err(errors)
+        }
+    }
+}
+
 fn shift_locs(e: &mut Expr, by: Loc) {
     e.loc += by;
     match &mut e.kind {
         ExprKind::Neg(a) | ExprKind::Named(_, a) => shift_locs(a, by),
-        ExprKind::Binary(_, a, b) => {
+        ExprKind::Binary(_, a, b) | ExprKind::Compare(_, a, b) => {
             shift_locs(a, by);
             shift_locs(b, by);
         }
@@ -416,6 +602,10 @@ impl fmt::Display for Description {
             items.join(", ")
         };
         let (quantities, conserved) = (list(false), list(true));
+        if !self.requires.is_empty() {
+            let rules: Vec<String> = self.requires.iter().map(|r| r.to_string()).collect();
+            write!(f, "requires = ({}); ", rules.join(", "))?;
+        }
         if !quantities.is_empty() {
             write!(f, "quantities = ({quantities}); ")?;
         }
@@ -513,4 +703,9 @@ pub struct Model {
     pub motion: Motion,
     /// Auxiliary quantities the friction law introduced.
     pub aux: Vec<Aux>,
+    /// The rules on the parameter values: those the physics implies (positive
+    /// mass, gravity and moments of inertia, the triangle inequality
+    /// I3 <= 2 I1, non-negative friction coefficients, a positive length scale
+    /// of the contact vector) and the description's `requires`.
+    pub rules: Vec<Rule>,
 }

@@ -23,6 +23,31 @@ pub enum BinOp {
     Pow,
 }
 
+/// A comparison.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CmpOp {
+    /// `<`
+    Lt,
+    /// `<=`
+    Le,
+    /// `>`
+    Gt,
+    /// `>=`
+    Ge,
+}
+
+impl CmpOp {
+    /// The operator as written.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            CmpOp::Lt => "<",
+            CmpOp::Le => "<=",
+            CmpOp::Gt => ">",
+            CmpOp::Ge => ">=",
+        }
+    }
+}
+
 /// An expression node with the location it came from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Expr {
@@ -49,6 +74,8 @@ pub enum ExprKind {
     Named(String, Box<Expr>),
     /// `(a = ..., b = ...)`: a list of named entries, as in `quantities = (...)`.
     List(Vec<Expr>),
+    /// `a < b`, `a <= b`, `a > b`, `a >= b`: a rule on the parameters, as in `requires = (...)`.
+    Compare(CmpOp, Box<Expr>, Box<Expr>),
 }
 
 impl Expr {
@@ -147,6 +174,7 @@ impl fmt::Display for Expr {
                 f.write_str(")")
             }
             ExprKind::Named(k, v) => write!(f, "{k} = {v}"),
+            ExprKind::Compare(op, a, b) => write!(f, "{a} {} {b}", op.symbol()),
             ExprKind::List(items) => {
                 f.write_str("(")?;
                 for (i, a) in items.iter().enumerate() {
@@ -250,7 +278,11 @@ impl Parser {
                 let n = parse_decimal(lit)
                     .ok_or_else(|| Error::at(loc, format!("`{lit}` is not a number")))?;
                 toks.push((Tok::Num(n), loc));
-            } else if "+-*/^(),=".contains(ch) {
+            } else if (ch == '<' || ch == '>') && bytes.get(i + 1) == Some(&b'=') {
+                // `<=` and `>=` as one token each
+                toks.push((Tok::Op(if ch == '<' { '≤' } else { '≥' }), loc));
+                i += 2;
+            } else if "+-*/^(),=<>".contains(ch) {
                 toks.push((Tok::Op(ch), loc));
                 i += 1;
             } else {
@@ -409,7 +441,21 @@ impl Parser {
             let v = self.expr()?;
             return Ok(Expr::new(ExprKind::Named(k, Box::new(v)), loc));
         }
-        self.expr()
+        let lhs = self.expr()?;
+        let loc = self.loc();
+        let op = match self.peek() {
+            Some(Tok::Op('<')) => CmpOp::Lt,
+            Some(Tok::Op('≤')) => CmpOp::Le,
+            Some(Tok::Op('>')) => CmpOp::Gt,
+            Some(Tok::Op('≥')) => CmpOp::Ge,
+            _ => return Ok(lhs),
+        };
+        self.pos += 1;
+        let rhs = self.expr()?;
+        Ok(Expr::new(
+            ExprKind::Compare(op, Box::new(lhs), Box::new(rhs)),
+            loc,
+        ))
     }
 }
 

@@ -95,6 +95,10 @@ impl Scope<'_> {
             }),
             ExprKind::Binary(op, a, b) => self.binary(*op, a, b, e),
             ExprKind::Call(name, args) => self.call(name, args, e),
+            ExprKind::Compare(..) => Err(Error::at(
+                e.loc,
+                "a comparison is a rule on the parameters: it belongs only in requires = (...)",
+            )),
             ExprKind::List(_) => Err(Error::at(
                 e.loc,
                 "a list of named quantities belongs only in quantities = (...) or conserved = (...)",
