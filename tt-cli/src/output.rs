@@ -217,6 +217,7 @@ pub fn summary(simulation: &Simulation) -> String {
         simulation.options.rtol,
         simulation.options.atol
     ));
+    lines.extend(simulation.notes.iter().cloned());
     lines.push(match outcome.theta_crosses_half_pi {
         Some(t) => format!("theta first crosses pi/2 at t = {t:.6} s"),
         None => "theta does not cross pi/2".to_string(),

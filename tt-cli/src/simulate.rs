@@ -37,6 +37,8 @@ pub struct Simulation {
     pub options: Options,
     /// The outcome.
     pub outcome: Outcome,
+    /// What the paper's analysis says of this run (for the tippe top: whether it can invert).
+    pub notes: Vec<String>,
 }
 
 /// Why `tt simulate` could not do its job.
@@ -292,13 +294,51 @@ pub fn simulate_body<B: ContactBody>(
     }
     .map_err(|e| SimulateError::Usage(e.to_string()))?;
     progress.finish();
+    let notes = inversion_notes(args.body, &numbers, &y0);
     Ok(Simulation {
         body: args.body.name(),
         parameters,
         initial,
         options,
         outcome,
+        notes,
     })
+}
+
+/// For a valid tippe top that cannot invert, why (not an error: the run goes
+/// on): the moments of inertia outside 1 - alpha < gamma < 1 + alpha, or the
+/// Jellett integral below the threshold above which only the inverted spinning
+/// state is stable.
+fn inversion_notes(body: BodyName, parameters: &[f64], euler: &[f64]) -> Vec<String> {
+    if body != BodyName::TippeTop || euler.len() != 6 {
+        return Vec::new();
+    }
+    let Ok(top) = TippeTop::from_parameters(parameters) else {
+        return Vec::new();
+    };
+    let Ok(analysis) = tt_model::analysis::TippeTopAnalysis::new(&top) else {
+        return Vec::new();
+    };
+    let mut notes = Vec::new();
+    if !analysis.tumbling_at_every_inclination() {
+        notes.push(format!(
+            "this top cannot invert: gamma = I1/I3 = {:.4} is outside (1 - alpha, 1 + alpha) = ({:.4}, {:.4})",
+            analysis.gamma(),
+            1.0 - top.alpha,
+            1.0 + top.alpha
+        ));
+    }
+    if let Ok(threshold) = analysis.lambda_threshold() {
+        let lambda = analysis.jellett(&tt_model::EulerState::from_slice(euler));
+        if lambda.abs() <= threshold {
+            notes.push(format!(
+                "this spin cannot force inversion: |lambda| = {:.4e} is not above the threshold {:.4e} kg m^3/s",
+                lambda.abs(),
+                threshold
+            ));
+        }
+    }
+    notes
 }
 
 /// A progress bar on stderr, shown only on a terminal and only once the run

@@ -273,3 +273,26 @@ fn an_impossible_parameter_is_refused_with_its_rule() {
     assert_eq!(output.status.code(), Some(2));
     assert!(stderr(&output).contains("alpha < 1"), "{}", stderr(&output));
 }
+
+#[test]
+fn the_summary_says_when_a_top_cannot_invert() {
+    // the paper's top at its default spin: nothing to say
+    let output = tt(&["simulate", "--t-end", "0.01"]);
+    assert!(!stdout(&output).contains("cannot"), "{}", stdout(&output));
+    // spun too slowly: lambda below the threshold
+    let output = tt(&["simulate", "--t-end", "0.01", "--init", "omega3=10"]);
+    assert_eq!(output.status.code(), Some(0));
+    assert!(
+        stdout(&output).contains("this spin cannot force inversion"),
+        "{}",
+        stdout(&output)
+    );
+    // gamma = I1/I3 outside (1 - alpha, 1 + alpha)
+    let output = tt(&["simulate", "--t-end", "0.01", "--param", "I1=4.5e-6"]);
+    assert_eq!(output.status.code(), Some(0));
+    assert!(
+        stdout(&output).contains("this top cannot invert: gamma"),
+        "{}",
+        stdout(&output)
+    );
+}
