@@ -364,7 +364,20 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         .map(|n| format_ident!("{}", n))
         .collect();
     let derivative_slots = 1..(1 + derivative_idents.len());
-    let derivative_slots_prepared = derivative_slots.clone();
+    // the first-order right-hand side written out of `self.rates`, the same for
+    // the body and its prepared form
+    let write_rhs = quote! {
+        let state = <#state_ty>::from_slice(y);
+        let r = self.rates(&state);
+        let dydt: &mut [f64; #dim] = match dydt.try_into() {
+            ::core::result::Result::Ok(d) => d,
+            ::core::result::Result::Err(_) => {
+                panic!("dydt has {} entries; this body's state has {}", dydt.len(), #dim)
+            }
+        };
+        dydt[0] = state.theta_dot;
+        #( dydt[#derivative_slots] = r.#derivative_idents; )*
+    };
     let output_slots = 0..unknown_idents.len();
     let energy_slot = unknown_idents.len();
     let jellett_out = if d.jellett.is_some() {
@@ -510,16 +523,7 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
         impl ::tt_model::PreparedBody for #prepared {
             #[inline]
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
-                let state = <#state_ty>::from_slice(y);
-                let r = self.rates(&state);
-                let dydt: &mut [f64; #dim] = match dydt.try_into() {
-                    ::core::result::Result::Ok(d) => d,
-                    ::core::result::Result::Err(_) => {
-                        panic!("dydt has {} entries; this body's state has {}", dydt.len(), #dim)
-                    }
-                };
-                dydt[0] = state.theta_dot;
-                #( dydt[#derivative_slots_prepared] = r.#derivative_idents; )*
+                #write_rhs
             }
         }
 
@@ -553,16 +557,7 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
 
             #[inline]
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
-                let state = <#state_ty>::from_slice(y);
-                let r = self.rates(&state);
-                let dydt: &mut [f64; #dim] = match dydt.try_into() {
-                    ::core::result::Result::Ok(d) => d,
-                    ::core::result::Result::Err(_) => {
-                        panic!("dydt has {} entries; this body's state has {}", dydt.len(), #dim)
-                    }
-                };
-                dydt[0] = state.theta_dot;
-                #( dydt[#derivative_slots] = r.#derivative_idents; )*
+                #write_rhs
             }
 
             fn jacobian(&self, y: &[f64], jac: &mut [f64]) -> bool {
