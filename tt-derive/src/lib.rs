@@ -24,12 +24,19 @@ mod codegen;
 mod convert;
 mod expand;
 mod parse;
+mod stub;
 
 /// Derives the equations of motion of the body the `#[body(...)]` attribute describes.
 #[proc_macro_derive(ContactBody, attributes(body))]
 pub fn derive_contact_body(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     let input = syn::parse_macro_input!(input as syn::DeriveInput);
-    expand::derive(&input)
-        .unwrap_or_else(syn::Error::into_compile_error)
-        .into()
+    match expand::derive(&input) {
+        Ok(items) => items.into(),
+        // the errors, and stub items so that code using the body adds no errors of its own
+        Err(e) => {
+            let mut out = e.into_compile_error();
+            out.extend(stub::items(&input));
+            out.into()
+        }
+    }
 }

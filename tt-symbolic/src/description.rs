@@ -151,7 +151,7 @@ impl Description {
                     errors.push(Error::at(
                         entry.key_loc,
                         format!(
-                            "unknown key `{}`: a description has contact, inertia, friction and optionally motion, mass, gravity{hint}",
+                            "unknown key `{}`: a description has contact, inertia, friction and optionally motion, mass, gravity, quantities, conserved, requires{hint}",
                             entry.key
                         ),
                     ));
