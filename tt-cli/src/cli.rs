@@ -68,10 +68,10 @@ pub struct SurfaceArgs {
     #[arg(long, value_name = "PATH", default_value = "surface.svg")]
     pub output: PathBuf,
     /// A tippe top parameter, KEY=VALUE (repeatable; m, g, R, alpha, I1, I3, mu).
-    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = key_value)]
+    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub params: Vec<(String, f64)>,
     /// The Jellett integral of the marked inversion (kg m^3/s; default 10 lambda_thres).
-    #[arg(long, value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_parser = parse_positive, allow_negative_numbers = true)]
     pub lambda: Option<f64>,
 }
 
@@ -82,10 +82,10 @@ pub struct PotentialArgs {
     #[arg(long, value_name = "PATH", default_value = "potential.svg")]
     pub output: PathBuf,
     /// A tippe top parameter, KEY=VALUE (repeatable; m, g, R, alpha, I1, I3, mu).
-    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = key_value)]
+    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub params: Vec<(String, f64)>,
     /// The Jellett integral (kg m^3/s; default 10 lambda_thres).
-    #[arg(long, value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_parser = parse_positive, allow_negative_numbers = true)]
     pub lambda: Option<f64>,
     /// The number of curves, D evenly spaced from D_0 to D_1 (2 to 40).
     #[arg(long, default_value_t = 9, value_parser = clap::value_parser!(u32).range(2..=40))]
@@ -119,22 +119,22 @@ pub struct SimulateArgs {
     #[arg(long, value_enum, default_value = "tippe-top")]
     pub body: BodyName,
     /// A parameter, KEY=VALUE (repeatable; the keys of `tt eval`'s "params").
-    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = key_value)]
+    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub params: Vec<(String, f64)>,
     /// An initial coordinate, KEY=VALUE (repeatable; the keys of `tt eval`'s "state").
-    #[arg(long = "init", value_name = "KEY=VALUE", value_parser = key_value)]
+    #[arg(long = "init", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub init: Vec<(String, f64)>,
     /// The end time (s).
-    #[arg(long, default_value_t = 12.0, value_parser = positive)]
+    #[arg(long, default_value_t = 12.0, value_parser = parse_positive)]
     pub t_end: f64,
     /// The relative tolerance.
-    #[arg(long, default_value_t = 1e-10, value_parser = positive)]
+    #[arg(long, default_value_t = 1e-10, value_parser = parse_positive)]
     pub rtol: f64,
     /// The absolute tolerance.
-    #[arg(long, default_value_t = 1e-12, value_parser = positive)]
+    #[arg(long, default_value_t = 1e-12, value_parser = parse_positive)]
     pub atol: f64,
     /// The output sampling interval (s).
-    #[arg(long, default_value_t = 0.01, value_parser = positive)]
+    #[arg(long, default_value_t = 0.01, value_parser = parse_positive)]
     pub dt: f64,
     /// The integration method.
     #[arg(long, value_enum, default_value = "dop853")]
@@ -150,8 +150,17 @@ pub struct SimulateArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// Parses `KEY=VALUE` with a finite number as the value.
-fn key_value(text: &str) -> Result<(String, f64), String> {
+/// Parses `KEY=VALUE` with a finite number as the value: the parser of
+/// `--param` and `--init`. The key is trimmed and may not be empty; every bad
+/// input gives a message (clap adds the flag and exits with status 2).
+///
+/// ```
+/// use tt::cli::parse_key_value;
+/// assert_eq!(parse_key_value(" mu = 0.5"), Ok(("mu".to_string(), 0.5)));
+/// assert!(parse_key_value("mu=inf").unwrap_err().contains("not finite"));
+/// assert!(parse_key_value("=1").is_err());
+/// ```
+pub fn parse_key_value(text: &str) -> Result<(String, f64), String> {
     let (key, value) = text
         .split_once('=')
         .ok_or_else(|| format!("expected KEY=VALUE, got {text:?}"))?;
@@ -169,8 +178,14 @@ fn key_value(text: &str) -> Result<(String, f64), String> {
     Ok((key.to_string(), number))
 }
 
-/// Parses a finite number > 0.
-fn positive(text: &str) -> Result<f64, String> {
+/// Parses a finite number > 0 (`--t-end`, `--rtol`, `--atol`, `--dt`, ...).
+///
+/// ```
+/// use tt::cli::parse_positive;
+/// assert_eq!(parse_positive("12"), Ok(12.0));
+/// assert!(parse_positive("0").is_err() && parse_positive("NaN").is_err());
+/// ```
+pub fn parse_positive(text: &str) -> Result<f64, String> {
     let number: f64 = text
         .trim()
         .parse()

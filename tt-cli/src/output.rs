@@ -228,13 +228,15 @@ pub fn summary(simulation: &Simulation) -> String {
         outcome.last.theta(),
         outcome.last.omega3()
     ));
-    let first_energy = outcome.samples.first().map_or(f64::NAN, |s| s.energy);
-    lines.push(format!(
-        "energy lost: {:.6e} J ({:.4}% of {:.6e} J)",
-        outcome.energy_lost(),
-        100.0 * outcome.energy_lost() / first_energy,
-        first_energy
-    ));
+    lines.push(match outcome.samples.first() {
+        Some(first) => format!(
+            "energy lost: {:.6e} J ({:.4}% of {:.6e} J)",
+            outcome.energy_lost(),
+            100.0 * outcome.energy_lost() / first.energy,
+            first.energy
+        ),
+        None => "energy lost: no sample was recorded".to_string(),
+    });
     lines.push(match outcome.monitors.jellett_drift {
         Some(drift) => format!("largest relative drift of the Jellett integral: {drift:.3e}"),
         None => "Jellett integral: none for this body".to_string(),

@@ -163,14 +163,9 @@ fn output_format(path: &Path) -> Result<Format, SimulateError> {
 
 /// `tt simulate`: runs, writes, prints; the exit status.
 pub fn run_simulate(args: &SimulateArgs) -> ExitCode {
-    match simulate_command(args) {
-        Ok(simulation) => {
-            if simulation.outcome.stop.completed() {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::from(EXIT_STOPPED_EARLY)
-            }
-        }
+    match simulate_command(args).and_then(|simulation| print_summary(&simulation)) {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::from(EXIT_STOPPED_EARLY),
         Err(error) => {
             // Not eprintln!, which panics if stderr is gone.
             let _ = writeln!(io::stderr(), "tt simulate: {error}");
@@ -179,7 +174,33 @@ pub fn run_simulate(args: &SimulateArgs) -> ExitCode {
     }
 }
 
-/// Everything `tt simulate` does but choosing the exit status.
+/// Prints the summary on stdout, and on stderr why the run stopped early if
+/// it did; whether the run completed. A closed stdout (broken pipe) is not an error.
+fn print_summary(simulation: &Simulation) -> Result<bool, SimulateError> {
+    let summary = output::summary(simulation);
+    let mut stdout = io::stdout().lock();
+    match stdout
+        .write_all(summary.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
+            return Err(SimulateError::Io(format!("stdout: {e}")))
+        }
+        _ => {}
+    }
+    let completed = simulation.outcome.stop.completed();
+    if !completed {
+        let _ = writeln!(
+            io::stderr(),
+            "tt simulate: stopped early: {}",
+            simulation.outcome.stop
+        );
+    }
+    Ok(completed)
+}
+
+/// Everything `tt simulate` does but printing: the run, and the files of
+/// `--output` and `--plot` (written whatever stopped the run).
 pub fn simulate_command(args: &SimulateArgs) -> Result<Simulation, SimulateError> {
     let format = args.output.as_deref().map(output_format).transpose()?;
     if let Some(path) = &args.plot {
@@ -219,24 +240,6 @@ pub fn simulate_command(args: &SimulateArgs) -> Result<Simulation, SimulateError
     if let Some(path) = &args.plot {
         plot::write_svg(path, &simulation)
             .map_err(|e| SimulateError::Io(format!("--plot {}: {e}", path.display())))?;
-    }
-    let summary = output::summary(&simulation);
-    let mut stdout = io::stdout().lock();
-    match stdout
-        .write_all(summary.as_bytes())
-        .and_then(|()| stdout.flush())
-    {
-        Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
-            return Err(SimulateError::Io(format!("stdout: {e}")))
-        }
-        _ => {}
-    }
-    if !simulation.outcome.stop.completed() {
-        let _ = writeln!(
-            io::stderr(),
-            "tt simulate: stopped early: {}",
-            simulation.outcome.stop
-        );
     }
     Ok(simulation)
 }

@@ -1,0 +1,463 @@
+//! Property tests of the readers of user input: `tt eval`'s JSON lines and the
+//! `--param`/`--init` parsers of `tt simulate`. On arbitrary input they never
+//! panic, and every bad input gets an answer in the error format: a line
+//! `{"error": "line N: ..."}` for `tt eval`, a message and exit status 2 for
+//! the command line.
+
+use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
+use serde_json::{Map, Value};
+
+use clap::Parser;
+use tt::bodies::BodyName;
+use tt::cli::{parse_key_value, parse_positive, Cli, Command};
+use tt::eval::eval_stream;
+use tt::simulate::simulate_command;
+use tt_model::{ContactBody, EccentricCylinder, GlidingHst, RollingTippeTop, TippeTop};
+
+/// The parameter and state names of `body`.
+fn names(body: BodyName) -> (&'static [&'static str], &'static [&'static str]) {
+    match body {
+        BodyName::TippeTop => (TippeTop::PARAMETERS, TippeTop::STATE),
+        BodyName::GlidingHst => (GlidingHst::PARAMETERS, GlidingHst::STATE),
+        BodyName::EccentricCylinder => (EccentricCylinder::PARAMETERS, EccentricCylinder::STATE),
+        BodyName::RollingTippeTop => (RollingTippeTop::PARAMETERS, RollingTippeTop::STATE),
+    }
+}
+
+/// The output names of `body`.
+fn outputs(body: BodyName) -> &'static [&'static str] {
+    match body {
+        BodyName::TippeTop => TippeTop::OUTPUTS,
+        BodyName::GlidingHst => GlidingHst::OUTPUTS,
+        BodyName::EccentricCylinder => EccentricCylinder::OUTPUTS,
+        BodyName::RollingTippeTop => RollingTippeTop::OUTPUTS,
+    }
+}
+
+/// Runs the evaluator on `input` and checks the answer format: one answer per
+/// non-blank line, in order, each either the outputs of a body (finite numbers
+/// under its output names) or `{"error": "line N: ..."}` with the right N.
+/// Returns the answers, with their line numbers.
+fn evaluate(input: &[u8], default: Option<BodyName>) -> Result<Vec<(usize, Value)>, TestCaseError> {
+    let mut out = Vec::new();
+    let summary = eval_stream(default, input, &mut out).expect("writing to a Vec cannot fail");
+    let text = String::from_utf8(out).expect("the answers are UTF-8");
+    let expected: Vec<usize> = input
+        .split_inclusive(|&b| b == b'\n')
+        .enumerate()
+        .filter(|(_, line)| std::str::from_utf8(line).map_or(true, |t| !t.trim().is_empty()))
+        .map(|(i, _)| i + 1)
+        .collect();
+    let answers: Vec<&str> = text.lines().collect();
+    prop_assert_eq!(
+        answers.len(),
+        expected.len(),
+        "one answer per non-blank line"
+    );
+    prop_assert_eq!(summary.answered, answers.len());
+    prop_assert!(!summary.output_closed);
+    let mut bad = 0;
+    let mut parsed = Vec::new();
+    for (&number, answer) in expected.iter().zip(&answers) {
+        let value: Value = serde_json::from_str(answer)
+            .map_err(|e| TestCaseError::fail(format!("answer {answer:?} is not JSON: {e}")))?;
+        let object = value
+            .as_object()
+            .ok_or_else(|| TestCaseError::fail(format!("answer {answer:?} is not an object")))?;
+        if let Some(error) = object.get("error") {
+            bad += 1;
+            prop_assert_eq!(
+                object.len(),
+                1,
+                "an error line has only \"error\": {}",
+                answer
+            );
+            let message = error.as_str().unwrap_or_default();
+            let prefix = format!("line {number}: ");
+            prop_assert!(
+                message.starts_with(&prefix),
+                "{:?} lacks {:?}",
+                message,
+                prefix
+            );
+            prop_assert!(
+                message.len() > prefix.len(),
+                "an empty message: {:?}",
+                answer
+            );
+        } else {
+            // serde_json's map sorts its keys: compare as sets
+            let keys: Vec<&str> = object.keys().map(String::as_str).collect();
+            let is_outputs = |b: BodyName| {
+                let mut names = outputs(b).to_vec();
+                names.sort_unstable();
+                names == keys
+            };
+            prop_assert!(
+                BodyName::ALL.into_iter().any(is_outputs),
+                "{:?} are not the outputs of a body",
+                keys
+            );
+            for v in object.values() {
+                prop_assert!(
+                    v.as_f64().is_some_and(f64::is_finite),
+                    "{} in {}",
+                    v,
+                    answer
+                );
+            }
+        }
+        parsed.push((number, value));
+    }
+    prop_assert_eq!(summary.bad, bad);
+    prop_assert_eq!(summary.exit_code(), if bad > 0 { 2 } else { 0 });
+    Ok(parsed)
+}
+
+fn body_name() -> impl Strategy<Value = BodyName> {
+    prop::sample::select(BodyName::ALL.to_vec())
+}
+
+/// Keys that the readers know, and others.
+fn key() -> impl Strategy<Value = String> {
+    prop_oneof![
+        prop::sample::select(vec![
+            "params",
+            "state",
+            "body",
+            "m",
+            "g",
+            "R",
+            "alpha",
+            "I1",
+            "I3",
+            "I",
+            "mu",
+            "l",
+            "theta",
+            "theta_dot",
+            "phi_dot",
+            "omega3",
+            "nu_x",
+            "nu_y",
+        ])
+        .prop_map(str::to_string),
+        any::<String>(),
+    ]
+}
+
+/// Any JSON number, including ones that do not fit an f64 once written out.
+fn number() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        any::<f64>().prop_filter("JSON has no NaN or infinity", |v| v.is_finite()),
+        -10.0..10.0f64,
+        Just(0.0),
+    ]
+}
+
+/// An arbitrary JSON value, with the readers' keys in its objects.
+fn json() -> impl Strategy<Value = Value> {
+    let leaf = prop_oneof![
+        Just(Value::Null),
+        any::<bool>().prop_map(Value::Bool),
+        number().prop_map(Value::from),
+        any::<i64>().prop_map(Value::from),
+        any::<String>().prop_map(Value::String),
+        body_name().prop_map(|b| Value::String(b.name().to_string())),
+    ];
+    leaf.prop_recursive(3, 24, 6, |inner| {
+        prop_oneof![
+            prop::collection::vec(inner.clone(), 0..4).prop_map(Value::Array),
+            prop::collection::vec((key(), inner), 0..6)
+                .prop_map(|members| Value::Object(members.into_iter().collect::<Map<_, _>>())),
+        ]
+    })
+}
+
+/// A valid request for `body`: paper-like parameters and a state away from
+/// the Euler-angle singularity.
+fn valid_request(body: BodyName) -> impl Strategy<Value = Value> {
+    let (parameters, state) = names(body);
+    let params = prop::collection::vec(0.1..1.0f64, parameters.len());
+    let coordinates = prop::collection::vec(-1.0..1.0f64, state.len());
+    (params, coordinates).prop_map(move |(p, s)| {
+        let scale = |name: &str, u: f64| match name {
+            "m" => 0.02 * (1.0 + u),
+            "g" => 9.81,
+            "R" | "l" => 0.02 * (1.0 + u),
+            "alpha" => 0.3 * u,
+            "I1" => 3.0e-6,
+            "I3" | "I" => 3.2e-6 * (0.5 + u),
+            _ => u,
+        };
+        let params: Map<String, Value> = parameters
+            .iter()
+            .zip(&p)
+            .map(|(n, &u)| (n.to_string(), Value::from(scale(n, u))))
+            .collect();
+        let state: Map<String, Value> = state
+            .iter()
+            .zip(&s)
+            .map(|(n, &u)| {
+                let v = match *n {
+                    "theta" => 1.5 + 1.2 * u,
+                    "omega3" => 150.0 * u,
+                    _ => u,
+                };
+                (n.to_string(), Value::from(v))
+            })
+            .collect();
+        serde_json::json!({"params": params, "state": state, "body": body.name()})
+    })
+}
+
+/// One change to a valid request.
+#[derive(Debug, Clone)]
+enum Mutation {
+    /// Remove the `index`-th key of a section (params, state or the line).
+    Remove(usize, usize),
+    /// Replace the `index`-th value of a section by any JSON value.
+    Replace(usize, usize, Value),
+    /// Add a member to a section.
+    Add(usize, String, Value),
+    /// Write the `index`-th value of a section as this number text (e.g. 1e999).
+    RawNumber(usize, usize, String),
+}
+
+fn mutation() -> impl Strategy<Value = Mutation> {
+    let section = 0..3usize;
+    let index = 0..8usize;
+    prop_oneof![
+        (section.clone(), index.clone()).prop_map(|(s, i)| Mutation::Remove(s, i)),
+        (section.clone(), index.clone(), json()).prop_map(|(s, i, v)| Mutation::Replace(s, i, v)),
+        (section.clone(), key(), json()).prop_map(|(s, k, v)| Mutation::Add(s, k, v)),
+        (
+            section,
+            index,
+            "-?[0-9]{1,3}(\\.[0-9]{0,3})?([eE][+-]?[0-9]{1,4})?"
+        )
+            .prop_map(|(s, i, t)| Mutation::RawNumber(s, i, t)),
+    ]
+}
+
+/// The placeholder a raw number text replaces after serialisation.
+const RAW: &str = "__raw_number__";
+
+/// The params (0), state (1) or the whole line (2) of a request, if it is an object.
+fn section(request: &mut Value, s: usize) -> Option<&mut Map<String, Value>> {
+    match s {
+        0 => request.get_mut("params")?.as_object_mut(),
+        1 => request.get_mut("state")?.as_object_mut(),
+        _ => request.as_object_mut(),
+    }
+}
+
+/// Applies `m` to `request` and writes the line; a raw number is spliced into the text.
+fn mutated_line(mut request: Value, m: &Mutation) -> String {
+    let mut raw = None;
+    let replacement = match m {
+        Mutation::Replace(s, i, v) => Some((*s, *i, v.clone())),
+        Mutation::RawNumber(s, i, text) => {
+            raw = Some(text.clone());
+            Some((*s, *i, Value::String(RAW.to_string())))
+        }
+        _ => None,
+    };
+    match m {
+        Mutation::Remove(s, i) => {
+            if let Some(map) = section(&mut request, *s) {
+                if let Some(k) = map.keys().nth(i % map.len().max(1)).cloned() {
+                    map.remove(&k);
+                }
+            }
+        }
+        Mutation::Add(s, k, v) => {
+            if let Some(map) = section(&mut request, *s) {
+                map.insert(k.clone(), v.clone());
+            }
+        }
+        Mutation::Replace(..) | Mutation::RawNumber(..) => {}
+    }
+    if let Some((s, i, value)) = replacement {
+        if let Some(map) = section(&mut request, s) {
+            let n = map.len().max(1);
+            if let Some(slot) = map.values_mut().nth(i % n) {
+                *slot = value;
+            }
+        }
+    }
+    let text = serde_json::to_string(&request).expect("a Value serialises");
+    match raw {
+        Some(number) => text.replacen(&format!("\"{RAW}\""), &number, 1),
+        None => text,
+    }
+}
+
+/// The runner's settings: `cases` per property from a fixed seed, so that
+/// every run checks the same inputs (a failure names its input; nothing is
+/// written to disk).
+fn config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        cases,
+        rng_seed: RngSeed::Fixed(0x7117_7e55),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    }
+}
+
+proptest! {
+    #![proptest_config(config(512))]
+
+    /// Any bytes at all: no panic, one well-formed answer per non-blank line.
+    #[test]
+    fn eval_answers_any_bytes(input in prop::collection::vec(any::<u8>(), 0..300), default in prop::option::of(body_name())) {
+        evaluate(&input, default)?;
+    }
+
+    /// Any text, lines included.
+    #[test]
+    fn eval_answers_any_text(input in any::<String>(), default in prop::option::of(body_name())) {
+        evaluate(input.as_bytes(), default)?;
+    }
+
+    /// Any JSON values, one per line.
+    #[test]
+    fn eval_answers_any_json(values in prop::collection::vec(json(), 1..6), default in prop::option::of(body_name())) {
+        let input: String = values.iter().map(|v| format!("{v}\n")).collect();
+        evaluate(input.as_bytes(), default)?;
+    }
+
+    /// A valid request is answered with the body's outputs; one change to it
+    /// is answered with outputs or an error line, never a panic or a bad line.
+    #[test]
+    fn eval_answers_near_valid_requests(
+        (body, request) in body_name().prop_flat_map(|b| (Just(b), valid_request(b))),
+        mutations in prop::collection::vec(mutation(), 1..3),
+    ) {
+        let good = serde_json::to_string(&request).expect("serialises");
+        let answers = evaluate(format!("{good}\n").as_bytes(), None)?;
+        let object = answers[0].1.as_object().expect("checked");
+        prop_assert!(!object.contains_key("error"), "a valid line was refused: {} -> {}", good, answers[0].1);
+        let keys: Vec<&str> = object.keys().map(String::as_str).collect();
+        let mut names = outputs(body).to_vec();
+        names.sort_unstable();
+        prop_assert_eq!(keys, names);
+        let mut lines = String::new();
+        let mut current = request;
+        for m in &mutations {
+            let line = mutated_line(current.clone(), m);
+            if let Ok(next) = serde_json::from_str::<Value>(&line) {
+                current = next;
+            }
+            lines.push_str(&line);
+            lines.push('\n');
+        }
+        evaluate(lines.as_bytes(), None)?;
+    }
+
+    /// `--param`/`--init`: any text gives a finite value under a trimmed,
+    /// non-empty key, or a message.
+    #[test]
+    fn key_value_parser_answers_any_text(text in any::<String>()) {
+        match parse_key_value(&text) {
+            Ok((key, value)) => {
+                prop_assert!(value.is_finite());
+                prop_assert!(!key.is_empty() && key.trim() == key);
+                let (given, _) = text.split_once('=').expect("a pair has a '='");
+                prop_assert_eq!(given.trim(), key.as_str());
+            }
+            Err(message) => prop_assert!(!message.is_empty()),
+        }
+    }
+
+    /// `KEY=NUMBER` is read exactly when the number is finite.
+    #[test]
+    fn key_value_parser_reads_numbers(key in "[A-Za-z_][A-Za-z0-9_]{0,6}", value in any::<f64>(), pad in " {0,2}") {
+        let parsed = parse_key_value(&format!("{pad}{key}{pad}={pad}{value}{pad}"));
+        if value.is_finite() {
+            prop_assert_eq!(parsed, Ok((key, value)));
+        } else {
+            prop_assert!(parsed.is_err());
+        }
+    }
+
+    /// The positive-number options.
+    #[test]
+    fn positive_parser_answers_any_text(text in any::<String>()) {
+        match parse_positive(&text) {
+            Ok(v) => prop_assert!(v.is_finite() && v > 0.0),
+            Err(message) => prop_assert!(!message.is_empty()),
+        }
+    }
+
+    /// The whole command line with arbitrary --param/--init/--t-end values:
+    /// parsed, or refused by clap with exit status 2.
+    #[test]
+    fn command_line_answers_any_values(param in any::<String>(), init in any::<String>(), t_end in any::<String>()) {
+        let args = [
+            "tt".to_string(),
+            "simulate".to_string(),
+            format!("--param={param}"),
+            format!("--init={init}"),
+            format!("--t-end={t_end}"),
+        ];
+        if let Err(e) = Cli::try_parse_from(args) {
+            prop_assert_eq!(e.exit_code(), 2, "{}", e);
+        }
+    }
+}
+
+/// Any pair of a parameter or coordinate name (or another key) and a finite value.
+fn assignment(body: BodyName) -> impl Strategy<Value = (bool, String, f64)> {
+    let (parameters, state) = names(body);
+    let known: Vec<String> = parameters
+        .iter()
+        .chain(state)
+        .map(|s| s.to_string())
+        .collect();
+    (
+        any::<bool>(),
+        prop_oneof![4 => prop::sample::select(known), 1 => "[a-z_]{1,5}"],
+        prop_oneof![
+            number(),
+            -1.0e3..1.0e3f64,
+            (-8i32..8).prop_map(|e| 10f64.powi(e)),
+        ],
+    )
+}
+
+proptest! {
+    #![proptest_config(config(48))]
+
+    /// `tt simulate` with arbitrary finite parameters and initial values (a
+    /// short run): a result whose samples are finite, or a usage error (exit
+    /// status 2) with a message. Never a panic.
+    #[test]
+    fn simulate_answers_any_parameters(
+        (body, assignments) in body_name().prop_flat_map(|b| (Just(b), prop::collection::vec(assignment(b), 0..4))),
+    ) {
+        let mut args = vec!["tt".to_string(), "simulate".to_string(), format!("--body={}", body.name())];
+        for (is_param, key, value) in &assignments {
+            let flag = if *is_param { "param" } else { "init" };
+            args.push(format!("--{flag}={key}={value}"));
+        }
+        args.extend(["--t-end=0.05".to_string(), "--dt=0.01".to_string()]);
+        let cli = Cli::try_parse_from(&args).map_err(|e| TestCaseError::fail(format!("{args:?}: {e}")))?;
+        let Command::Simulate(simulate) = cli.command else {
+            return Err(TestCaseError::fail("not the simulate command"));
+        };
+        match simulate_command(&simulate) {
+            Ok(simulation) => {
+                for sample in &simulation.outcome.samples {
+                    prop_assert!(sample.y.iter().all(|v| v.is_finite()), "{:?}", sample.y);
+                    prop_assert!(sample.g_n.is_finite() && sample.energy.is_finite());
+                }
+            }
+            Err(e) => {
+                prop_assert_eq!(e.exit_code(), 2, "{}", e);
+                prop_assert!(!e.to_string().is_empty());
+            }
+        }
+    }
+}
