@@ -82,6 +82,71 @@ fn the_default_tippe_top_inverts_onto_the_state_jellett_predicts() {
     assert!(outcome.theta_crosses_half_pi.is_some());
 }
 
+/// The long run: the default top for 1000 s (the default tolerances, samples
+/// every 0.1 s). Once inverted it stays on the inverted spinning state that
+/// Jellett's integral predicts, and the integral drifts by less than 1e-8.
+#[test]
+fn the_default_tippe_top_stays_inverted_for_1000_s() {
+    let top = paper_top(0.3);
+    let y0 = top.euler_to_vector(&PAPER_START);
+    let options = Options {
+        t_end: 1000.0,
+        dt: 0.1,
+        ..Options::default()
+    };
+    let outcome = simulate(&VectorEquations::new(top), &y0, &options).expect("valid inputs");
+    assert_eq!(outcome.stop, StopReason::Completed, "{}", outcome.stop);
+    assert_eq!(outcome.samples.len(), 10_001);
+    let lambda = top.vector_jellett_integral(&y0);
+    let omega3 = -lambda / (top.R * top.I3 * (1.0 + top.alpha));
+    // the inversion takes about 6 s in the paper's Figure; from 20 s on the
+    // top spins on its handle: theta near pi, omega3 at Jellett's value
+    let inverted: Vec<_> = outcome.samples.iter().filter(|s| s.t >= 20.0).collect();
+    assert!(!inverted.is_empty());
+    for sample in &inverted {
+        assert!(
+            (sample.theta() - std::f64::consts::PI).abs() < 1e-3,
+            "theta = {} at t = {}",
+            sample.theta(),
+            sample.t
+        );
+        let d = (sample.omega3() - omega3).abs() / omega3.abs();
+        assert!(
+            d < 1e-4,
+            "omega3 = {} at t = {} ({d:e})",
+            sample.omega3(),
+            sample.t
+        );
+        assert!(sample.g_n > 0.0);
+    }
+    // and the inversion is complete: theta tends to pi
+    let end = (outcome.last.theta() - std::f64::consts::PI).abs();
+    let at_20 = (inverted[0].theta() - std::f64::consts::PI).abs();
+    assert!(
+        end <= at_20,
+        "theta moves away from pi: {at_20:e} at 20 s, {end:e} at 1000 s"
+    );
+    let drift = outcome
+        .monitors
+        .jellett_drift
+        .expect("the tippe top has one");
+    assert!(drift < 1e-8, "Jellett drift {drift:e} over 1000 s");
+    assert!(outcome.monitors.energy_increase_relative <= 1e-10);
+    assert!(
+        outcome
+            .monitors
+            .axis_norm_deviation
+            .expect("e3 is in the state")
+            < 1e-8
+    );
+    println!(
+        "1000 s: {} accepted steps, Jellett drift {drift:.3e}, | |e3| - 1 | <= {:.3e}, final theta - pi = {:.3e}",
+        outcome.stats.accepted_steps,
+        outcome.monitors.axis_norm_deviation.unwrap_or(0.0),
+        outcome.last.theta() - std::f64::consts::PI
+    );
+}
+
 #[test]
 fn the_default_top_keeps_its_invariants_for_a_second() {
     let options = Options {

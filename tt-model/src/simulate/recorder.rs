@@ -11,6 +11,10 @@ use differential_equations::solution::Solution;
 use crate::simulate::dense::Dense;
 use crate::simulate::outcome::{Monitors, Sample, StopReason};
 use crate::simulate::roots::locate;
+
+/// How many points of a step before a located lift-off are checked for a
+/// dip of the g_n denominator through 0 (see [`Recorder::step`]).
+const DIP_SCAN: usize = 32;
 use crate::simulate::system::{Buffer, System};
 use crate::simulate::{Dynamics, Options};
 
@@ -310,9 +314,41 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
                     g_right,
                 );
                 end = t;
-                stop = Some(StopReason::LiftOff {
-                    t,
-                    state: Vec::new(),
+                // g_n also changes sign through its pole: where the
+                // denominator dips through 0 and back inside one step, the
+                // ends of the step do not show it. Look for the dip before
+                // the sign change found (which may be the pole itself).
+                let sign = if self.denominator_positive { 1.0 } else { -1.0 };
+                let scale = previous.denominator.abs().max(events.denominator.abs());
+                let denominator = |dense: &mut Dense<'_, M, Y, I>, t: f64| {
+                    dense.at(t).map_or(f64::NAN, |y| {
+                        sign * model.normal_force_denominator(y.as_ref())
+                    })
+                };
+                let valid = |d: f64| d > 1e-8 * scale;
+                let mut at_pole = false;
+                let mut left = (t_prev, sign * previous.denominator);
+                for k in 1..=DIP_SCAN {
+                    let tk = t_prev + (t - t_prev) * k as f64 / DIP_SCAN as f64;
+                    let dk = denominator(&mut dense, tk);
+                    if !valid(dk) {
+                        end = locate(|t| denominator(&mut dense, t), left.0, tk, left.1, dk);
+                        at_pole = true;
+                        break;
+                    }
+                    left = (tk, dk);
+                }
+                let t = end;
+                stop = Some(if at_pole {
+                    StopReason::InvalidModel {
+                        t,
+                        state: Vec::new(),
+                    }
+                } else {
+                    StopReason::LiftOff {
+                        t,
+                        state: Vec::new(),
+                    }
                 });
             }
         }

@@ -373,6 +373,28 @@ mod tests {
     }
 
     #[test]
+    fn a_denominator_dipping_through_zero_inside_one_step_is_not_a_lift_off() {
+        // The denominator is negative only on (0.349, 0.351), inside one step
+        // of the clock (whose steps are long, its rate being constant): both
+        // ends of that step have the valid sign. g_n = N/D changes sign
+        // there through its pole, and its numerator through 0 at 0.36, so
+        // that g_n < 0 at the end of the step: the run stops at the first
+        // zero of the denominator, not at a lift-off.
+        let clock = Clock {
+            denominator: |t| (t - 0.35).powi(2) - 1e-6,
+            g_n: |t| (0.36 - t) / ((t - 0.35).powi(2) - 1e-6),
+            ..Clock::default()
+        };
+        let outcome = run_clock(&clock);
+        let StopReason::InvalidModel { t, .. } = &outcome.stop else {
+            panic!("{:?}", outcome.stop)
+        };
+        assert!((t - 0.349).abs() < 1e-9, "{t}");
+        assert_eq!(outcome.samples.len(), 4);
+        assert!(outcome.samples.iter().all(|s| s.g_n > 0.0));
+    }
+
+    #[test]
     fn theta_crossing_is_recorded_and_the_run_goes_on() {
         let clock = Clock {
             theta: |t| std::f64::consts::FRAC_PI_2 - 0.25 + t,
