@@ -2,7 +2,8 @@
 //! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
 //! integration command ([`simulate`], with its [`output`] files and [`plot`]),
 //! the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
-//! sharing [`figures`]) and the table of known bodies ([`bodies`]). The binary only parses the
+//! sharing [`figures`]), the table of known bodies ([`bodies`]) and the check of
+//! `tt eval`'s answer format ([`transcript`]). The binary only parses the
 //! arguments and calls [`run`].
 
 pub mod bodies;
@@ -14,6 +15,7 @@ pub mod plot;
 pub mod potential;
 pub mod simulate;
 pub mod surface;
+pub mod transcript;
 
 use std::io::{self, Write};
 use std::process::ExitCode;

@@ -13,6 +13,7 @@ use tt::bodies::BodyName;
 use tt::cli::{parse_key_value, parse_positive, Cli, Command};
 use tt::eval::eval_stream;
 use tt::simulate::simulate_command;
+use tt::transcript::{check, Answer};
 use tt_model::{ContactBody, EccentricCylinder, GlidingHst, RollingTippeTop, TippeTop};
 
 /// The parameter and state names of `body`.
@@ -35,84 +36,46 @@ fn outputs(body: BodyName) -> &'static [&'static str] {
     }
 }
 
-/// Runs the evaluator on `input` and checks the answer format: one answer per
-/// non-blank line, in order, each either the outputs of a body (finite numbers
-/// under its output names) or `{"error": "line N: ..."}` with the right N.
-/// Returns the answers, with their line numbers.
-fn evaluate(input: &[u8], default: Option<BodyName>) -> Result<Vec<(usize, Value)>, TestCaseError> {
+/// Runs the evaluator on `input` and checks the answer format
+/// ([`tt::transcript::check`]), that good answers have the output names of a
+/// body, and that the summary agrees. Returns the answers, with their line numbers.
+fn evaluate(
+    input: &[u8],
+    default: Option<BodyName>,
+) -> Result<Vec<(usize, Answer)>, TestCaseError> {
     let mut out = Vec::new();
     let summary = eval_stream(default, input, &mut out).expect("writing to a Vec cannot fail");
     let text = String::from_utf8(out).expect("the answers are UTF-8");
-    let expected: Vec<usize> = input
-        .split_inclusive(|&b| b == b'\n')
-        .enumerate()
-        .filter(|(_, line)| std::str::from_utf8(line).map_or(true, |t| !t.trim().is_empty()))
-        .map(|(i, _)| i + 1)
-        .collect();
-    let answers: Vec<&str> = text.lines().collect();
-    prop_assert_eq!(
-        answers.len(),
-        expected.len(),
-        "one answer per non-blank line"
-    );
-    prop_assert_eq!(summary.answered, answers.len());
-    prop_assert!(!summary.output_closed);
+    let answers = check(input, &text).map_err(TestCaseError::fail)?;
     let mut bad = 0;
-    let mut parsed = Vec::new();
-    for (&number, answer) in expected.iter().zip(&answers) {
-        let value: Value = serde_json::from_str(answer)
-            .map_err(|e| TestCaseError::fail(format!("answer {answer:?} is not JSON: {e}")))?;
-        let object = value
-            .as_object()
-            .ok_or_else(|| TestCaseError::fail(format!("answer {answer:?} is not an object")))?;
-        if let Some(error) = object.get("error") {
-            bad += 1;
-            prop_assert_eq!(
-                object.len(),
-                1,
-                "an error line has only \"error\": {}",
-                answer
-            );
-            let message = error.as_str().unwrap_or_default();
-            let prefix = format!("line {number}: ");
-            prop_assert!(
-                message.starts_with(&prefix),
-                "{:?} lacks {:?}",
-                message,
-                prefix
-            );
-            prop_assert!(
-                message.len() > prefix.len(),
-                "an empty message: {:?}",
-                answer
-            );
-        } else {
-            // serde_json's map sorts its keys: compare as sets
-            let keys: Vec<&str> = object.keys().map(String::as_str).collect();
-            let is_outputs = |b: BodyName| {
-                let mut names = outputs(b).to_vec();
-                names.sort_unstable();
-                names == keys
-            };
-            prop_assert!(
-                BodyName::ALL.into_iter().any(is_outputs),
-                "{:?} are not the outputs of a body",
-                keys
-            );
-            for v in object.values() {
+    for (_, answer) in &answers {
+        match answer {
+            Answer::Error(_) => bad += 1,
+            Answer::Outputs(object) => {
+                // serde_json's map sorts its keys: compare as sets
+                let keys: Vec<&str> = object.keys().map(String::as_str).collect();
                 prop_assert!(
-                    v.as_f64().is_some_and(f64::is_finite),
-                    "{} in {}",
-                    v,
-                    answer
+                    BodyName::ALL
+                        .into_iter()
+                        .any(|b| sorted(outputs(b)) == keys),
+                    "{:?} are not the outputs of a body",
+                    keys
                 );
             }
         }
-        parsed.push((number, value));
     }
+    prop_assert_eq!(summary.answered, answers.len());
+    prop_assert!(!summary.output_closed);
     prop_assert_eq!(summary.bad, bad);
     prop_assert_eq!(summary.exit_code(), if bad > 0 { 2 } else { 0 });
-    Ok(parsed)
+    Ok(answers)
+}
+
+/// `names`, sorted.
+fn sorted(names: &[&'static str]) -> Vec<&'static str> {
+    let mut names = names.to_vec();
+    names.sort_unstable();
+    names
 }
 
 fn body_name() -> impl Strategy<Value = BodyName> {
@@ -337,12 +300,11 @@ proptest! {
     ) {
         let good = serde_json::to_string(&request).expect("serialises");
         let answers = evaluate(format!("{good}\n").as_bytes(), None)?;
-        let object = answers[0].1.as_object().expect("checked");
-        prop_assert!(!object.contains_key("error"), "a valid line was refused: {} -> {}", good, answers[0].1);
+        let Answer::Outputs(object) = &answers[0].1 else {
+            return Err(TestCaseError::fail(format!("a valid line was refused: {good} -> {:?}", answers[0].1)));
+        };
         let keys: Vec<&str> = object.keys().map(String::as_str).collect();
-        let mut names = outputs(body).to_vec();
-        names.sort_unstable();
-        prop_assert_eq!(keys, names);
+        prop_assert_eq!(keys, sorted(outputs(body)));
         let mut lines = String::new();
         let mut current = request;
         for m in &mutations {
