@@ -42,6 +42,12 @@ pub struct BodyInput<'a> {
     pub entries: Vec<AttrEntry>,
 }
 
+/// The `key = value` entries of a `#[body(...)]` attribute.
+pub fn attr_entries(attr: &syn::Attribute) -> syn::Result<Vec<AttrEntry>> {
+    attr.parse_args_with(Punctuated::<AttrEntry, Token![,]>::parse_terminated)
+        .map(|list| list.into_iter().collect())
+}
+
 /// Names a parameter may not have: they mean something in descriptions.
 const RESERVED: [&str; 8] = ["e1", "e2", "e3", "ez", "x", "y", "theta", "none"];
 
@@ -128,8 +134,8 @@ pub fn body_input(input: &DeriveInput) -> syn::Result<BodyInput<'_>> {
     };
     let mut entries = Vec::new();
     if let Some(attr) = attr {
-        match attr.parse_args_with(Punctuated::<AttrEntry, Token![,]>::parse_terminated) {
-            Ok(list) => entries.extend(list),
+        match attr_entries(attr) {
+            Ok(list) => entries = list,
             Err(e) => errors.push(e),
         }
     }

@@ -4,11 +4,10 @@
 //! errors that bury the real one. The stubs never run: the crate does not
 //! compile while the errors stand.
 
-use crate::parse::AttrEntry;
+use crate::parse::{attr_entries, AttrEntry};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
-use syn::punctuated::Punctuated;
-use syn::{DeriveInput, Expr, Token};
+use syn::{DeriveInput, Expr};
 
 /// The kind of state the failed description most likely has, read from its raw entries.
 #[derive(Clone, Copy, PartialEq)]
@@ -68,11 +67,7 @@ fn raw_entries(input: &DeriveInput) -> Vec<AttrEntry> {
         .attrs
         .iter()
         .find(|a| a.path().is_ident("body"))
-        .and_then(|a| {
-            a.parse_args_with(Punctuated::<AttrEntry, Token![,]>::parse_terminated)
-                .ok()
-        })
-        .map(|list| list.into_iter().collect())
+        .and_then(|a| attr_entries(a).ok())
         .unwrap_or_default()
 }
 

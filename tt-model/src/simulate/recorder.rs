@@ -11,12 +11,12 @@ use differential_equations::solution::Solution;
 use crate::simulate::dense::Dense;
 use crate::simulate::outcome::{Monitors, Sample, StopReason};
 use crate::simulate::roots::locate;
-
-/// How many points of a step before a located lift-off are checked for a
-/// dip of the g_n denominator through 0 (see [`Recorder::step`]).
-const DIP_SCAN: usize = 32;
 use crate::simulate::system::{Buffer, System};
 use crate::simulate::{Dynamics, Options};
+
+/// How many points of a step before a located lift-off are checked for a
+/// dip of the g_n denominator through 0 (see [`Recorder::denominator_dip`]).
+const DIP_SCAN: usize = 32;
 
 /// The event quantities at one state, cheap enough for every step.
 #[derive(Debug, Clone, Copy)]
@@ -234,6 +234,38 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         }
     }
 
+    /// Where the denominator of g_n first leaves its valid sign (or comes
+    /// within 1e-8 of `scale` of 0) in `[t_prev, t]`, by checking [`DIP_SCAN`]
+    /// points of the dense output and locating the first bad one; `None` if
+    /// it stays valid. The ends of a step do not show a dip through 0 and
+    /// back inside it, which g_n's sign change through its pole does.
+    fn denominator_dip<Y: Buffer, I: Interpolation<f64, Y> + ?Sized>(
+        &self,
+        dense: &mut Dense<'_, M, Y, I>,
+        t_prev: f64,
+        t: f64,
+        denominator_prev: f64,
+        scale: f64,
+    ) -> Option<f64> {
+        let sign = if self.denominator_positive { 1.0 } else { -1.0 };
+        let model = self.model;
+        let mut denominator = |t: f64| {
+            dense.at(t).map_or(f64::NAN, |y| {
+                sign * model.normal_force_denominator(y.as_ref())
+            })
+        };
+        let mut left = (t_prev, sign * denominator_prev);
+        for k in 1..=DIP_SCAN {
+            let tk = t_prev + (t - t_prev) * k as f64 / DIP_SCAN as f64;
+            let dk = denominator(tk);
+            if dk.is_nan() || dk <= 1e-8 * scale {
+                return Some(locate(&mut denominator, left.0, tk, left.1, dk));
+            }
+            left = (tk, dk);
+        }
+        None
+    }
+
     /// One accepted step `[t_prev, t_curr]`.
     fn step<Y: Buffer, I: Interpolation<f64, Y> + ?Sized>(
         &mut self,
@@ -313,42 +345,15 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
                     previous.g_n,
                     g_right,
                 );
-                end = t;
-                // g_n also changes sign through its pole: where the
-                // denominator dips through 0 and back inside one step, the
-                // ends of the step do not show it. Look for the dip before
-                // the sign change found (which may be the pole itself).
-                let sign = if self.denominator_positive { 1.0 } else { -1.0 };
+                // g_n also changes sign through its pole: a sign change
+                // after the denominator dipped through 0 is not a lift-off
                 let scale = previous.denominator.abs().max(events.denominator.abs());
-                let denominator = |dense: &mut Dense<'_, M, Y, I>, t: f64| {
-                    dense.at(t).map_or(f64::NAN, |y| {
-                        sign * model.normal_force_denominator(y.as_ref())
-                    })
-                };
-                let valid = |d: f64| d > 1e-8 * scale;
-                let mut at_pole = false;
-                let mut left = (t_prev, sign * previous.denominator);
-                for k in 1..=DIP_SCAN {
-                    let tk = t_prev + (t - t_prev) * k as f64 / DIP_SCAN as f64;
-                    let dk = denominator(&mut dense, tk);
-                    if !valid(dk) {
-                        end = locate(|t| denominator(&mut dense, t), left.0, tk, left.1, dk);
-                        at_pole = true;
-                        break;
-                    }
-                    left = (tk, dk);
-                }
-                let t = end;
-                stop = Some(if at_pole {
-                    StopReason::InvalidModel {
-                        t,
-                        state: Vec::new(),
-                    }
-                } else {
-                    StopReason::LiftOff {
-                        t,
-                        state: Vec::new(),
-                    }
+                let dip = self.denominator_dip(&mut dense, t_prev, t, previous.denominator, scale);
+                end = dip.unwrap_or(t);
+                let state = Vec::new();
+                stop = Some(match dip {
+                    Some(t) => StopReason::InvalidModel { t, state },
+                    None => StopReason::LiftOff { t, state },
                 });
             }
         }
