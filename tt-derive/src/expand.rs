@@ -63,7 +63,7 @@ pub fn derive(input: &DeriveInput) -> syn::Result<TokenStream> {
         .map_err(|e| {
             e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid quantities"))
         })?;
-    let vector = VectorForm::new(&description, &derivation.model)
+    let vector = VectorForm::new(&derivation.model)
         .map_err(|e| to_syn(&e, &locs, body.attr))?;
     let mut items = codegen::body(&body, &description, &derivation);
     items.extend(codegen::quantities(&body, &derivation, &quantities));

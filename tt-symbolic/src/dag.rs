@@ -6,6 +6,7 @@
 //! right-hand sides, so the emitted code keeps the block structure instead of
 //! expanding it. Hash-consing makes common subexpressions shared: a `let` each.
 
+use crate::aux::AuxKind;
 use crate::mechanics::Derivation;
 use crate::poly::{coeff_to_f64, Coeff, Monomial, Poly};
 use crate::var::Var;
@@ -385,17 +386,20 @@ pub struct Program {
 impl Program {
     fn bind_aux(
         &mut self,
-        auxiliaries: &[crate::description::Aux],
+        auxiliaries: &[crate::aux::Aux],
         bound: &mut HashMap<Var, NodeId>,
     ) {
         for (k, aux) in auxiliaries.iter().enumerate() {
             let base = self.dag.poly(&aux.base, bound);
             let inverse = self.dag.intern(Node::InvSqrt(base));
             // a root is b * b^(-1/2); its reciprocal, the next auxiliary, shares the node
-            let id = if aux.root {
-                self.dag.mul(base, inverse)
-            } else {
-                inverse
+            let id = match aux.kind {
+                AuxKind::Sqrt => self.dag.mul(base, inverse),
+                AuxKind::InvSqrt => inverse,
+                AuxKind::Inverse => {
+                    let one = self.dag.constant(1.0);
+                    self.dag.div(one, base)
+                }
             };
             bound.insert(Var::Aux(k as u16), id);
         }

@@ -17,6 +17,9 @@ use crate::var::Var;
 use crate::vector::Vec3;
 use std::fmt;
 
+pub use crate::aux::Aux;
+pub use crate::model::{FrictionTerm, Inertia, Model, Motion, Rule};
+
 /// The keys a description may have.
 pub const KEYS: [&str; 9] = [
     "contact",
@@ -29,21 +32,6 @@ pub const KEYS: [&str; 9] = [
     "conserved",
     "requires",
 ];
-
-/// A rule on the parameter values, checked when a body is constructed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Rule {
-    /// The left side.
-    pub lhs: Poly,
-    /// The comparison.
-    pub op: crate::expr::CmpOp,
-    /// The right side.
-    pub rhs: Poly,
-    /// The rule as a physicist reads it (`m > 0`, `I3 <= 2*I1`, `alpha < 1`).
-    pub text: String,
-    /// The parameter the rule is about, named in the error.
-    pub subject: String,
-}
 
 /// The generated functions a declared quantity may not be named like
 /// (`energy` and `jellett` may: they replace the generated ones).
@@ -311,10 +299,16 @@ impl Description {
             roots: None,
         };
         let mut errors = Vec::new();
-        let contact = scope
-            .vector(&self.contact, "the contact vector a")
-            .map_err(|e| errors.push(e))
-            .ok();
+        // square roots and divisors of the contact vector become auxiliaries
+        let contact_aux = std::cell::RefCell::new(Vec::new());
+        let contact = Scope {
+            roots: Some(&contact_aux),
+            ..scope
+        }
+        .vector(&self.contact, "the contact vector a")
+        .map(|a| a.map(|c| crate::aux::simplify(c, &contact_aux.borrow())))
+        .map_err(|e| errors.push(e))
+        .ok();
         let motion = match self.motion.as_symbol() {
             Some("spatial") => Motion::Spatial,
             Some("planar") => Motion::Planar,
@@ -340,7 +334,7 @@ impl Description {
         let inertia = crate::inertia::interpret(&scope, &self.inertia, motion)
             .map_err(|e| errors.push(e))
             .ok();
-        let mut aux = Vec::new();
+        let mut aux = contact_aux.into_inner();
         let friction = crate::friction::interpret(&scope, &self.friction, &mut aux)
             .map_err(|mut e| errors.append(&mut e))
             .ok();
@@ -627,85 +621,3 @@ impl fmt::Display for Description {
     }
 }
 
-/// Spatial motion, or the planar reduction.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Motion {
-    /// The full motion: state (theta, theta_dot, phi_dot, omega3, nu_x, nu_y).
-    Spatial,
-    /// The planar reduction phi_dot = omega3 = nu_y = 0: state (theta, theta_dot, nu_x).
-    Planar,
-}
-
-/// The principal moments of inertia about the centre of mass.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Inertia {
-    /// I1 = I2, about the axes perpendicular to the symmetry axis.
-    pub i1: Poly,
-    /// I3, about the symmetry axis e3.
-    pub i3: Poly,
-}
-
-/// One term of the friction law.
-#[derive(Debug, Clone, PartialEq)]
-pub enum FrictionTerm {
-    /// `F_f = -mu g_n v_A`.
-    Viscous {
-        /// The coefficient mu.
-        mu: Poly,
-    },
-    /// `F_f = -mu_c g_n v_A w`, with `w = (|v_A|^2 + eps^2)^(-1/2)` the
-    /// regularised `1/|v_A|` held in the auxiliary variable `aux`.
-    Coulomb {
-        /// The coefficient mu_c.
-        mu_c: Poly,
-        /// The index of the auxiliary variable `w`.
-        aux: u16,
-    },
-}
-
-/// An auxiliary quantity: `base^(-1/2)`, computed in the generated code and
-/// treated as a variable by the algebra.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Aux {
-    /// The polynomial under the square root.
-    pub base: Poly,
-    /// `false`: the auxiliary is `base^(-1/2)`; `true`: it is `base^(1/2)`,
-    /// and the next auxiliary is its reciprocal `base^(-1/2)`.
-    pub root: bool,
-    /// What it is, for documentation.
-    pub meaning: String,
-}
-
-/// A checked description, interpreted: the input of the derivation.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Model {
-    /// The body's name.
-    pub name: String,
-    /// The parameters, in field order.
-    pub params: Vec<String>,
-    /// The contact vector a, in the frame (e1, e2, e3).
-    pub contact: Vec3,
-    /// Where the contact vector was written.
-    pub contact_loc: Loc,
-    /// The inertia.
-    pub inertia: Inertia,
-    /// The friction law (empty: frictionless, or rolling).
-    pub friction: Vec<FrictionTerm>,
-    /// Rolling without gliding: v_A = 0, the horizontal contact force whatever keeps it so.
-    pub rolling: bool,
-    /// Where the friction law was written.
-    pub friction_loc: Loc,
-    /// The mass.
-    pub mass: Poly,
-    /// The gravitational acceleration.
-    pub gravity: Poly,
-    /// Spatial or planar motion.
-    pub motion: Motion,
-    /// Auxiliary quantities the friction law introduced.
-    pub aux: Vec<Aux>,
-    /// The rules on the parameter values: those the physics implies (positive
-    /// mass, gravity and moments of inertia, the triangle inequality
-    /// I3 <= 2 I1, non-negative friction coefficients, a positive length scale
-    /// of the contact vector) and the description's `requires`.
-    pub rules: Vec<Rule>,
-}

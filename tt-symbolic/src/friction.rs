@@ -1,7 +1,8 @@
 //! Reading the friction law: `viscous(mu)`, `coulomb(mu_c, smooth = eps)`,
 //! their sum, or `none`.
 
-use crate::description::{Aux, FrictionTerm};
+use crate::aux::{Aux, AuxKind};
+use crate::model::FrictionTerm;
 use crate::error::{did_you_mean, Error};
 use crate::expr::{BinOp, Expr, ExprKind};
 use crate::poly::Poly;
@@ -98,7 +99,7 @@ fn collect(
                     let index = aux.len() as u16;
                     aux.push(Aux {
                         base,
-                        root: false,
+                        kind: AuxKind::InvSqrt,
                         meaning: "the regularised 1/|v_A| = (nu_x^2 + nu_y^2 + eps^2)^(-1/2)"
                             .into(),
                     });

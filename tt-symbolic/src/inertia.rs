@@ -1,7 +1,7 @@
 //! Reading the inertia entry: `axisymmetric(I1, I3)`, `planar(I)`, or the
 //! refused `diagonal(I1, I2, I3)` with I1 != I2.
 
-use crate::description::{Inertia, Motion};
+use crate::model::{Inertia, Motion};
 use crate::error::{did_you_mean, Error};
 use crate::expr::{Expr, ExprKind};
 use crate::poly::Poly;

@@ -30,16 +30,20 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod aux;
 pub mod dag;
 pub mod description;
 pub mod error;
 pub mod expr;
 pub mod friction;
 pub mod inertia;
+pub mod inertial;
 pub mod limit;
 pub mod mechanics;
+pub mod model;
 pub mod poly;
 pub mod rational;
+pub mod sample;
 pub mod solve;
 pub mod value;
 pub mod var;

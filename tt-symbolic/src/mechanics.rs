@@ -62,31 +62,10 @@ pub struct DerivedQuantity {
     pub conserved: bool,
 }
 
-/// The normal form modulo the square-root relations: with w = sqrt(b) and
-/// u = 1/sqrt(b) (consecutive auxiliaries), multiplies by b^K to replace u^j
-/// by w^j b^(K-j), then w^2 by b. Zero exactly when `p` vanishes wherever b > 0.
-pub fn reduce_roots(p: &Poly, aux: &[crate::description::Aux]) -> Poly {
-    let mut p = p.clone();
-    for (k, def) in aux.iter().enumerate() {
-        if !def.root || k + 1 >= aux.len() {
-            continue;
-        }
-        let (w, u) = (Var::Aux(k as u16), Var::Aux(k as u16 + 1));
-        let big_k = p.degree_in(&u);
-        let mut out = Poly::zero();
-        for (j, coeff) in p.collect_in(&u) {
-            let term = &(&coeff * &Poly::var(w.clone()).pow(j)) * &def.base.pow(big_k - j);
-            out = &out + &term;
-        }
-        // w^2 = b
-        let mut reduced = Poly::zero();
-        for (n, coeff) in out.collect_in(&w) {
-            let term = &(&coeff * &Poly::var(w.clone()).pow(n % 2)) * &def.base.pow(n / 2);
-            reduced = &reduced + &term;
-        }
-        p = reduced;
-    }
-    p
+/// The normal form modulo the relations of the auxiliaries (see [`crate::aux::reduce`]):
+/// zero exactly when `p` vanishes wherever the square roots are real.
+pub fn reduce_roots(p: &Poly, aux: &[crate::aux::Aux]) -> Poly {
+    crate::aux::reduce(p, aux)
 }
 
 /// A polynomial for a message: its first terms and how many there are.
@@ -106,39 +85,30 @@ fn abbreviate(p: &Poly) -> String {
 /// The time derivative along the motion, by the chain rule over the state:
 /// `theta' = theta_dot`, and each velocity coordinate's derivative is its unknown.
 pub fn time_derivative(p: &Poly, model: &Model) -> Result<Poly, Error> {
-    let mut out = &p.d_dtheta() * &Poly::var(Var::State(Coord::ThetaDot));
-    for v in p.vars() {
-        match &v {
-            Var::State(c) => out = &out + &(&p.partial(&v) * &Poly::var(Var::Rate(*c))),
-            Var::Aux(k) => {
-                // aux = base^(-1/2): aux' = -1/2 aux^3 base'
-                let def = model
-                    .aux
-                    .get(*k as usize)
-                    .ok_or_else(|| Error::whole(format!("internal: undefined auxiliary aux{k}")))?;
-                let base_rate = time_derivative(&def.base, model)?;
-                let a = Poly::var(v.clone());
-                let rate = if def.root {
-                    // sqrt(b)' = 1/2 b' / sqrt(b), the reciprocal being the next auxiliary
-                    &(&base_rate * &Poly::var(Var::Aux(k + 1))) * &Poly::constant(ratio(1, 2))
-                } else {
-                    &(&a.pow(3) * &base_rate) * &Poly::constant(ratio(-1, 2))
-                };
-                out = &out + &(&p.partial(&v) * &rate);
-            }
-            Var::Param(_) | Var::Reciprocal(_) | Var::Sin | Var::Cos | Var::Theta => {}
-            Var::Rate(_)
-            | Var::NormalForce
-            | Var::ContactForce(_)
-            | Var::Inverse(_)
-            | Var::Vector(_) => {
-                return Err(Error::whole(format!(
-                    "internal: cannot differentiate the unknown {v} in time"
-                )))
+    crate::aux::chain_rule(p, &model.aux, &|q| {
+        let mut out = &q.d_dtheta() * &Poly::var(Var::State(Coord::ThetaDot));
+        for v in q.vars() {
+            match &v {
+                Var::State(c) => out = &out + &(&q.partial(&v) * &Poly::var(Var::Rate(*c))),
+                Var::Aux(_)
+                | Var::Param(_)
+                | Var::Reciprocal(_)
+                | Var::Sin
+                | Var::Cos
+                | Var::Theta => {}
+                Var::Rate(_)
+                | Var::NormalForce
+                | Var::ContactForce(_)
+                | Var::Inverse(_)
+                | Var::Vector(_) => {
+                    return Err(Error::whole(format!(
+                        "internal: cannot differentiate the unknown {v} in time"
+                    )))
+                }
             }
         }
-    }
-    Ok(out)
+        Ok(out)
+    })
 }
 
 /// The time derivative of a vector given in the rotating frame (e1, e2, e3).
@@ -205,7 +175,7 @@ impl Derivation {
         // The contact constraint, differentiated once: ez . (s' + a') = 0 must
         // hold with s' = v_A - omega x a and v_A horizontal.
         let a_rate = vector_time_derivative(&a, &omega_ref, &model)?;
-        let mismatch = ez.dot(&a_rate.sub(&omega.cross(&a)));
+        let mismatch = crate::aux::reduce(&ez.dot(&a_rate.sub(&omega.cross(&a))), &model.aux);
         if !mismatch.is_zero() {
             return Err(Error::at(
                 model.contact_loc,
@@ -262,7 +232,8 @@ impl Derivation {
         ];
         let mut equations = Vec::new();
         for (name, poly) in all {
-            if poly.is_zero() {
+            let poly = crate::aux::simplify(&poly, &model.aux);
+            if crate::aux::is_zero(&poly, &model.aux) {
                 continue;
             }
             equations.push(Equation {
@@ -308,7 +279,9 @@ impl Derivation {
             contact_velocity,
             force,
         };
-        if !lambda.is_zero() && d.rate_along_flow(&lambda)?.is_zero() {
+        if !crate::aux::is_zero(&lambda, &d.model.aux)
+            && crate::aux::is_zero(&d.rate_along_flow(&lambda)?.num, &d.model.aux)
+        {
             d.jellett = Some(lambda);
         }
         Ok(d)

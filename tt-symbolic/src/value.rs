@@ -6,7 +6,7 @@ use crate::expr::{BinOp, Expr, ExprKind};
 use crate::poly::Poly;
 use crate::var::{Var, VecCoord};
 use crate::vector::Vec3;
-use num_traits::{ToPrimitive, Zero};
+use num_traits::ToPrimitive;
 
 /// The value of an expression.
 #[derive(Debug, Clone, PartialEq)]
@@ -44,6 +44,7 @@ pub enum Frame {
 }
 
 /// Evaluates expressions over a body's parameters.
+#[derive(Clone, Copy)]
 pub struct Scope<'a> {
     /// The parameter names (the struct's fields).
     pub params: &'a [String],
@@ -55,7 +56,7 @@ pub struct Scope<'a> {
     /// declared quantities), looked up before the parameters.
     pub extra: &'a [(&'a str, Value)],
     /// Where `sqrt(...)` registers its auxiliary variables; `None`: no `sqrt`.
-    pub roots: Option<&'a std::cell::RefCell<Vec<crate::description::Aux>>>,
+    pub roots: Option<&'a std::cell::RefCell<Vec<crate::aux::Aux>>>,
 }
 
 impl Scope<'_> {
@@ -185,11 +186,7 @@ impl Scope<'_> {
         }
         if op == BinOp::Div {
             let num = self.eval(a)?;
-            let den = self.constant(b, "a divisor")?;
-            if den.is_zero() {
-                return Err(Error::at(b.loc, "division by zero"));
-            }
-            let k = Poly::constant(den.recip());
+            let k = self.reciprocal(b)?;
             return Ok(match num {
                 Value::Scalar(p) => Value::Scalar(&p * &k),
                 Value::Vector(v) => Value::Vector(v.scale(&k)),
@@ -218,6 +215,38 @@ impl Scope<'_> {
                 ),
             )),
         }
+    }
+
+    /// `1 / e` for a scalar divisor `e`: exact for constants and products of
+    /// parameters, an auxiliary `1/q` for an expression of theta (and the
+    /// state, in declared quantities) where the scope allows auxiliaries.
+    fn reciprocal(&self, e: &Expr) -> Result<Poly, Error> {
+        let den = self.scalar(e, "a divisor")?;
+        let vanishes = match self.roots {
+            Some(roots) => crate::aux::is_zero(&den, &roots.borrow()),
+            None => den.is_zero(),
+        };
+        if vanishes {
+            return Err(Error::at(
+                e.loc,
+                format!("the divisor `{e}` vanishes identically: division by zero"),
+            ));
+        }
+        if let Some(c) = den.as_constant() {
+            return Ok(Poly::constant(c.recip()));
+        }
+        if let Some(r) = den.parameter_reciprocal() {
+            return Ok(r);
+        }
+        let Some(roots) = self.roots else {
+            return Err(Error::at(
+                e.loc,
+                "here a divisor must be a numeric constant or a product of parameters",
+            ));
+        };
+        let mut list = roots.borrow_mut();
+        crate::aux::reciprocal_of(&mut list, &den, &e.to_string())
+            .map_err(|err| Error::at(e.loc, err.message))
     }
 
     fn constant(&self, e: &Expr, what: &str) -> Result<crate::poly::Coeff, Error> {
@@ -269,7 +298,7 @@ impl Scope<'_> {
                 let Some(roots) = self.roots else {
                     return Err(Error::at(
                         e.loc,
-                        "sqrt is only available in declared quantities",
+                        "sqrt is available in the contact vector, shapes and declared quantities, not here",
                     ));
                 };
                 let base = self.scalar(&args[0], "the argument of sqrt")?;
@@ -281,25 +310,22 @@ impl Scope<'_> {
                         ));
                     }
                 }
-                // sqrt(b) and, next to it, 1/sqrt(b), for its time derivative
                 let mut list = roots.borrow_mut();
-                let index = match list.iter().position(|a| a.root && a.base == base) {
-                    Some(i) => i,
-                    None => {
-                        list.push(crate::description::Aux {
-                            base: base.clone(),
-                            root: true,
-                            meaning: format!("sqrt({})", args[0]),
-                        });
-                        list.push(crate::description::Aux {
-                            base,
-                            root: false,
-                            meaning: format!("1/sqrt({})", args[0]),
-                        });
-                        list.len() - 2
-                    }
-                };
-                Ok(Value::Scalar(Poly::var(Var::Aux(index as u16))))
+                if crate::sample::negative_everywhere(&base, &list, self.params) {
+                    return Err(Error::at(
+                        args[0].loc,
+                        format!(
+                            "the argument of sqrt, {}, is negative at every sampled theta in (0, pi) and positive parameter values: \
+                             its square root is nowhere real",
+                            args[0]
+                        ),
+                    ));
+                }
+                Ok(Value::Scalar(crate::aux::sqrt_of(
+                    &mut list,
+                    &base,
+                    &args[0].to_string(),
+                )))
             }
             "dot" => {
                 arity(2)?;

@@ -7,15 +7,16 @@
 //! the contact constraint differentiated twice, `m s_z'' = g_n - m g` with
 //! `s_z = -a . ez`.
 //!
-//! It needs the contact vector in terms of e3, ez and cos(theta) = e3 . ez, and
-//! moments of inertia and a mass that are products of parameters (so that
-//! their reciprocals are); bodies outside that have only the Euler-angle form.
+//! The contact vector is the body frame's, converted ([`crate::inertial`]);
+//! the moments of inertia and the mass must be products of parameters (so
+//! that their reciprocals are); bodies outside that, and rolling or planar
+//! bodies, have only the Euler-angle form.
 
-use crate::description::{Aux, Description, FrictionTerm, Model, Motion};
+use crate::aux::{Aux, AuxKind};
+use crate::model::{FrictionTerm, Model, Motion};
 use crate::error::Error;
 use crate::poly::{ratio, Poly};
 use crate::solve::{solve, Equation, Solution};
-use crate::value::{Frame, Scope};
 use crate::var::{Coord, Var, VecCoord};
 use crate::vector::Vec3;
 
@@ -44,18 +45,11 @@ fn var(c: VecCoord) -> Poly {
 
 impl VectorForm {
     /// Derives the vector form; `Ok(None)` when the body has none (see the module docs).
-    pub fn new(description: &Description, model: &Model) -> Result<Option<VectorForm>, Error> {
+    pub fn new(model: &Model) -> Result<Option<VectorForm>, Error> {
         if model.motion == Motion::Planar || model.rolling {
             return Ok(None);
         }
-        let scope = Scope {
-            params: &description.params,
-            body: &description.name,
-            frame: Frame::Inertial,
-            extra: &[],
-            roots: None,
-        };
-        let Ok(a) = scope.vector(&description.contact, "the contact vector a") else {
+        let Some((a, mut aux)) = crate::inertial::contact(model) else {
             return Ok(None);
         };
         let (i1, i3) = (&model.inertia.i1, &model.inertia.i3);
@@ -79,7 +73,6 @@ impl VectorForm {
 
         // friction; Coulomb's regularised 1/|v_A| anew in the vector state
         let g_n = Poly::var(Var::NormalForce);
-        let mut aux = Vec::new();
         let mut force = ez.scale(&g_n);
         for term in &model.friction {
             let k = match term {
@@ -96,7 +89,7 @@ impl VectorForm {
                     let k = aux.len() as u16;
                     aux.push(Aux {
                         base: &v_a.dot(&v_a) + &eps2,
-                        root: false,
+                        kind: AuxKind::InvSqrt,
                         meaning: "the regularised 1/|v_A| = (|v_A|^2 + eps^2)^(-1/2)".into(),
                     });
                     mu_c * &Poly::var(Var::Aux(k))
@@ -134,7 +127,8 @@ impl VectorForm {
         let s_z = -&a.dot(&ez);
         let s_z_rate = form.time_derivative(&s_z)?;
         // v_A is horizontal exactly when d(a . ez)/dt = (omega x a) . ez
-        if !(&s_z_rate + &omega_cross_a.dot(&ez)).is_zero() {
+        let mismatch = crate::aux::reduce(&(&s_z_rate + &omega_cross_a.dot(&ez)), &form.aux);
+        if !crate::inertial::on_unit_axis(&mismatch).is_zero() {
             return Ok(None);
         }
         let s_z_acc = form.time_derivative(&s_z_rate)?;
@@ -160,32 +154,26 @@ impl VectorForm {
 
     /// The time derivative along the vector form (with g_n left as the unknown).
     pub fn time_derivative(&self, p: &Poly) -> Result<Poly, Error> {
-        let mut out = Poly::zero();
-        for v in p.vars() {
-            let rate = match &v {
-                Var::Vector(c) => self
-                    .rates
-                    .iter()
-                    .find(|(k, _)| k == c)
-                    .map(|(_, r)| r.clone())
-                    .unwrap_or_default(),
-                Var::Aux(k) => {
-                    let def = self
-                        .aux
-                        .get(*k as usize)
-                        .ok_or_else(|| Error::whole("internal: undefined auxiliary"))?;
-                    let base_rate = self.time_derivative(&def.base)?;
-                    &(&Poly::var(v.clone()).pow(3) * &base_rate) * &Poly::constant(ratio(-1, 2))
-                }
-                Var::Param(_) | Var::Reciprocal(_) => continue,
-                other => {
-                    return Err(Error::whole(format!(
-                        "internal: {other} is not a coordinate of the vector form"
-                    )))
-                }
-            };
-            out = &out + &(&p.partial(&v) * &rate);
-        }
-        Ok(out)
+        crate::aux::chain_rule(p, &self.aux, &|q| {
+            let mut out = Poly::zero();
+            for v in q.vars() {
+                let rate = match &v {
+                    Var::Vector(c) => self
+                        .rates
+                        .iter()
+                        .find(|(k, _)| k == c)
+                        .map(|(_, r)| r.clone())
+                        .unwrap_or_default(),
+                    Var::Aux(_) | Var::Param(_) | Var::Reciprocal(_) => continue,
+                    other => {
+                        return Err(Error::whole(format!(
+                            "internal: {other} is not a coordinate of the vector form"
+                        )))
+                    }
+                };
+                out = &out + &(&q.partial(&v) * &rate);
+            }
+            Ok(out)
+        })
     }
 }
