@@ -21,8 +21,11 @@ pub use crate::aux::Aux;
 pub use crate::model::{FrictionTerm, Inertia, Model, Motion, Rule};
 
 /// The keys a description may have.
-pub const KEYS: [&str; 9] = [
+pub const KEYS: [&str; 12] = [
     "contact",
+    "shape",
+    "centre_of_mass",
+    "domain",
     "inertia",
     "friction",
     "motion",
@@ -79,8 +82,15 @@ pub struct Description {
     pub name: String,
     /// The parameters: the struct's `f64` fields, in order.
     pub params: Vec<String>,
-    /// The contact vector a from the centre of mass to the contact point.
-    pub contact: Expr,
+    /// The contact vector a from the centre of mass to the contact point
+    /// (`None` where the body gives a shape instead).
+    pub contact: Option<Expr>,
+    /// The shape (`sphere(R)`, `spheroid(a, b)`, `disk(R)`, `torus(R, r)`, `support(H)`).
+    pub shape: Option<Expr>,
+    /// The centre of mass from the shape's reference point, `c * e3`.
+    pub centre_of_mass: Option<Expr>,
+    /// Conditions on theta where the description holds (`domain = (theta < 1.5)`), checked at run time.
+    pub domain: Vec<Expr>,
     /// The inertia about the centre of mass: `axisymmetric(I1, I3)` or, for planar motion, `planar(I)`.
     pub inertia: Expr,
     /// The friction law at the contact: `viscous(mu)`, `coulomb(mu_c, smooth = eps)`, a sum of them,
@@ -120,7 +130,7 @@ impl Description {
         whole: Loc,
     ) -> Result<Description, Vec<Error>> {
         let mut errors = Vec::new();
-        let mut slots: [Option<Expr>; 9] = Default::default();
+        let mut slots: [Option<Expr>; 12] = Default::default();
         // keys an unknown key looks like: not reported missing as well
         let mut suggested: Vec<&str> = Vec::new();
         for entry in entries {
@@ -139,16 +149,16 @@ impl Description {
                     errors.push(Error::at(
                         entry.key_loc,
                         format!(
-                            "unknown key `{}`: a description has contact, inertia, friction and optionally motion, mass, gravity, quantities, conserved, requires{hint}",
+                            "unknown key `{}`: a description has contact (or shape and centre_of_mass), inertia, friction and optionally motion, mass, gravity, quantities, conserved, requires, domain{hint}",
                             entry.key
                         ),
                     ));
                 }
             }
         }
-        let [contact, inertia, friction, motion, mass, gravity, quantities, conserved, requires] =
+        let [contact, shape, centre_of_mass, domain, inertia, friction, motion, mass, gravity, quantities, conserved, requires] =
             slots;
-        let requires: Vec<Expr> = match requires {
+        let list = |e: Option<Expr>| match e {
             Some(Expr {
                 kind: ExprKind::List(items),
                 ..
@@ -156,6 +166,19 @@ impl Description {
             Some(one) => vec![one],
             None => Vec::new(),
         };
+        let requires = list(requires);
+        let domain = list(domain);
+        match (&contact, &shape) {
+            (Some(_), Some(s)) => errors.push(Error::at(
+                s.loc,
+                "give either the contact vector or the shape, not both: the shape determines the contact vector",
+            )),
+            (Some(c), None) if centre_of_mass.is_some() => errors.push(Error::at(
+                c.loc,
+                "centre_of_mass goes with a shape; with contact = ... the contact vector already starts at the centre of mass",
+            )),
+            _ => {}
+        }
         let mut declared = Vec::new();
         for (list, is_conserved) in [(quantities, false), (conserved, true)] {
             let Some(list) = list else { continue };
@@ -197,11 +220,15 @@ impl Description {
                 Expr::symbol("none", whole)
             })
         };
-        let contact = required(
-            contact,
-            "contact",
-            "`contact`, the vector a from the centre of mass to the contact point: add e.g. contact = R * (alpha * e3 - ez)",
-        );
+        let contact = match (contact, &shape) {
+            (None, Some(_)) => None,
+            (contact, _) => Some(required(
+                contact,
+                "contact",
+                "`contact`, the vector a from the centre of mass to the contact point, or a `shape`: add e.g. \
+                 contact = R * (alpha * e3 - ez), or shape = sphere(R), centre_of_mass = -alpha * R * e3",
+            )),
+        };
         let inertia = required(
             inertia,
             "inertia",
@@ -220,6 +247,9 @@ impl Description {
                 name: name.to_string(),
                 params,
                 contact,
+                shape,
+                centre_of_mass,
+                domain,
                 inertia,
                 friction,
                 motion,
@@ -301,14 +331,38 @@ impl Description {
         let mut errors = Vec::new();
         // square roots and divisors of the contact vector become auxiliaries
         let contact_aux = std::cell::RefCell::new(Vec::new());
-        let contact = Scope {
-            roots: Some(&contact_aux),
-            ..scope
-        }
-        .vector(&self.contact, "the contact vector a")
-        .map(|a| a.map(|c| crate::aux::simplify(c, &contact_aux.borrow())))
-        .map_err(|e| errors.push(e))
-        .ok();
+        let mut shape_rules = Vec::new();
+        let mut support = None;
+        let contact = match (&self.contact, &self.shape) {
+            (Some(contact), _) => Scope {
+                roots: Some(&contact_aux),
+                ..scope
+            }
+            .vector(contact, "the contact vector a")
+            .map(|a| a.map(|c| crate::aux::simplify(c, &contact_aux.borrow())))
+            .map_err(|e| errors.push(e))
+            .ok(),
+            (None, Some(shape)) => {
+                match crate::shape::interpret(&scope, shape, self.centre_of_mass.as_ref(), &contact_aux) {
+                    Ok(s) => {
+                        shape_rules = s.rules;
+                        support = Some(s.support);
+                        Some(s.contact)
+                    }
+                    Err(mut e) => {
+                        errors.append(&mut e);
+                        None
+                    }
+                }
+            }
+            (None, None) => None,
+        };
+        let contact_loc = self
+            .contact
+            .as_ref()
+            .or(self.shape.as_ref())
+            .map(|e| e.loc)
+            .unwrap_or(0);
         let motion = match self.motion.as_symbol() {
             Some("spatial") => Motion::Spatial,
             Some("planar") => Motion::Planar,
@@ -392,7 +446,15 @@ impl Description {
                 if errors.is_empty() =>
             {
                 let rules = self.rules(
-                    &scope, &contact, &inertia, &friction, &aux, &mass, &gravity, motion,
+                    &scope,
+                    &contact,
+                    &inertia,
+                    &friction,
+                    &aux,
+                    &mass,
+                    &gravity,
+                    motion,
+                    &shape_rules,
                 );
                 let rules = match rules {
                     Ok(r) => r,
@@ -401,12 +463,18 @@ impl Description {
                         return Err(errors);
                     }
                 };
-                Ok(Model {
+                let mut model = Model {
                     rules,
                     name: self.name.clone(),
                     params: self.params.clone(),
                     contact,
-                    contact_loc: self.contact.loc,
+                    contact_loc,
+                    support,
+                    shape: self.shape.as_ref().and_then(|s| match &s.kind {
+                        ExprKind::Call(name, _) => Some(name.clone()),
+                        _ => None,
+                    }),
+                    domain: Vec::new(),
                     inertia,
                     friction,
                     rolling: self.friction.as_symbol() == Some("rolling"),
@@ -415,7 +483,9 @@ impl Description {
                     gravity,
                     motion,
                     aux,
-                })
+                };
+                crate::lowest::analyse(&mut model, &scope, &self.domain)?;
+                Ok(model)
             }
             _ => Err(errors),
         }
@@ -435,6 +505,7 @@ impl Description {
         mass: &Poly,
         gravity: &Poly,
         motion: Motion,
+        shape_rules: &[crate::shape::SizeRule],
     ) -> Result<Vec<Rule>, Vec<Error>> {
         use crate::expr::CmpOp;
         let subject = |p: &Poly| {
@@ -517,6 +588,9 @@ impl Description {
                     }
                 }
             }
+        }
+        for (lhs, op, rhs, text) in shape_rules {
+            push(lhs.clone(), *op, rhs.clone(), text.clone());
         }
         // a parameter that every term of the contact vector carries is its length scale
         let terms: Vec<&crate::poly::Monomial> = contact
@@ -606,12 +680,23 @@ impl fmt::Display for Description {
         if !conserved.is_empty() {
             write!(f, "conserved = ({conserved}); ")?;
         }
+        if !self.domain.is_empty() {
+            let conditions: Vec<String> = self.domain.iter().map(|r| r.to_string()).collect();
+            write!(f, "domain = ({}); ", conditions.join(", "))?;
+        }
+        if let Some(c) = &self.centre_of_mass {
+            write!(f, "centre_of_mass = {c}; ")?;
+        }
+        match (&self.contact, &self.shape) {
+            (Some(c), _) => write!(f, "contact = {c}; ")?,
+            (None, Some(s)) => write!(f, "shape = {s}; ")?,
+            (None, None) => {}
+        }
         write!(
             f,
-            "name = {}; params = {}; contact = {}; inertia = {}; friction = {}; motion = {}; mass = {}; gravity = {}",
+            "name = {}; params = {}; inertia = {}; friction = {}; motion = {}; mass = {}; gravity = {}",
             self.name,
             self.params.join(", "),
-            self.contact,
             self.inertia,
             self.friction,
             self.motion,

@@ -74,10 +74,11 @@ impl Converter<'_> {
     }
 }
 
-/// The contact vector of `model` in the vector state, with the auxiliaries it
-/// needs; `None` when it depends on more than theta (or on theta itself
-/// outside sin and cos), or has a component along e2.
-pub fn contact(model: &Model) -> Option<(Vec3, Vec<Aux>)> {
+/// The contact vector of `model` in the vector state and the values of its
+/// domain conditions, with the auxiliaries they need; `None` when the contact
+/// vector or a condition depends on more than theta (or on theta itself
+/// outside sin and cos), or the contact vector has a component along e2.
+pub fn contact(model: &Model) -> Option<(Vec3, Vec<Poly>, Vec<Aux>)> {
     let a = &model.contact;
     if !aux::is_zero(a.component(1), &model.aux) {
         return None;
@@ -98,8 +99,12 @@ pub fn contact(model: &Model) -> Option<(Vec3, Vec<Aux>)> {
         let e1_sin = e3.scale(&var(VecCoord::E3Z)).sub(&ez);
         out = out.add(&e1_sin.scale(&k));
     }
+    let mut domain = Vec::new();
+    for c in &model.domain {
+        domain.push(conv.poly(&c.value)?);
+    }
     let list = conv.out;
-    Some((out.map(|c| aux::simplify(c, &list)), list))
+    Some((out.map(|c| aux::simplify(c, &list)), domain, list))
 }
 
 /// `p` on the unit sphere |e3| = 1: `e3_x^2` rewritten as `1 - e3_y^2 - e3_z^2`

@@ -31,6 +31,19 @@ pub enum Motion {
     Planar,
 }
 
+/// A condition of validity on the state: `value > 0` (or `>= 0`), checked at run time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Condition {
+    /// The function of the state (theta and the parameters) that must stay positive.
+    pub value: Poly,
+    /// Whether 0 itself is outside the domain.
+    pub strict: bool,
+    /// The condition as a physicist reads it (`-a . ez > 0`).
+    pub text: String,
+    /// What it means when it fails ("the centre of mass reaches the plane").
+    pub failure: String,
+}
+
 /// The principal moments of inertia about the centre of mass.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Inertia {
@@ -67,8 +80,15 @@ pub struct Model {
     pub params: Vec<String>,
     /// The contact vector a, in the frame (e1, e2, e3).
     pub contact: Vec3,
-    /// Where the contact vector was written.
+    /// Where the contact vector (or the shape) was written.
     pub contact_loc: Loc,
+    /// The shape's name, where the body gives one.
+    pub shape: Option<String>,
+    /// The support height H(theta) of the shape's reference point, where the body gives a shape.
+    pub support: Option<Poly>,
+    /// Where the description holds: functions of theta that must stay
+    /// positive, derived ([`crate::lowest`]) and declared (`domain = (...)`).
+    pub domain: Vec<Condition>,
     /// The inertia.
     pub inertia: Inertia,
     /// The friction law (empty: frictionless, or rolling).

@@ -37,6 +37,8 @@ pub struct VectorForm {
     pub aux: Vec<Aux>,
     /// I1 and I3.
     pub inertia: (Poly, Poly),
+    /// The values of the model's domain conditions in the vector state (same order).
+    pub domain: Vec<Poly>,
 }
 
 fn var(c: VecCoord) -> Poly {
@@ -49,7 +51,7 @@ impl VectorForm {
         if model.motion == Motion::Planar || model.rolling {
             return Ok(None);
         }
-        let Some((a, mut aux)) = crate::inertial::contact(model) else {
+        let Some((a, domain, mut aux)) = crate::inertial::contact(model) else {
             return Ok(None);
         };
         let (i1, i3) = (&model.inertia.i1, &model.inertia.i3);
@@ -122,6 +124,7 @@ impl VectorForm {
             omega_cross_a: omega_cross_a.clone(),
             aux,
             inertia: (i1.clone(), i3.clone()),
+            domain,
         };
         // the constraint: the height of the centre of mass, twice differentiated
         let s_z = -&a.dot(&ez);

@@ -27,3 +27,93 @@ fn a_sign_error_in_the_spheroid_is_refused() {
     let d = Description::parse(&text).unwrap();
     assert!(Derivation::new(d.check().unwrap()).is_err());
 }
+
+fn model(body: &str) -> Result<tt_symbolic::Model, Vec<tt_symbolic::Error>> {
+    let text = format!(
+        "name = B; params = m, g, R, r, a, b, h, alpha, l, I1, I3, mu; {body}; \
+         inertia = axisymmetric(I1, I3); friction = viscous(mu)"
+    );
+    Description::parse(&text).unwrap().check()
+}
+
+fn message(body: &str) -> String {
+    match model(body) {
+        Ok(_) => panic!("`{body}` was accepted"),
+        Err(e) => e.iter().map(|e| e.message.clone()).collect::<Vec<_>>().join("\n"),
+    }
+}
+
+#[test]
+fn the_tippe_top_as_a_sphere_with_an_offset_centre_of_mass_is_the_same_body() {
+    let from_contact = model("contact = R*(alpha*e3 - ez)").unwrap();
+    let from_shape = model("shape = sphere(R); centre_of_mass = -alpha*R*e3").unwrap();
+    assert_eq!(from_contact.contact, from_shape.contact);
+    let (d1, d2) = (
+        Derivation::new(from_contact).unwrap(),
+        Derivation::new(from_shape).unwrap(),
+    );
+    for (x, y) in d1.solution.rational().iter().zip(d2.solution.rational().iter()) {
+        assert!(x.equals(y));
+    }
+}
+
+#[test]
+fn shapes_give_the_contact_vectors_written_by_hand() {
+    let cases = [
+        ("shape = disk(R)", "contact = R*e1"),
+        ("shape = torus(R, r)", "contact = R*e1 - r*ez"),
+        ("shape = sphere(R)", "contact = -R*ez"),
+        (
+            "shape = spheroid(a, b); centre_of_mass = h*e3",
+            "contact = -(-a^2*sin(theta)*e1 + b^2*cos(theta)*e3) / sqrt(a^2*sin(theta)^2 + b^2*cos(theta)^2) - h*e3",
+        ),
+    ];
+    for (shape, contact) in cases {
+        let (s, c) = (model(shape).unwrap(), model(contact).unwrap());
+        for i in 0..3 {
+            let diff = &s.contact.0[i] - &c.contact.0[i];
+            assert!(
+                tt_symbolic::aux::is_zero(&diff, &s.aux),
+                "{shape} vs {contact}: component {i} differs by {diff}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_highest_point_or_an_upper_side_is_refused_and_says_which_way_is_down() {
+    assert!(message("contact = R*ez").contains("highest point"));
+    assert!(message("contact = -R*e1").contains("upper side"));
+    // a ring whose tube is thinner than its centre circle
+    assert!(message("contact = -R*e1 - r*ez; requires = (r < R)").contains("upper side"));
+    assert!(model("contact = R*e1 - r*ez; requires = (r < R)").is_ok());
+    assert!(message("shape = support(-R)").contains("highest point"));
+}
+
+#[test]
+fn a_disk_lands_flat_and_the_gliding_top_stops_when_its_centre_of_mass_reaches_the_plane() {
+    let disk = model("shape = disk(R)").unwrap();
+    assert!(disk.domain.iter().any(|c| c.failure.contains("lands flat")));
+    let top = model("contact = -l*e3").unwrap();
+    assert!(top.domain.iter().any(|c| c.failure.contains("centre of mass")));
+    assert!(!top.domain.iter().any(|c| c.failure.contains("lands flat")));
+    let tt = model("contact = R*(alpha*e3 - ez)").unwrap();
+    assert!(!tt.domain.iter().any(|c| c.failure.contains("lands flat")));
+}
+
+#[test]
+fn divisors_and_square_roots_that_cannot_be_are_refused() {
+    assert!(message("contact = R*e1 / (sin(theta)^2 + cos(theta)^2 - 1)").contains("vanishes identically"));
+    assert!(message("contact = -sqrt(-R^2 - 1)*ez").contains("nowhere real"));
+    assert!(message("shape = torus(R, r*cos(theta))").contains("parameters only"));
+}
+
+#[test]
+fn every_shape_has_a_vector_form() {
+    for shape in ["shape = disk(R)", "shape = torus(R, r)", "shape = spheroid(a, b); centre_of_mass = h*e3"] {
+        let d = Derivation::new(model(shape).unwrap()).unwrap();
+        let v = VectorForm::new(&d.model).unwrap();
+        assert!(v.is_some(), "{shape}");
+        assert_eq!(v.unwrap().domain.len(), d.model.domain.len());
+    }
+}
