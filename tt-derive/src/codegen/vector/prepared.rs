@@ -1,0 +1,64 @@
+//! The vector form's prepared type `<Body>VectorPrepared`: `prepare_vector()`,
+//! its own `vector_rates` and `impl PreparedBody`.
+
+use super::VectorContext;
+use crate::codegen::emitter::{hoist, Hoisted};
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// The prepared parts of the vector form's rates and g_n, which both
+/// `prepare_method` and `prepared_items` read.
+pub(crate) fn hoisted(ctx: &VectorContext<'_>) -> Hoisted {
+    hoist(&ctx.rates, &ctx.with_g_n())
+}
+
+/// `prepare_vector(&self)`, a method of the body.
+pub(crate) fn prepare_method(ctx: &VectorContext<'_>, h: &Hoisted) -> TokenStream {
+    let prepared = &ctx.prepared;
+    let (values_body, values) = (&h.values_body, &h.values);
+    quote! {
+        /// Computes the vector form's parameter-only subexpressions once.
+        #[allow(non_snake_case, unused_variables, clippy::all)]
+        pub fn prepare_vector(&self) -> #prepared {
+            #values_body
+            #prepared { values: [#(#values),*] }
+        }
+    }
+}
+
+/// The prepared type, its `vector_rates` and `impl PreparedBody`.
+pub(crate) fn prepared_items(ctx: &VectorContext<'_>, h: &Hoisted) -> TokenStream {
+    let (ident, vis, prepared) = (ctx.ident, ctx.vis, &ctx.prepared);
+    let rate_idents = ctx.rate_idents();
+    let n_values = h.n_values;
+    let (prepared_body, prepared_outs) = (&h.prepared_body, &h.prepared_outs);
+    let prepared_doc = format!(
+        "The vector form of [`{ident}`] prepared for many evaluations: {n_values} parameter-only \
+         subexpressions computed once by [`{ident}::prepare_vector`]."
+    );
+    quote! {
+        #[doc = #prepared_doc]
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        #vis struct #prepared {
+            values: [f64; #n_values],
+        }
+
+        impl #prepared {
+            /// The same as the body's `vector_rates`, with the parameter-only work done beforehand.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            #[inline]
+            pub fn vector_rates(&self, state: &::tt_model::VectorState) -> ::tt_model::VectorRates {
+                #prepared_body
+                ::tt_model::VectorRates { #( #rate_idents: #prepared_outs ),* }
+            }
+        }
+
+        impl ::tt_model::PreparedBody for #prepared {
+            #[inline]
+            fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
+                let r = self.vector_rates(&::tt_model::VectorState::from_slice(y));
+                dydt.copy_from_slice(&r.to_array());
+            }
+        }
+    }
+}
