@@ -158,6 +158,7 @@ pub fn to_json(simulation: &Simulation) -> Value {
     let stop_state = match stop {
         tt_model::simulate::StopReason::LiftOff { state, .. }
         | tt_model::simulate::StopReason::InvalidModel { state, .. }
+        | tt_model::simulate::StopReason::LeftDomain { state, .. }
         | tt_model::simulate::StopReason::StepSizeUnderflow { state, .. } => json!(state),
         _ => Value::Null,
     };

@@ -34,7 +34,7 @@ fn unsupported(e: &dyn ToTokens, what: &str) -> syn::Error {
         e,
         format!(
             "{what} is not part of the description language: use numbers, fields, e1, e2, e3, ez, x, y, theta, \
-             + - * /, .powi(n), sin(theta), cos(theta), dot(u, v), cross(u, v)"
+             + - * /, .powi(n), sqrt(x) or x.sqrt(), sin(theta), cos(theta), dot(u, v), cross(u, v)"
         ),
     )
 }
@@ -130,7 +130,7 @@ pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
                 "powi" if args.len() == 1 => {
                     ExprKind::Binary(BinOp::Pow, Box::new(receiver), Box::new(args.remove(0)))
                 }
-                "sin" | "cos" if args.is_empty() => ExprKind::Call(method, vec![receiver]),
+                "sin" | "cos" | "sqrt" if args.is_empty() => ExprKind::Call(method, vec![receiver]),
                 "dot" | "cross" if args.len() == 1 => {
                     ExprKind::Call(method, vec![receiver, args.remove(0)])
                 }

@@ -63,8 +63,7 @@ pub fn derive(input: &DeriveInput) -> syn::Result<TokenStream> {
         .map_err(|e| {
             e.unwrap_or_else(|| syn::Error::new_spanned(body.attr, "invalid quantities"))
         })?;
-    let vector = VectorForm::new(&derivation.model)
-        .map_err(|e| to_syn(&e, &locs, body.attr))?;
+    let vector = VectorForm::new(&derivation.model).map_err(|e| to_syn(&e, &locs, body.attr))?;
     let mut items = codegen::body(&body, &description, &derivation);
     items.extend(codegen::quantities(&body, &derivation, &quantities));
     if let Some(vector) = &vector {

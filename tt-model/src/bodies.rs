@@ -114,3 +114,81 @@ pub struct RollingTippeTop {
     /// Moment of inertia about the symmetry axis e3 (kg m^2).
     pub I3: f64,
 }
+
+/// The spinning egg: a prolate spheroid with equatorial semi-axis a and polar
+/// semi-axis b >= a, its centre of mass h along e3 from its centre, gliding
+/// with viscous friction. Spun fast enough on its side, it rises to spin on
+/// its end (Moffatt and Shimomura, Nature 416 (2002) 385).
+#[derive(ContactBody, Debug, Clone, Copy, PartialEq)]
+#[body(
+    shape = spheroid(a, b),
+    centre_of_mass = h * e3,
+    inertia = axisymmetric(I1, I3),
+    friction = viscous(mu),
+    requires = (a <= b, h >= 0, h < a),
+)]
+pub struct SpinningEgg {
+    /// Mass (kg).
+    pub m: f64,
+    /// Gravitational acceleration (m/s^2).
+    pub g: f64,
+    /// Equatorial semi-axis (m).
+    pub a: f64,
+    /// Polar semi-axis, along the symmetry axis e3 (m).
+    pub b: f64,
+    /// Offset of the centre of mass from the centre along e3 (m).
+    pub h: f64,
+    /// Moment of inertia about the axes perpendicular to e3 (kg m^2).
+    pub I1: f64,
+    /// Moment of inertia about the symmetry axis e3 (kg m^2).
+    pub I3: f64,
+    /// Viscous friction coefficient (s/m).
+    pub mu: f64,
+}
+
+/// Euler's disk: a thin disk of radius R rolling on its rim without gliding,
+/// the centre of mass at its centre. The energy is conserved; the disk is
+/// described for 0 < theta < pi and lands flat at theta = 0.
+#[derive(ContactBody, Debug, Clone, Copy, PartialEq)]
+#[body(
+    shape = disk(R),
+    inertia = axisymmetric(I1, I3),
+    friction = rolling,
+    conserved = (
+        energy = 0.5 * m * dot(cross(omega, a), cross(omega, a)) + 0.5 * dot(omega, L) + m * g * dot(s, ez),
+    ),
+)]
+pub struct EulerDisk {
+    /// Mass (kg).
+    pub m: f64,
+    /// Gravitational acceleration (m/s^2).
+    pub g: f64,
+    /// Radius (m).
+    pub R: f64,
+    /// Moment of inertia about a diameter (kg m^2); m R^2 / 4 for a uniform disk.
+    pub I1: f64,
+    /// Moment of inertia about the symmetry axis (kg m^2); m R^2 / 2 for a uniform disk.
+    pub I3: f64,
+}
+
+/// A thin disk of radius R on its rim, gliding with viscous friction.
+#[derive(ContactBody, Debug, Clone, Copy, PartialEq)]
+#[body(
+    shape = disk(R),
+    inertia = axisymmetric(I1, I3),
+    friction = viscous(mu),
+)]
+pub struct EulerDiskGliding {
+    /// Mass (kg).
+    pub m: f64,
+    /// Gravitational acceleration (m/s^2).
+    pub g: f64,
+    /// Radius (m).
+    pub R: f64,
+    /// Moment of inertia about a diameter (kg m^2); m R^2 / 4 for a uniform disk.
+    pub I1: f64,
+    /// Moment of inertia about the symmetry axis (kg m^2); m R^2 / 2 for a uniform disk.
+    pub I3: f64,
+    /// Viscous friction coefficient (s/m).
+    pub mu: f64,
+}

@@ -63,6 +63,43 @@ pub trait ContactBody: Sized {
     /// The body description the equations were derived from, in the textual
     /// form that `tt_symbolic::Description::parse` reads.
     fn description() -> &'static str;
+
+    /// The conditions under which the description holds (the centre of mass
+    /// above the plane, the contact point the lowest one, a rim off the
+    /// plane's ..., and the description's `domain = (...)`): each value
+    /// [`ContactBody::domain`] writes must stay positive.
+    const DOMAIN: &'static [DomainCondition] = &[];
+
+    /// Writes the value of each condition of [`ContactBody::DOMAIN`] at `y`:
+    /// positive inside the domain.
+    fn domain(&self, y: &[f64], out: &mut [f64]) {
+        let _ = (y, out);
+    }
+}
+
+/// A condition of validity of a body's description, checked along a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DomainCondition {
+    /// The condition as a physicist reads it (`-a . ez > 0`).
+    pub text: &'static str,
+    /// What it means when it fails (`the disk lands flat ...`).
+    pub failure: &'static str,
+    /// Whether a value of exactly 0 is outside the domain.
+    pub strict: bool,
+}
+
+impl DomainCondition {
+    /// Whether `value` is outside the domain.
+    ///
+    /// ```
+    /// use tt_model::DomainCondition;
+    /// let c = DomainCondition { text: "x > 0", failure: "x reaches 0", strict: true };
+    /// assert!(c.violated(0.0) && c.violated(-1.0) && !c.violated(1e-300));
+    /// assert!(c.violated(f64::NAN));
+    /// ```
+    pub fn violated(&self, value: f64) -> bool {
+        !(value > 0.0 || (!self.strict && value == 0.0))
+    }
 }
 
 /// The vector form of a body's equations: the state (L, e3, r') of
@@ -98,6 +135,11 @@ pub trait VectorForm: ContactBody {
 
     /// The Euler state of a vector state; singular (phi_dot not finite) where sin(theta) = 0.
     fn vector_to_euler(&self, y: &[f64]) -> [f64; 6];
+
+    /// Writes the values of the conditions of [`ContactBody::DOMAIN`] at the vector state `y`.
+    fn vector_domain(&self, y: &[f64], out: &mut [f64]) {
+        let _ = (y, out);
+    }
 }
 
 /// A body prepared for many evaluations of its right-hand side.

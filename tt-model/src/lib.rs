@@ -25,10 +25,11 @@ pub mod simulate;
 mod state;
 
 pub use bodies::{
-    EccentricCylinder, EccentricCylinderPrepared, GlidingHst, GlidingHstPrepared, RollingTippeTop,
-    RollingTippeTopPrepared, TippeTop, TippeTopPrepared,
+    EccentricCylinder, EccentricCylinderPrepared, EulerDisk, EulerDiskGliding,
+    EulerDiskGlidingPrepared, EulerDiskPrepared, GlidingHst, GlidingHstPrepared, RollingTippeTop,
+    RollingTippeTopPrepared, SpinningEgg, SpinningEggPrepared, TippeTop, TippeTopPrepared,
 };
-pub use body::{ContactBody, ParameterError, PreparedBody, VectorForm};
+pub use body::{ContactBody, DomainCondition, ParameterError, PreparedBody, VectorForm};
 pub use state::{
     EulerRates, EulerState, PlanarRates, PlanarState, RollingRates, RollingState, VectorRates,
     VectorState,

@@ -281,7 +281,9 @@ pub fn chain_rule(
         }
         let a = Poly::var(v.clone());
         let rate = match def.kind {
-            AuxKind::Sqrt => &(&base_rate * &aux_var(k as usize + 1)) * &Poly::constant(ratio(1, 2)),
+            AuxKind::Sqrt => {
+                &(&base_rate * &aux_var(k as usize + 1)) * &Poly::constant(ratio(1, 2))
+            }
             AuxKind::InvSqrt => &(&a.pow(3) * &base_rate) * &Poly::constant(ratio(-1, 2)),
             AuxKind::Inverse => &(&a.pow(2) * &base_rate) * &Poly::int(-1),
         };
@@ -360,7 +362,12 @@ mod tests {
         let r = reciprocal_of(&mut list, &q, "a + cos").unwrap();
         assert!(is_zero(&(&(&r * &q) - &Poly::one()), &list));
         assert!(!is_zero(&(&r - &Poly::one()), &list));
-        assert!(reciprocal_of(&mut list, &(&(&(&s() * &s()) + &(&c() * &c())) - &Poly::one()), "0").is_err());
+        assert!(reciprocal_of(
+            &mut list,
+            &(&(&(&s() * &s()) + &(&c() * &c())) - &Poly::one()),
+            "0"
+        )
+        .is_err());
     }
 
     #[test]

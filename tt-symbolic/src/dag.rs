@@ -384,11 +384,7 @@ pub struct Program {
 }
 
 impl Program {
-    fn bind_aux(
-        &mut self,
-        auxiliaries: &[crate::aux::Aux],
-        bound: &mut HashMap<Var, NodeId>,
-    ) {
+    fn bind_aux(&mut self, auxiliaries: &[crate::aux::Aux], bound: &mut HashMap<Var, NodeId>) {
         for (k, aux) in auxiliaries.iter().enumerate() {
             let base = self.dag.poly(&aux.base, bound);
             let inverse = self.dag.intern(Node::InvSqrt(base));

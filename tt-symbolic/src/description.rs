@@ -38,7 +38,9 @@ pub const KEYS: [&str; 12] = [
 
 /// The generated functions a declared quantity may not be named like
 /// (`energy` and `jellett` may: they replace the generated ones).
-const TAKEN: [&str; 20] = [
+const TAKEN: [&str; 22] = [
+    "domain",
+    "vector_domain",
     "rates",
     "g_n",
     "g_n_denominator",
@@ -343,7 +345,12 @@ impl Description {
             .map_err(|e| errors.push(e))
             .ok(),
             (None, Some(shape)) => {
-                match crate::shape::interpret(&scope, shape, self.centre_of_mass.as_ref(), &contact_aux) {
+                match crate::shape::interpret(
+                    &scope,
+                    shape,
+                    self.centre_of_mass.as_ref(),
+                    &contact_aux,
+                ) {
                     Ok(s) => {
                         shape_rules = s.rules;
                         support = Some(s.support);
@@ -705,4 +712,3 @@ impl fmt::Display for Description {
         )
     }
 }
-

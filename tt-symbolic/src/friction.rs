@@ -2,9 +2,9 @@
 //! their sum, or `none`.
 
 use crate::aux::{Aux, AuxKind};
-use crate::model::FrictionTerm;
 use crate::error::{did_you_mean, Error};
 use crate::expr::{BinOp, Expr, ExprKind};
+use crate::model::FrictionTerm;
 use crate::poly::Poly;
 use crate::value::Scope;
 use crate::var::{Coord, Var};

@@ -1,9 +1,9 @@
 //! Reading the inertia entry: `axisymmetric(I1, I3)`, `planar(I)`, or the
 //! refused `diagonal(I1, I2, I3)` with I1 != I2.
 
-use crate::model::{Inertia, Motion};
 use crate::error::{did_you_mean, Error};
 use crate::expr::{Expr, ExprKind};
+use crate::model::{Inertia, Motion};
 use crate::poly::Poly;
 use crate::value::Scope;
 

@@ -104,7 +104,23 @@ pub fn contact(model: &Model) -> Option<(Vec3, Vec<Poly>, Vec<Aux>)> {
         domain.push(conv.poly(&c.value)?);
     }
     let list = conv.out;
-    Some((out.map(|c| aux::simplify(c, &list)), domain, list))
+    // 1 - cos^2 as sin^2 = e3_x^2 + e3_y^2, not as 1 - e3_z^2, which loses
+    // every digit near theta = 0 (a disk landing flat)
+    let well_conditioned = |p: &Poly| aux::simplify(&vertical_on_unit_axis(p), &list);
+    Some((out.map(well_conditioned), domain, list))
+}
+
+/// `p` on the unit sphere |e3| = 1 with `e3_z^2` rewritten as
+/// `1 - e3_x^2 - e3_y^2`, so that `1 - cos^2(theta)` becomes the horizontal
+/// part of e3 squared, accurate near theta = 0 and pi.
+pub fn vertical_on_unit_axis(p: &Poly) -> Poly {
+    let z = Var::Vector(VecCoord::E3Z);
+    let rest = &Poly::one() - &sin_base();
+    let mut out = Poly::zero();
+    for (k, coeff) in p.collect_in(&z) {
+        out = &out + &(&(&coeff * &Poly::var(z.clone()).pow(k % 2)) * &rest.pow(k / 2));
+    }
+    out
 }
 
 /// `p` on the unit sphere |e3| = 1: `e3_x^2` rewritten as `1 - e3_y^2 - e3_z^2`

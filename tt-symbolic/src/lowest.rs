@@ -56,7 +56,10 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
     let abbreviated = |p: &Poly| {
         let t = p.to_string();
         if t.len() > 120 {
-            format!("{} ...", &t[..t.char_indices().nth(120).map(|(i, _)| i).unwrap_or(t.len())])
+            format!(
+                "{} ...",
+                &t[..t.char_indices().nth(120).map(|(i, _)| i).unwrap_or(t.len())]
+            )
         } else {
             t
         }
@@ -124,7 +127,12 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
             failure: "the centre of mass comes down to the plane".into(),
         });
     } else {
-        rule(&h, CmpOp::Gt, format!("{h} > 0 (the height of the centre of mass above the plane)"), model);
+        rule(
+            &h,
+            CmpOp::Gt,
+            format!("{h} > 0 (the height of the centre of mass above the plane)"),
+            model,
+        );
     }
     if depends_on_state(&kappa) {
         model.domain.push(Condition {
@@ -135,7 +143,12 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
                 .into(),
         });
     } else if !kappa.is_zero() {
-        rule(&kappa, CmpOp::Ge, format!("{kappa} >= 0 (the radius of curvature at the contact point)"), model);
+        rule(
+            &kappa,
+            CmpOp::Ge,
+            format!("{kappa} >= 0 (the radius of curvature at the contact point)"),
+            model,
+        );
     }
     // off the axis at theta = 0 or pi: the body lands flat there
     let off_axis = |cos: f64| {
@@ -180,9 +193,11 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
                 continue;
             }
         };
-        if l.vars().iter().chain(r.vars().iter()).any(|v| {
-            !(v.is_parameter() || matches!(v, Var::Sin | Var::Cos | Var::Theta))
-        }) {
+        if l.vars()
+            .iter()
+            .chain(r.vars().iter())
+            .any(|v| !(v.is_parameter() || matches!(v, Var::Sin | Var::Cos | Var::Theta)))
+        {
             errors.push(Error::at(
                 e.loc,
                 "a domain condition may use theta, sin(theta), cos(theta) and the parameters",

@@ -82,7 +82,10 @@ pub fn points(params: &[String], rules: &[Rule]) -> Vec<Point> {
             velocities,
         };
         let ok = rules.iter().all(|r| {
-            let (l, rr) = (r.lhs.eval(&|v| probe.value(v)), r.rhs.eval(&|v| probe.value(v)));
+            let (l, rr) = (
+                r.lhs.eval(&|v| probe.value(v)),
+                r.rhs.eval(&|v| probe.value(v)),
+            );
             r.op.holds(l, rr)
         });
         if !ok {

@@ -67,7 +67,10 @@ pub fn interpret(
         } else {
             Err(vec![Error::at(
                 shape.loc,
-                format!("`{name}` takes {n} argument(s), got {}: write {form}", args.len()),
+                format!(
+                    "`{name}` takes {n} argument(s), got {}: write {form}",
+                    args.len()
+                ),
             )])
         }
     };
@@ -81,7 +84,14 @@ pub fn interpret(
         }
         Ok(p)
     };
-    let positive = |p: &Poly, i: usize| (p.clone(), CmpOp::Gt, Poly::zero(), format!("{} > 0", args[i]));
+    let positive = |p: &Poly, i: usize| {
+        (
+            p.clone(),
+            CmpOp::Gt,
+            Poly::zero(),
+            format!("{} > 0", args[i]),
+        )
+    };
     let (support, rules) = match name.as_str() {
         "sphere" => {
             arity(1, "sphere(R)")?;
@@ -89,7 +99,10 @@ pub fn interpret(
             (r.clone(), vec![positive(&r, 0)])
         }
         "spheroid" => {
-            arity(2, "spheroid(a, b), a the equatorial and b the polar semi-axis")?;
+            arity(
+                2,
+                "spheroid(a, b), a the equatorial and b the polar semi-axis",
+            )?;
             let a = size(0, "the equatorial semi-axis");
             let b = size(1, "the polar semi-axis");
             let (a, b) = match (a, b) {
@@ -102,7 +115,10 @@ pub fn interpret(
             };
             let (s, c) = (Poly::var(crate::Var::Sin), Poly::var(crate::Var::Cos));
             let base = &(&(&a * &a) * &(&s * &s)) + &(&(&b * &b) * &(&c * &c));
-            let meaning = format!("({})^2*sin(theta)^2 + ({})^2*cos(theta)^2", args[0], args[1]);
+            let meaning = format!(
+                "({})^2*sin(theta)^2 + ({})^2*cos(theta)^2",
+                args[0], args[1]
+            );
             let h = aux::sqrt_of(&mut roots.borrow_mut(), &base, &meaning);
             (h, vec![positive(&a, 0), positive(&b, 1)])
         }
@@ -112,7 +128,10 @@ pub fn interpret(
             (&r * &Poly::var(crate::Var::Sin), vec![positive(&r, 0)])
         }
         "torus" => {
-            arity(2, "torus(R, r), R the radius of the ring's centre circle and r that of its tube")?;
+            arity(
+                2,
+                "torus(R, r), R the radius of the ring's centre circle and r that of its tube",
+            )?;
             let big = size(0, "the radius of the centre circle");
             let small = size(1, "the radius of the tube");
             let (big, small) = match (big, small) {
@@ -125,18 +144,29 @@ pub fn interpret(
             };
             let rules = vec![
                 positive(&big, 0),
-                (small.clone(), CmpOp::Ge, Poly::zero(), format!("{} >= 0", args[1])),
+                (
+                    small.clone(),
+                    CmpOp::Ge,
+                    Poly::zero(),
+                    format!("{} >= 0", args[1]),
+                ),
                 (
                     small.clone(),
                     CmpOp::Lt,
                     big.clone(),
-                    format!("{} < {} (a ring's tube is thinner than its centre circle)", args[1], args[0]),
+                    format!(
+                        "{} < {} (a ring's tube is thinner than its centre circle)",
+                        args[1], args[0]
+                    ),
                 ),
             ];
             (&(&big * &Poly::var(crate::Var::Sin)) + &small, rules)
         }
         "support" => {
-            arity(1, "support(H), H(theta) the height of a point on the axis above the plane")?;
+            arity(
+                1,
+                "support(H), H(theta) the height of a point on the axis above the plane",
+            )?;
             let h = scope
                 .scalar(&args[0], "the support function H")
                 .map_err(|e| vec![e])?;

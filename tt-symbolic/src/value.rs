@@ -340,12 +340,12 @@ impl Scope<'_> {
                 Ok(Value::Vector(u.cross(&v)))
             }
             _ => {
-                let hint = did_you_mean(name, ["sin", "cos", "dot", "cross"])
+                let hint = did_you_mean(name, ["sin", "cos", "sqrt", "dot", "cross"])
                     .map(|s| format!("; did you mean `{s}`?"))
                     .unwrap_or_default();
                 Err(Error::at(
                     e.loc,
-                    format!("unknown function `{name}`: expressions may use sin(theta), cos(theta), dot(u, v) and cross(u, v){hint}"),
+                    format!("unknown function `{name}`: expressions may use sin(theta), cos(theta), sqrt(x), dot(u, v) and cross(u, v){hint}"),
                 ))
             }
         }

@@ -13,8 +13,8 @@
 //! bodies, have only the Euler-angle form.
 
 use crate::aux::{Aux, AuxKind};
-use crate::model::{FrictionTerm, Model, Motion};
 use crate::error::Error;
+use crate::model::{FrictionTerm, Model, Motion};
 use crate::poly::{ratio, Poly};
 use crate::solve::{solve, Equation, Solution};
 use crate::var::{Coord, Var, VecCoord};

@@ -39,7 +39,11 @@ fn model(body: &str) -> Result<tt_symbolic::Model, Vec<tt_symbolic::Error>> {
 fn message(body: &str) -> String {
     match model(body) {
         Ok(_) => panic!("`{body}` was accepted"),
-        Err(e) => e.iter().map(|e| e.message.clone()).collect::<Vec<_>>().join("\n"),
+        Err(e) => e
+            .iter()
+            .map(|e| e.message.clone())
+            .collect::<Vec<_>>()
+            .join("\n"),
     }
 }
 
@@ -52,7 +56,12 @@ fn the_tippe_top_as_a_sphere_with_an_offset_centre_of_mass_is_the_same_body() {
         Derivation::new(from_contact).unwrap(),
         Derivation::new(from_shape).unwrap(),
     );
-    for (x, y) in d1.solution.rational().iter().zip(d2.solution.rational().iter()) {
+    for (x, y) in d1
+        .solution
+        .rational()
+        .iter()
+        .zip(d2.solution.rational().iter())
+    {
         assert!(x.equals(y));
     }
 }
@@ -95,7 +104,10 @@ fn a_disk_lands_flat_and_the_gliding_top_stops_when_its_centre_of_mass_reaches_t
     let disk = model("shape = disk(R)").unwrap();
     assert!(disk.domain.iter().any(|c| c.failure.contains("lands flat")));
     let top = model("contact = -l*e3").unwrap();
-    assert!(top.domain.iter().any(|c| c.failure.contains("centre of mass")));
+    assert!(top
+        .domain
+        .iter()
+        .any(|c| c.failure.contains("centre of mass")));
     assert!(!top.domain.iter().any(|c| c.failure.contains("lands flat")));
     let tt = model("contact = R*(alpha*e3 - ez)").unwrap();
     assert!(!tt.domain.iter().any(|c| c.failure.contains("lands flat")));
@@ -103,14 +115,21 @@ fn a_disk_lands_flat_and_the_gliding_top_stops_when_its_centre_of_mass_reaches_t
 
 #[test]
 fn divisors_and_square_roots_that_cannot_be_are_refused() {
-    assert!(message("contact = R*e1 / (sin(theta)^2 + cos(theta)^2 - 1)").contains("vanishes identically"));
+    assert!(
+        message("contact = R*e1 / (sin(theta)^2 + cos(theta)^2 - 1)")
+            .contains("vanishes identically")
+    );
     assert!(message("contact = -sqrt(-R^2 - 1)*ez").contains("nowhere real"));
     assert!(message("shape = torus(R, r*cos(theta))").contains("parameters only"));
 }
 
 #[test]
 fn every_shape_has_a_vector_form() {
-    for shape in ["shape = disk(R)", "shape = torus(R, r)", "shape = spheroid(a, b); centre_of_mass = h*e3"] {
+    for shape in [
+        "shape = disk(R)",
+        "shape = torus(R, r)",
+        "shape = spheroid(a, b); centre_of_mass = h*e3",
+    ] {
         let d = Derivation::new(model(shape).unwrap()).unwrap();
         let v = VectorForm::new(&d.model).unwrap();
         assert!(v.is_some(), "{shape}");

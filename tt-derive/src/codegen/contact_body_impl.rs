@@ -37,6 +37,7 @@ pub(crate) fn contact_body_impl(ctx: &BodyContext<'_>) -> TokenStream {
     };
     let write_rhs = write_rhs(ctx);
     let text = ctx.description.to_string();
+    let domain = super::domain::conditions(&d.model.domain);
     quote! {
         impl ::tt_model::ContactBody for #ident {
             type Prepared = #prepared;
@@ -103,6 +104,12 @@ pub(crate) fn contact_body_impl(ctx: &BodyContext<'_>) -> TokenStream {
 
             fn description() -> &'static str {
                 #text
+            }
+
+            const DOMAIN: &'static [::tt_model::DomainCondition] = #domain;
+
+            fn domain(&self, y: &[f64], out: &mut [f64]) {
+                out.copy_from_slice(&#ident::domain(self, &<#state_ty>::from_slice(y)));
             }
         }
 

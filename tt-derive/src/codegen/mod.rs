@@ -4,13 +4,14 @@
 //! Each group of generated items has its own emitter: [`rates`] (the equations
 //! of motion), [`functions`] (energy and Jellett integral), [`validation`]
 //! (`validate`), [`prepared`] (the prepared type), [`contact_body_impl`]
-//! (`impl ContactBody`), [`quantities`] (declared quantities) and [`vector`]
+//! (`impl ContactBody`), [`domain`] (the conditions of validity), [`quantities`] (declared quantities) and [`vector`]
 //! (the vector form). They share [`emitter`], which writes a program as
 //! straight-line statements, and a [`context::BodyContext`]. The entry points
 //! here only concatenate the emitters' items.
 
 mod contact_body_impl;
 mod context;
+mod domain;
 mod emitter;
 mod functions;
 mod prepared;
@@ -40,6 +41,7 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
     let validate = validation::validate_method(&ctx);
     let normal_force = rates::normal_force_methods(&ctx);
     let jellett = functions::jellett_method(&ctx);
+    let domain = domain::domain_method(&ctx);
     let prepared = prepared::prepared_items(&ctx);
     let contact_body = contact_body_impl::contact_body_impl(&ctx);
     quote! {
@@ -55,6 +57,8 @@ pub fn body(input: &BodyInput<'_>, description: &Description, d: &Derivation) ->
             #energy
 
             #jellett
+
+            #domain
         }
 
         #prepared

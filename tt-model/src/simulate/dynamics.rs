@@ -56,6 +56,18 @@ pub trait Dynamics {
     /// stay 1); `None` for forms without it.
     fn axis_norm(&self, y: &[f64]) -> Option<f64>;
 
+    /// The conditions of the model's domain ([`crate::ContactBody::DOMAIN`]);
+    /// by default none.
+    fn domain_conditions(&self) -> &'static [crate::DomainCondition] {
+        &[]
+    }
+
+    /// Writes the value of each of [`Dynamics::domain_conditions`] at `y`
+    /// (positive inside the domain).
+    fn domain(&self, y: &[f64], out: &mut [f64]) {
+        let _ = (y, out);
+    }
+
     /// The names of the state coordinates, for messages (`"theta"`, ...);
     /// by default none, and messages say `y[i]`.
     fn state_names(&self) -> &[&str] {

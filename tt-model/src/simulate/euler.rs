@@ -141,6 +141,14 @@ impl<B: ContactBody> Dynamics for EulerForm<B> {
     fn state_names(&self) -> &[&str] {
         B::STATE
     }
+
+    fn domain_conditions(&self) -> &'static [crate::DomainCondition] {
+        B::DOMAIN
+    }
+
+    fn domain(&self, y: &[f64], out: &mut [f64]) {
+        self.body.domain(y, out);
+    }
 }
 
 #[cfg(test)]

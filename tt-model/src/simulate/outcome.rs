@@ -57,6 +57,19 @@ pub enum StopReason {
         /// The state there.
         state: Vec<f64>,
     },
+    /// A condition of the description's domain stopped holding (the body
+    /// lands flat, its centre of mass reaches the plane, ...): the equations
+    /// do not describe the body past this point.
+    LeftDomain {
+        /// When (s).
+        t: f64,
+        /// The state there.
+        state: Vec<f64>,
+        /// The condition that fails ([`crate::DomainCondition::text`]).
+        condition: String,
+        /// What that means ([`crate::DomainCondition::failure`]).
+        failure: String,
+    },
     /// A state coordinate, a rate or a monitored quantity stopped being finite.
     NonFinite {
         /// Which quantity (`theta`, `d(theta_dot)/dt`, `g_n`, `energy`, ...).
@@ -97,13 +110,14 @@ impl StopReason {
     }
 
     /// A short machine-readable name (`completed`, `lift_off`,
-    /// `invalid_model`, `non_finite`, `step_size_underflow`, `stiff`,
+    /// `invalid_model`, `left_domain`, `non_finite`, `step_size_underflow`, `stiff`,
     /// `max_steps`, `solver_error`).
     pub fn kind(&self) -> &'static str {
         match self {
             StopReason::Completed => "completed",
             StopReason::LiftOff { .. } => "lift_off",
             StopReason::InvalidModel { .. } => "invalid_model",
+            StopReason::LeftDomain { .. } => "left_domain",
             StopReason::NonFinite { .. } => "non_finite",
             StopReason::StepSizeUnderflow { .. } => "step_size_underflow",
             StopReason::Stiff { .. } => "stiff",
@@ -118,6 +132,7 @@ impl StopReason {
             StopReason::Completed => None,
             StopReason::LiftOff { t, .. }
             | StopReason::InvalidModel { t, .. }
+            | StopReason::LeftDomain { t, .. }
             | StopReason::NonFinite { t, .. }
             | StopReason::StepSizeUnderflow { t, .. }
             | StopReason::Stiff { t }
@@ -156,6 +171,16 @@ impl fmt::Display for StopReason {
                 f,
                 "the model is not defined past t = {t:.9} s: the denominator of g_n vanishes \
                  (the friction mu is too large for this state), state {}",
+                ShownState(state)
+            ),
+            StopReason::LeftDomain {
+                t,
+                state,
+                condition,
+                failure,
+            } => write!(
+                f,
+                "{failure} at t = {t:.9} s: the description holds only while {condition}; state {}",
                 ShownState(state)
             ),
             StopReason::NonFinite { quantity, t } => {

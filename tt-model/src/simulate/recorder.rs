@@ -18,6 +18,9 @@ use crate::simulate::{Dynamics, Options};
 /// dip of the g_n denominator through 0 (see [`Recorder::denominator_dip`]).
 const DIP_SCAN: usize = 32;
 
+/// The most domain conditions evaluated on the stack.
+const STACK_CONDITIONS: usize = 16;
+
 /// The event quantities at one state, cheap enough for every step.
 #[derive(Debug, Clone, Copy)]
 struct Events {
@@ -25,6 +28,8 @@ struct Events {
     denominator: f64,
     /// `theta - pi/2`.
     theta: f64,
+    /// The first violated domain condition, if any.
+    outside: Option<usize>,
 }
 
 /// What the recorder keeps between steps.
@@ -96,6 +101,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             g_n: self.model.normal_force(y),
             denominator: self.model.normal_force_denominator(y),
             theta: self.model.euler_state(y)[0] - FRAC_PI_2,
+            outside: outside(self.model, y),
         }
     }
 
@@ -213,6 +219,10 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
                 t,
                 state: y.to_vec(),
             });
+            return ControlFlag::Terminate;
+        }
+        if let Some(index) = events.outside {
+            self.stop = Some(left_domain(self.model, index, t, y.to_vec()));
             return ControlFlag::Terminate;
         }
         if events.g_n <= 0.0 {
@@ -358,6 +368,50 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             }
         }
 
+        // A domain condition failing before any other event: each failing
+        // one located on its own value (positive inside), the earliest kept.
+        if events.outside.is_some() && previous.outside.is_none() {
+            let t_right = if stop.is_some() { end } else { t_curr };
+            let mut first: Option<(f64, usize)> = None;
+            for index in 0..model.domain_conditions().len() {
+                let value_right = if stop.is_some() {
+                    dense
+                        .at(t_right)
+                        .map_or(f64::NAN, |y| condition_value(model, y.as_ref(), index))
+                } else {
+                    condition_value(model, y, index)
+                };
+                let value_left = condition_value(model, y_prev.as_ref(), index);
+                let crossed = value_right <= 0.0 || value_right.is_nan();
+                let t = if crossed && value_left > 0.0 {
+                    locate(
+                        |t| {
+                            dense
+                                .at(t)
+                                .map_or(f64::NAN, |y| condition_value(model, y.as_ref(), index))
+                        },
+                        t_prev,
+                        t_right,
+                        value_left,
+                        value_right,
+                    )
+                } else if stop.is_none() && model.domain_conditions()[index].violated(value_right) {
+                    // violated at the step's end without a sign change (a
+                    // strict condition at exactly 0)
+                    t_curr
+                } else {
+                    continue;
+                };
+                if first.is_none_or(|(t_first, _)| t < t_first) {
+                    first = Some((t, index));
+                }
+            }
+            if let Some((t, index)) = first {
+                end = t;
+                stop = Some(left_domain(model, index, t, Vec::new()));
+            }
+        }
+
         // theta crossing pi/2, first time only.
         if self.theta_crossing.is_none()
             && events.theta.is_finite()
@@ -409,7 +463,8 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
                     self.last = Some(self.sample(end, &state));
                     match &mut reason {
                         StopReason::LiftOff { state: s, .. }
-                        | StopReason::InvalidModel { state: s, .. } => *s = state,
+                        | StopReason::InvalidModel { state: s, .. }
+                        | StopReason::LeftDomain { state: s, .. } => *s = state,
                         _ => {}
                     }
                 }
@@ -417,6 +472,55 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
                 ControlFlag::Terminate
             }
         }
+    }
+}
+
+/// The value of domain condition `index` of `model` at `y`.
+fn condition_value<M: Dynamics + ?Sized>(model: &M, y: &[f64], index: usize) -> f64 {
+    let n = model.domain_conditions().len();
+    if n <= STACK_CONDITIONS {
+        let mut out = [0.0; STACK_CONDITIONS];
+        model.domain(y, &mut out[..n]);
+        out[index]
+    } else {
+        let mut out = vec![0.0; n];
+        model.domain(y, &mut out);
+        out[index]
+    }
+}
+
+/// The first domain condition of `model` violated at `y`.
+fn outside<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Option<usize> {
+    let conditions = model.domain_conditions();
+    let n = conditions.len();
+    if n == 0 {
+        return None;
+    }
+    let check = |out: &[f64]| conditions.iter().zip(out).position(|(c, v)| c.violated(*v));
+    if n <= STACK_CONDITIONS {
+        let mut out = [0.0; STACK_CONDITIONS];
+        model.domain(y, &mut out[..n]);
+        check(&out[..n])
+    } else {
+        let mut out = vec![0.0; n];
+        model.domain(y, &mut out);
+        check(&out)
+    }
+}
+
+/// The stop for leaving the domain through condition `index` at `t`.
+fn left_domain<M: Dynamics + ?Sized>(
+    model: &M,
+    index: usize,
+    t: f64,
+    state: Vec<f64>,
+) -> StopReason {
+    let c = model.domain_conditions()[index];
+    StopReason::LeftDomain {
+        t,
+        state,
+        condition: c.text.to_string(),
+        failure: c.failure.to_string(),
     }
 }
 

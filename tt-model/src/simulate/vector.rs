@@ -29,13 +29,20 @@ const VECTOR_NAMES: [&str; 8] = [
 pub struct VectorEquations<B: VectorForm> {
     body: B,
     prepared: B::VectorPrepared,
+    /// Whether the body conserves the Jellett integral.
+    conserves_jellett: bool,
 }
 
 impl<B: VectorForm> VectorEquations<B> {
     /// The vector form of `body`: prepares it once.
     pub fn new(body: B) -> Self {
         let prepared = body.prepare_vector();
-        VectorEquations { body, prepared }
+        let conserves_jellett = B::OUTPUTS.contains(&"jellett");
+        VectorEquations {
+            body,
+            prepared,
+            conserves_jellett,
+        }
     }
 
     /// The body.
@@ -87,8 +94,11 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
         self.body.vector_total_energy(y)
     }
 
+    /// -L . a where the body conserves it (the engine proved it, and the
+    /// Euler form's outputs list `jellett`); `None` otherwise.
     fn jellett(&self, y: &[f64]) -> Option<f64> {
-        Some(self.body.vector_jellett_integral(y))
+        self.conserves_jellett
+            .then(|| self.body.vector_jellett_integral(y))
     }
 
     fn euler_state(&self, y: &[f64]) -> [f64; 6] {
@@ -101,5 +111,13 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
 
     fn state_names(&self) -> &[&str] {
         &VECTOR_NAMES
+    }
+
+    fn domain_conditions(&self) -> &'static [crate::DomainCondition] {
+        B::DOMAIN
+    }
+
+    fn domain(&self, y: &[f64], out: &mut [f64]) {
+        self.body.vector_domain(y, out);
     }
 }

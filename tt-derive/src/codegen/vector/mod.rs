@@ -21,6 +21,8 @@ pub(crate) struct VectorContext<'a> {
     pub(crate) vis: &'a syn::Visibility,
     /// The body's derivation (for the map from the Euler state).
     pub(crate) d: &'a Derivation,
+    /// The vector form.
+    pub(crate) v: &'a VectorForm,
     /// The program of the vector form's rates, g_n and `g_n_denominator`.
     pub(crate) rates: Program,
     /// The rates of the vector state's coordinates.
@@ -52,6 +54,7 @@ impl<'a> VectorContext<'a> {
             ident: input.ident,
             vis: input.vis,
             d,
+            v,
             rates,
             rate_names,
             functions,

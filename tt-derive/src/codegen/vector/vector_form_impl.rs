@@ -48,6 +48,10 @@ pub(crate) fn vector_form_impl(ctx: &VectorContext<'_>) -> TokenStream {
             fn vector_to_euler(&self, y: &[f64]) -> [f64; 6] {
                 self.to_euler_state(&::tt_model::VectorState::from_slice(y)).to_array()
             }
+
+            fn vector_domain(&self, y: &[f64], out: &mut [f64]) {
+                out.copy_from_slice(&#ident::vector_domain(self, &::tt_model::VectorState::from_slice(y)));
+            }
         }
     }
 }

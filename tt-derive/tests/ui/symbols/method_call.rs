@@ -1,9 +1,9 @@
-// an unsupported method `R.sqrt()` points at `sqrt`
+// an unsupported method `R.exp()` points at `sqrt`
 #![allow(non_snake_case)]
 use tt_model::ContactBody;
 
 #[derive(ContactBody)]
-#[body(contact = R.sqrt() * e3, inertia = axisymmetric(I1, I3), friction = viscous(mu))]
+#[body(contact = R.exp() * e3, inertia = axisymmetric(I1, I3), friction = viscous(mu))]
 pub struct Top { pub m: f64, pub g: f64, pub R: f64, pub alpha: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
 
 fn main() {}

@@ -1,0 +1,9 @@
+// the square root of something negative for every theta
+#![allow(non_snake_case)]
+use tt_model::ContactBody;
+
+#[derive(ContactBody)]
+#[body(contact = -(-R.powi(2) - R.powi(2) * cos(theta).powi(2)).sqrt() * ez, inertia = axisymmetric(I1, I3), friction = viscous(mu))]
+pub struct Top { pub m: f64, pub g: f64, pub R: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
+
+fn main() {}

@@ -1,0 +1,9 @@
+// centre_of_mass goes with a shape, not with a contact vector
+#![allow(non_snake_case)]
+use tt_model::ContactBody;
+
+#[derive(ContactBody)]
+#[body(contact = -R * ez, centre_of_mass = R * e3, inertia = axisymmetric(I1, I3), friction = viscous(mu))]
+pub struct Top { pub m: f64, pub g: f64, pub R: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
+
+fn main() {}

@@ -1,0 +1,9 @@
+// a shape and a contact vector: the shape determines the contact vector
+#![allow(non_snake_case)]
+use tt_model::ContactBody;
+
+#[derive(ContactBody)]
+#[body(shape = sphere(R), contact = -R * ez, inertia = axisymmetric(I1, I3), friction = viscous(mu))]
+pub struct Top { pub m: f64, pub g: f64, pub R: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
+
+fn main() {}
