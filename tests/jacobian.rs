@@ -99,3 +99,59 @@ fn vector_form_jacobian_matches_finite_differences() {
         );
     }
 }
+
+/// The Jacobians of bodies with square roots and quotients in their contact
+/// vectors (the egg's support height, the disk's 1/sin(theta) in the vector form).
+#[test]
+fn jacobians_of_the_egg_and_the_disk_match_finite_differences() {
+    use tt_model::{EulerDiskGliding, SpinningEgg};
+    let mut r = rng(0x7AD);
+    for case in 0..100 {
+        let egg = SpinningEgg {
+            m: 0.05,
+            g: 9.81,
+            a: 0.02,
+            b: 0.03,
+            h: 0.004,
+            I1: 1.3e-5,
+            I3: 8e-6,
+            mu: 0.3,
+        };
+        let disk = EulerDiskGliding {
+            m: 0.1,
+            g: 9.81,
+            R: 0.04,
+            I1: 4e-5,
+            I3: 8e-5,
+            mu: 0.4,
+        };
+        let y = random_state(&mut r).to_array();
+        let mut jac = [0.0; 36];
+        assert!(ContactBody::jacobian(&egg, &y, &mut jac));
+        check(&format!("egg case {case}"), &|y, d| egg.rhs(y, d), &y, &jac);
+        assert!(ContactBody::jacobian(&disk, &y, &mut jac));
+        check(
+            &format!("disk case {case}"),
+            &|y, d| disk.rhs(y, d),
+            &y,
+            &jac,
+        );
+        let mut vjac = [0.0; 64];
+        let v = egg.euler_to_vector(&y);
+        VectorForm::vector_jacobian(&egg, &v, &mut vjac);
+        check(
+            &format!("egg vector case {case}"),
+            &|y, d| egg.vector_rhs(y, d),
+            &v,
+            &vjac,
+        );
+        let v = disk.euler_to_vector(&y);
+        VectorForm::vector_jacobian(&disk, &v, &mut vjac);
+        check(
+            &format!("disk vector case {case}"),
+            &|y, d| disk.vector_rhs(y, d),
+            &v,
+            &vjac,
+        );
+    }
+}

@@ -459,3 +459,153 @@ fn a_fast_spun_egg_rises_and_a_slow_one_stays_on_its_side() {
     println!("-L . a drifts by at most {drift:.2e} of its initial value while theta rises by {rise:.2} rad");
     assert!(drift < 0.05, "{drift}");
 }
+
+/// The energy of a rolling egg and of a frictionless one, declared conserved:
+/// the macro proves it through the square root of the support height (the
+/// description would not compile otherwise); checked here along the flow.
+#[derive(ContactBody, Debug, Clone, Copy)]
+#[body(
+    shape = spheroid(a, b),
+    centre_of_mass = h * e3,
+    inertia = axisymmetric(I1, I3),
+    friction = rolling,
+    conserved = (energy = 0.5 * m * dot(cross(omega, a), cross(omega, a)) + 0.5 * dot(omega, L) + m * g * dot(s, ez)),
+)]
+struct RollingEgg {
+    m: f64,
+    g: f64,
+    a: f64,
+    b: f64,
+    h: f64,
+    I1: f64,
+    I3: f64,
+}
+
+#[derive(ContactBody, Debug, Clone, Copy)]
+#[body(
+    shape = spheroid(a, b),
+    centre_of_mass = h * e3,
+    inertia = axisymmetric(I1, I3),
+    friction = none,
+    conserved = (energy = 0.5 * m * dot(v_A - cross(omega, a), v_A - cross(omega, a)) + 0.5 * dot(omega, L) + m * g * dot(s, ez)),
+)]
+struct SmoothEgg {
+    m: f64,
+    g: f64,
+    a: f64,
+    b: f64,
+    h: f64,
+    I1: f64,
+    I3: f64,
+}
+
+#[test]
+fn the_energy_of_a_rolling_and_of_a_frictionless_egg_is_conserved() {
+    let mut r = rng(9004);
+    let rolling = RollingEgg {
+        m: 0.05,
+        g: 9.81,
+        a: 0.02,
+        b: 0.03,
+        h: 0.004,
+        I1: 1.3e-5,
+        I3: 8e-6,
+    };
+    let smooth = SmoothEgg {
+        m: 0.05,
+        g: 9.81,
+        a: 0.02,
+        b: 0.03,
+        h: 0.004,
+        I1: 1.3e-5,
+        I3: 8e-6,
+    };
+    for _ in 0..200 {
+        let s = random_state(&mut r);
+        let rs = RollingState {
+            theta: s.theta,
+            theta_dot: s.theta_dot,
+            phi_dot: s.phi_dot,
+            omega3: s.omega3,
+        };
+        let scale =
+            rolling.energy(&rs).abs() * (s.theta_dot.abs() + s.phi_dot.abs() + s.omega3.abs());
+        assert!(
+            rolling.energy_rate(&rs).abs() <= 1e-12 * scale,
+            "{}",
+            rolling.energy_rate(&rs)
+        );
+        let scale =
+            smooth.energy(&s).abs() * (s.theta_dot.abs() + s.phi_dot.abs() + s.omega3.abs());
+        assert!(
+            smooth.energy_rate(&s).abs() <= 1e-12 * scale,
+            "{}",
+            smooth.energy_rate(&s)
+        );
+    }
+}
+
+/// An oblate spheroid, to be flattened to a disk.
+#[derive(ContactBody, Debug, Clone, Copy)]
+#[body(shape = spheroid(a, b), inertia = axisymmetric(I1, I3), friction = viscous(mu))]
+struct Oblate {
+    m: f64,
+    g: f64,
+    a: f64,
+    b: f64,
+    I1: f64,
+    I3: f64,
+    mu: f64,
+}
+
+/// The rates of spheroid(a, b) tend to the disk's as b -> 0 with an error of
+/// second order (the exact limit is proven in tt-symbolic's tests).
+#[test]
+fn the_oblate_spheroid_tends_to_the_disk_with_second_order_error() {
+    use tt_model::EulerDiskGliding;
+    let mut r = rng(9005);
+    let mut ratios = Vec::new();
+    for _ in 0..200 {
+        let (m, a) = (r.random_range(0.05..0.5), r.random_range(0.02..0.08));
+        let (i1, i3) = (m * a * a / 4.0, m * a * a / 2.0);
+        let disk = EulerDiskGliding {
+            m,
+            g: 9.81,
+            R: a,
+            I1: i1,
+            I3: i3,
+            mu: 0.3,
+        };
+        let y = random_state(&mut r).to_array();
+        let (mut exact, mut near, mut nearer) = ([0.0; 6], [0.0; 6], [0.0; 6]);
+        disk.rhs(&y, &mut exact);
+        let b = 1e-3 * a;
+        Oblate {
+            m,
+            g: 9.81,
+            a,
+            b,
+            I1: i1,
+            I3: i3,
+            mu: 0.3,
+        }
+        .rhs(&y, &mut near);
+        Oblate {
+            m,
+            g: 9.81,
+            a,
+            b: b / 2.0,
+            I1: i1,
+            I3: i3,
+            mu: 0.3,
+        }
+        .rhs(&y, &mut nearer);
+        let error = |f: &[f64; 6]| (0..6).map(|i| (f[i] - exact[i]).abs()).fold(0.0, f64::max);
+        ratios.push(error(&near) / error(&nearer));
+    }
+    let (lo, hi) = ratios.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), x| {
+        (lo.min(*x), hi.max(*x))
+    });
+    println!("spheroid(a, b) -> disk(a): error ratio at b and b/2 within [{lo:.3}, {hi:.3}]");
+    assert!(lo > 3.9 && hi < 4.1, "[{lo}, {hi}]");
+}

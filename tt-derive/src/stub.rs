@@ -122,6 +122,8 @@ pub fn items(input: &DeriveInput) -> TokenStream {
         "to_vector_state",
         "to_euler_state",
         "prepare_vector",
+        "domain",
+        "vector_domain",
     ];
     for name in declared_names(entries) {
         let rate = format_ident!("{}_rate", name);
@@ -159,6 +161,7 @@ pub fn items(input: &DeriveInput) -> TokenStream {
                 pub fn to_vector_state(&self, state: &::tt_model::EulerState) -> ::tt_model::VectorState { #never }
                 pub fn to_euler_state(&self, state: &::tt_model::VectorState) -> ::tt_model::EulerState { #never }
                 pub fn prepare_vector(&self) -> #vector_prepared { #never }
+                pub fn vector_domain(&self, state: &::tt_model::VectorState) -> ::std::vec::Vec<f64> { #never }
             }
 
             #[allow(unused_variables)]
@@ -198,6 +201,7 @@ pub fn items(input: &DeriveInput) -> TokenStream {
             pub fn rates(&self, state: &#state_ty) -> #rates_ty { #never }
             pub fn jacobian(&self, state: &#state_ty) -> [f64; #jacobian_len] { #never }
             pub fn validate(&self) -> ::core::result::Result<(), ::tt_model::ParameterError> { #never }
+            pub fn domain(&self, state: &#state_ty) -> ::std::vec::Vec<f64> { #never }
             pub fn prepare(&self) -> #prepared { #never }
             #( pub fn #scalar_fns(&self, state: &#state_ty) -> f64 { #never } )*
         }

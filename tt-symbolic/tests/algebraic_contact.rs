@@ -136,3 +136,54 @@ fn every_shape_has_a_vector_form() {
         assert_eq!(v.unwrap().domain.len(), d.model.domain.len());
     }
 }
+
+/// The thin disk as the limit b -> 0 of an oblate spheroid: every solved
+/// unknown of spheroid(a, b) tends, exactly, to the disk(a)'s. With
+/// w = sqrt(a^2 sin^2 + b^2 cos^2) -> a sin(theta) (0 < theta < pi) the
+/// equations are continuous at b = 0, so the limit is the value there: the
+/// disk's solution satisfies each of them exactly. (The error, of second
+/// order in b, is measured on the generated code in the workspace's tests/shapes.rs.)
+#[test]
+fn the_disk_is_the_limit_of_an_oblate_spheroid_as_b_tends_to_0() {
+    use tt_symbolic::{Poly, Var};
+    let derive = |shape: &str| {
+        let text = format!(
+            "name = B; params = m, g, a, b, I1, I3, mu; shape = {shape}; \
+             inertia = axisymmetric(I1, I3); friction = viscous(mu)"
+        );
+        Derivation::new(Description::parse(&text).unwrap().check().unwrap()).unwrap()
+    };
+    let spheroid = derive("spheroid(a, b)");
+    let disk = derive("disk(a)");
+    assert_eq!(spheroid.solution.unknowns, disk.solution.unknowns);
+    // w = Aux(0), its reciprocal u = Aux(1): clear u from a numerator and a
+    // denominator alike (multiply both by w^K), then b -> 0 and w -> a sin(theta)
+    let (w, u) = (Var::Aux(0), Var::Aux(1));
+    let a_sin = &Poly::param("a") * &Poly::var(Var::Sin);
+    let at_the_limit = |p: &Poly, k: u32| {
+        let mut cleared = Poly::zero();
+        for (j, coeff) in p.collect_in(&u) {
+            cleared = &cleared + &(&coeff * &Poly::var(w.clone()).pow(k - j));
+        }
+        cleared
+            .substitute(&Var::param("b"), &Poly::zero())
+            .substitute(&w, &a_sin)
+    };
+    // the disk's solution satisfies every equation of the spheroid in the limit
+    let (nums, den) = disk.solution.over_common_denominator();
+    for eq in &spheroid.equations {
+        let k = eq.poly.degree_in(&u);
+        let limit = at_the_limit(&eq.poly, k);
+        assert!(!limit.is_zero(), "{}: vanishes in the limit", eq.name);
+        let residue = disk
+            .solution
+            .linear_numerator(&limit, &nums, &den)
+            .expect("linear in the unknowns");
+        assert!(
+            residue.is_zero(),
+            "{}: the disk's solution does not satisfy its limit",
+            eq.name
+        );
+    }
+    assert_eq!(spheroid.equations.len(), disk.solution.unknowns.len());
+}

@@ -27,6 +27,9 @@ fn main() {
     let prepared = top.prepare().rates(&state);
     let e = top.energy(&state) + top.jellett(&state) + top.g_n(&state) + top.spin(&state) + top.spin_rate(&state);
     let v = top.vector_g_n(&top.to_vector_state(&state));
+    let inside = top.domain(&state).iter().all(|c| *c > 0.0)
+        && top.vector_domain(&top.to_vector_state(&state)).iter().all(|c| *c > 0.0);
+    assert!(inside);
     println!("{} {} {e} {v} {}", rates.theta_ddot, prepared.g_n, integrate(&top));
     let _ = Top::from_parameters(&[1.0; 7]);
 }
