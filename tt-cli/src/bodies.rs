@@ -2,7 +2,10 @@
 //! concrete body types of `tt_model`.
 
 use clap::ValueEnum;
-use tt_model::{EccentricCylinder, GlidingHst, RollingTippeTop, TippeTop};
+use tt_model::{
+    EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop, SpinningEgg,
+    TippeTop,
+};
 
 use crate::eval::{self, BodySet, Request};
 
@@ -10,27 +13,45 @@ use crate::eval::{self, BodySet, Request};
 /// and in input lines (`"body"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, ValueEnum)]
 pub enum BodyName {
-    /// The tippe top: a sphere with an eccentric centre of mass (tt_model::TippeTop).
+    /// The tippe top: a sphere with an eccentric centre of mass (tt_model::TippeTop;
+    /// params m, g, R, alpha, I1, I3, mu).
     #[value(name = "tippe-top")]
     TippeTop,
-    /// The gliding heavy symmetric top (tt_model::GlidingHst).
+    /// The gliding heavy symmetric top, described while its centre of mass is
+    /// above its tip (tt_model::GlidingHst; params m, g, l, I1, I3, mu).
     #[value(name = "gliding-hst")]
     GlidingHst,
-    /// The eccentric cylinder, a planar body (tt_model::EccentricCylinder).
+    /// The eccentric cylinder, a planar body (tt_model::EccentricCylinder;
+    /// params m, g, R, alpha, I, mu).
     #[value(name = "eccentric-cylinder")]
     EccentricCylinder,
-    /// The tippe top rolling without gliding (tt_model::RollingTippeTop).
+    /// The tippe top rolling without gliding (tt_model::RollingTippeTop;
+    /// params m, g, R, alpha, I1, I3).
     #[value(name = "rolling-tippe-top")]
     RollingTippeTop,
+    /// The spinning egg, a prolate spheroid gliding with viscous friction
+    /// (tt_model::SpinningEgg; params m, g, a, b, h, I1, I3, mu).
+    #[value(name = "spinning-egg")]
+    SpinningEgg,
+    /// Euler's disk, a thin disk rolling on its rim (tt_model::EulerDisk; params m, g, R, I1, I3).
+    #[value(name = "euler-disk")]
+    EulerDisk,
+    /// A thin disk gliding on its rim with viscous friction (tt_model::EulerDiskGliding;
+    /// params m, g, R, I1, I3, mu).
+    #[value(name = "euler-disk-gliding")]
+    EulerDiskGliding,
 }
 
 impl BodyName {
     /// Every body, in the order help and error messages list them.
-    pub const ALL: [BodyName; 4] = [
+    pub const ALL: [BodyName; 7] = [
         BodyName::TippeTop,
         BodyName::GlidingHst,
         BodyName::EccentricCylinder,
         BodyName::RollingTippeTop,
+        BodyName::SpinningEgg,
+        BodyName::EulerDisk,
+        BodyName::EulerDiskGliding,
     ];
 
     /// The body's name on the command line and in input lines.
@@ -40,6 +61,9 @@ impl BodyName {
             BodyName::GlidingHst => "gliding-hst",
             BodyName::EccentricCylinder => "eccentric-cylinder",
             BodyName::RollingTippeTop => "rolling-tippe-top",
+            BodyName::SpinningEgg => "spinning-egg",
+            BodyName::EulerDisk => "euler-disk",
+            BodyName::EulerDiskGliding => "euler-disk-gliding",
         }
     }
 }
@@ -51,6 +75,9 @@ impl BodySet for BodyName {
             "gliding-hst",
             "eccentric-cylinder",
             "rolling-tippe-top",
+            "spinning-egg",
+            "euler-disk",
+            "euler-disk-gliding",
         ]
     }
 
@@ -64,6 +91,9 @@ impl BodySet for BodyName {
             BodyName::GlidingHst => eval::answer::<GlidingHst>(request),
             BodyName::EccentricCylinder => eval::answer::<EccentricCylinder>(request),
             BodyName::RollingTippeTop => eval::answer::<RollingTippeTop>(request),
+            BodyName::SpinningEgg => eval::answer::<SpinningEgg>(request),
+            BodyName::EulerDisk => eval::answer::<EulerDisk>(request),
+            BodyName::EulerDiskGliding => eval::answer::<EulerDiskGliding>(request),
         }
     }
 }

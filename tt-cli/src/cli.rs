@@ -33,12 +33,17 @@ pub enum Command {
     /// The defaults are the paper's tippe top (m = 0.02 kg, R = 0.02 m,
     /// alpha = 0.3, I1 = 235/625 m R^2, I3 = 2/5 m R^2, mu = 0.3, g = 9.81)
     /// started at theta = 0.1 rad, omega3 = 155 rad/s, everything else 0,
-    /// from t = 0 to 12 s at rtol 1e-10. Prints a summary; --output writes
-    /// the samples (every --dt seconds) as CSV or JSON, --plot an SVG.
-    /// Exits with 0 if the run reached --t-end, 3 if it stopped early (the
-    /// body left the plane, the model stopped being defined, the solver
-    /// failed: the samples up to then are still written), 2 for a bad
-    /// argument, 1 for an I/O error.
+    /// from t = 0 to 12 s at rtol 1e-10. The other bodies (--body) have
+    /// defaults of their own: the egg is 2 by 3 cm and 50 g, lying near its
+    /// side (theta = 1.4) spun about the vertical at 80 rad/s; the disks are
+    /// 4 cm in radius and 100 g, tilted by 1 rad and rolling at omega3 = 20
+    /// rad/s. Prints a summary; --output writes the samples (every --dt
+    /// seconds) as CSV or JSON, --plot an SVG. Exits with 0 if the run reached
+    /// --t-end, 3 if it stopped early (the body left the plane, left the
+    /// domain of its description -- a disk landing flat, a gliding top whose
+    /// centre of mass reaches the plane --, the model stopped being defined,
+    /// the solver failed: the samples up to then are still written), 2 for a
+    /// bad argument, 1 for an I/O error.
     Simulate(SimulateArgs),
     /// Draw the minimal surface F(D, lambda) of the tippe top (the paper's Fig. 3) as SVG.
     ///
@@ -142,6 +147,9 @@ pub struct SimulateArgs {
     /// The form of the equations integrated (default: vector where the body has it).
     #[arg(long, value_enum)]
     pub form: Option<FormName>,
+    /// The most solver steps the run may take before it stops and says so.
+    #[arg(long, default_value_t = 10_000_000, value_parser = clap::value_parser!(usize))]
+    pub max_steps: usize,
     /// Write the samples to PATH: CSV if it ends in .csv, JSON if in .json.
     #[arg(long, value_name = "PATH")]
     pub output: Option<PathBuf>,
@@ -231,7 +239,7 @@ mod tests {
 
     #[test]
     fn unknown_body_is_a_usage_error() {
-        let error = Cli::try_parse_from(["tt", "eval", "--body", "spinning-egg"]).unwrap_err();
+        let error = Cli::try_parse_from(["tt", "eval", "--body", "wobbly-stone"]).unwrap_err();
         assert_eq!(error.kind(), clap::error::ErrorKind::InvalidValue);
         assert_eq!(error.exit_code(), 2);
     }

@@ -11,7 +11,10 @@ use indicatif::ProgressBar;
 use tt_model::simulate::{
     simulate_observed, EulerForm, InputError, Method, Options, Outcome, Sample, VectorEquations,
 };
-use tt_model::{ContactBody, EccentricCylinder, GlidingHst, RollingTippeTop, TippeTop, VectorForm};
+use tt_model::{
+    ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
+    SpinningEgg, TippeTop, VectorForm,
+};
 
 use crate::bodies::BodyName;
 use crate::cli::{FormName, MethodName, SimulateArgs};
@@ -74,6 +77,18 @@ impl fmt::Display for SimulateError {
 fn default_parameter(body: BodyName, name: &str, given: &dyn Fn(&str) -> f64) -> Option<f64> {
     let m = || given("m");
     Some(match (body, name) {
+        // a uniform prolate spheroid, 2 by 3 cm, of 50 g
+        (BodyName::SpinningEgg, "m") => 0.05,
+        (BodyName::SpinningEgg, "a") => 0.02,
+        (BodyName::SpinningEgg, "b") => 0.03,
+        (BodyName::SpinningEgg, "h") => 0.0,
+        (BodyName::SpinningEgg, "I1") => m() * (given("a").powi(2) + given("b").powi(2)) / 5.0,
+        (BodyName::SpinningEgg, "I3") => 0.4 * m() * given("a").powi(2),
+        // a uniform thin disk of 4 cm radius and 100 g
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "m") => 0.1,
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "R") => 0.04,
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "I1") => 0.25 * m() * given("R").powi(2),
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "I3") => 0.5 * m() * given("R").powi(2),
         (_, "m") => 0.02,
         (_, "g") => 9.81,
         (_, "mu") => 0.3,
@@ -93,11 +108,19 @@ fn default_parameter(body: BodyName, name: &str, given: &dyn Fn(&str) -> f64) ->
     })
 }
 
-/// The default initial value of a state coordinate.
-fn default_initial(name: &str) -> f64 {
-    match name {
-        "theta" => 0.1,
-        "omega3" => 155.0,
+/// The default initial value of a state coordinate (given the others): the
+/// paper's tippe top at theta = 0.1 spinning at 155 rad/s; the egg lying
+/// near its side (theta = 1.4) spun about the vertical at 80 rad/s, fast
+/// enough to rise; the disks tilted by 1 rad, rolling at 20 rad/s about their axis.
+fn default_initial(body: BodyName, name: &str, given: &dyn Fn(&str) -> f64) -> f64 {
+    match (body, name) {
+        (BodyName::SpinningEgg, "theta") => 1.4,
+        (BodyName::SpinningEgg, "phi_dot") => 80.0,
+        (BodyName::SpinningEgg, "omega3") => given("phi_dot") * given("theta").cos(),
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "theta") => 1.0,
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "omega3") => 20.0,
+        (_, "theta") => 0.1,
+        (_, "omega3") => 155.0,
         _ => 0.0,
     }
 }
@@ -219,17 +242,23 @@ pub fn simulate_command(args: &SimulateArgs) -> Result<Simulation, SimulateError
         BodyName::GlidingHst => {
             simulate_body::<GlidingHst>(args, vector_runner::<GlidingHst>(args))?
         }
-        BodyName::EccentricCylinder | BodyName::RollingTippeTop => {
+        BodyName::SpinningEgg => {
+            simulate_body::<SpinningEgg>(args, vector_runner::<SpinningEgg>(args))?
+        }
+        BodyName::EulerDiskGliding => {
+            simulate_body::<EulerDiskGliding>(args, vector_runner::<EulerDiskGliding>(args))?
+        }
+        BodyName::EccentricCylinder | BodyName::RollingTippeTop | BodyName::EulerDisk => {
             if args.form == Some(FormName::Vector) {
                 return Err(SimulateError::Usage(format!(
                     "--form vector: the {} has only the Euler form",
                     args.body.name()
                 )));
             }
-            if args.body == BodyName::EccentricCylinder {
-                simulate_body::<EccentricCylinder>(args, None)?
-            } else {
-                simulate_body::<RollingTippeTop>(args, None)?
+            match args.body {
+                BodyName::EccentricCylinder => simulate_body::<EccentricCylinder>(args, None)?,
+                BodyName::RollingTippeTop => simulate_body::<RollingTippeTop>(args, None)?,
+                _ => simulate_body::<EulerDisk>(args, None)?,
             }
         }
     };
@@ -271,8 +300,8 @@ pub fn simulate_body<B: ContactBody>(
         args.body,
         &|name, given| default_parameter(args.body, name, given),
     )?;
-    let initial = values(B::STATE, &args.init, "init", args.body, &|name, _| {
-        Some(default_initial(name))
+    let initial = values(B::STATE, &args.init, "init", args.body, &|name, given| {
+        Some(default_initial(args.body, name, given))
     })?;
     let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
     let body = B::from_parameters(&numbers)
@@ -287,7 +316,7 @@ pub fn simulate_body<B: ContactBody>(
             MethodName::Dop853 => Method::Dop853,
             MethodName::Radau5 => Method::Radau5,
         },
-        ..Options::default()
+        max_steps: args.max_steps,
     };
     let mut progress = Progress::new(options.sample_count());
     let mut observe = |sample: &Sample| progress.update(sample);
@@ -453,13 +482,16 @@ mod tests {
                 BodyName::GlidingHst => GlidingHst::PARAMETERS,
                 BodyName::EccentricCylinder => EccentricCylinder::PARAMETERS,
                 BodyName::RollingTippeTop => RollingTippeTop::PARAMETERS,
+                BodyName::SpinningEgg => SpinningEgg::PARAMETERS,
+                BodyName::EulerDisk => EulerDisk::PARAMETERS,
+                BodyName::EulerDiskGliding => EulerDiskGliding::PARAMETERS,
             };
             let parameters = values(names, &[], "param", body, &|n, g| {
                 default_parameter(body, n, g)
             })
             .unwrap();
             assert!(
-                parameters.iter().all(|(_, v)| v.is_finite() && *v > 0.0),
+                parameters.iter().all(|(_, v)| v.is_finite() && *v >= 0.0),
                 "{parameters:?}"
             );
         }

@@ -199,7 +199,7 @@ fn mixed_good_and_bad_lines() {
     assert_outputs(&lines[7], EccentricCylinder::OUTPUTS);
     assert_eq!(
         error_of(&lines[8]),
-        "line 10: unknown body \"egg\"; expected one of tippe-top, gliding-hst, eccentric-cylinder, rolling-tippe-top"
+        "line 10: unknown body \"egg\"; expected one of tippe-top, gliding-hst, eccentric-cylinder, rolling-tippe-top, spinning-egg, euler-disk, euler-disk-gliding"
     );
     assert_eq!(error_of(&lines[9]), "line 11: missing \"params\"");
     assert_outputs(&lines[10], TippeTop::OUTPUTS);
@@ -220,11 +220,11 @@ fn no_body_anywhere_is_a_bad_line() {
 
 #[test]
 fn unknown_body_flag_is_a_usage_error() {
-    let output = tt(&["eval", "--body", "spinning-egg"], "");
+    let output = tt(&["eval", "--body", "wobbly-stone"], "");
     assert_eq!(output.status.code(), Some(2));
     assert!(output.stdout.is_empty());
     let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(stderr.contains("spinning-egg"), "{stderr}");
+    assert!(stderr.contains("wobbly-stone"), "{stderr}");
     assert!(stderr.contains("tippe-top"), "{stderr}");
 }
 

@@ -14,7 +14,10 @@ use tt::cli::{parse_key_value, parse_positive, Cli, Command};
 use tt::eval::eval_stream;
 use tt::simulate::simulate_command;
 use tt::transcript::{check, Answer};
-use tt_model::{ContactBody, EccentricCylinder, GlidingHst, RollingTippeTop, TippeTop};
+use tt_model::{
+    ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
+    SpinningEgg, TippeTop,
+};
 
 /// The parameter and state names of `body`.
 fn names(body: BodyName) -> (&'static [&'static str], &'static [&'static str]) {
@@ -23,6 +26,9 @@ fn names(body: BodyName) -> (&'static [&'static str], &'static [&'static str]) {
         BodyName::GlidingHst => (GlidingHst::PARAMETERS, GlidingHst::STATE),
         BodyName::EccentricCylinder => (EccentricCylinder::PARAMETERS, EccentricCylinder::STATE),
         BodyName::RollingTippeTop => (RollingTippeTop::PARAMETERS, RollingTippeTop::STATE),
+        BodyName::SpinningEgg => (SpinningEgg::PARAMETERS, SpinningEgg::STATE),
+        BodyName::EulerDisk => (EulerDisk::PARAMETERS, EulerDisk::STATE),
+        BodyName::EulerDiskGliding => (EulerDiskGliding::PARAMETERS, EulerDiskGliding::STATE),
     }
 }
 
@@ -33,6 +39,9 @@ fn outputs(body: BodyName) -> &'static [&'static str] {
         BodyName::GlidingHst => GlidingHst::OUTPUTS,
         BodyName::EccentricCylinder => EccentricCylinder::OUTPUTS,
         BodyName::RollingTippeTop => RollingTippeTop::OUTPUTS,
+        BodyName::SpinningEgg => SpinningEgg::OUTPUTS,
+        BodyName::EulerDisk => EulerDisk::OUTPUTS,
+        BodyName::EulerDiskGliding => EulerDiskGliding::OUTPUTS,
     }
 }
 
@@ -95,6 +104,9 @@ fn key() -> impl Strategy<Value = String> {
             "alpha",
             "I1",
             "I3",
+            "a",
+            "b",
+            "h",
             "I",
             "mu",
             "l",
@@ -148,7 +160,10 @@ fn valid_request(body: BodyName) -> impl Strategy<Value = Value> {
         let scale = |name: &str, u: f64| match name {
             "m" => 0.02 * (1.0 + u),
             "g" => 9.81,
-            "R" | "l" => 0.02 * (1.0 + u),
+            "R" | "l" | "a" => 0.02 * (1.0 + u),
+            // the egg: prolate (b >= a), its centre of mass inside (h < a)
+            "b" => 0.04 * (1.0 + u),
+            "h" => 0.01 * u,
             "alpha" => 0.3 * u,
             "I1" => 3.0e-6,
             "I3" | "I" => 3.2e-6 * (0.5 + u),
@@ -404,7 +419,9 @@ proptest! {
             let flag = if *is_param { "param" } else { "init" };
             args.push(format!("--{flag}={key}={value}"));
         }
-        args.extend(["--t-end=0.05".to_string(), "--dt=0.01".to_string()]);
+        // a body whose time scale is far below the run's (g = 1e113) takes
+        // every step it may: keep that to a test's budget
+        args.extend(["--t-end=0.05".to_string(), "--dt=0.01".to_string(), "--max-steps=100000".to_string()]);
         let cli = Cli::try_parse_from(&args).map_err(|e| TestCaseError::fail(format!("{args:?}: {e}")))?;
         let Command::Simulate(simulate) = cli.command else {
             return Err(TestCaseError::fail("not the simulate command"));

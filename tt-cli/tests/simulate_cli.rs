@@ -296,3 +296,55 @@ fn the_summary_says_when_a_top_cannot_invert() {
         stdout(&output)
     );
 }
+
+#[test]
+fn the_new_bodies_run_on_their_defaults() {
+    for body in ["spinning-egg", "euler-disk", "euler-disk-gliding"] {
+        let output = tt(&["simulate", "--body", body, "--t-end", "0.5"]);
+        assert_eq!(output.status.code(), Some(0), "{body}: {}", stderr(&output));
+        assert!(stdout(&output).contains(body), "{}", stdout(&output));
+    }
+    // the egg's default spin makes it rise from its side
+    let output = tt(&["simulate", "--body", "spinning-egg", "--t-end", "6"]);
+    let summary = stdout(&output);
+    let theta: f64 = summary
+        .split("theta = ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .expect("the summary gives the final theta");
+    assert!(theta < 0.5, "{summary}");
+}
+
+#[test]
+fn a_disk_landing_flat_stops_with_the_reason_and_exit_status_3() {
+    let path = temp_path("flat", "run.csv");
+    let output = tt(&[
+        "simulate",
+        "--body",
+        "euler-disk-gliding",
+        "--param",
+        "mu=0",
+        "--init",
+        "theta=0.6",
+        "--init",
+        "omega3=0",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("the disk lands flat at t = "),
+        "{}",
+        stderr(&output)
+    );
+    // what was computed before is kept, and no row is below the plane
+    let text = std::fs::read_to_string(&path).expect("the CSV was written");
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    // landing after 0.08 s: samples at 0, 0.01, ..., 0.07
+    assert_eq!(rows.len(), 8, "{text}");
+    for row in rows {
+        let theta: f64 = row.split(',').nth(1).unwrap().parse().unwrap();
+        assert!(theta > 0.0, "{row}");
+    }
+}

@@ -167,10 +167,8 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
         model.domain.push(Condition {
             value: &Poly::var(Var::Sin) - &margin,
             strict: true,
-            text: "sin(theta) > 1e-6".into(),
-            failure: format!(
-                "the {body} lands flat (theta reaches 0 or pi, where its lowest point is no longer a single point)"
-            ),
+            text: "sin(theta) > 1e-6 (at theta = 0 or pi its lowest point is no longer a single point)".into(),
+            failure: format!("the {body} lands flat"),
         });
     }
     for e in declared {
