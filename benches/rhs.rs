@@ -143,12 +143,38 @@ fn shapes(c: &mut Criterion) {
         .collect();
     let top = paper_top();
     let (m, a, b) = (0.05, 0.02, 0.03);
-    let egg = SpinningEgg { m, g: 9.81, a, b, h: 0.003, I1: m * (a * a + b * b) / 5.0, I3: 0.4 * m * a * a, mu: 0.3 };
+    let egg = SpinningEgg {
+        m,
+        g: 9.81,
+        a,
+        b,
+        h: 0.003,
+        I1: m * (a * a + b * b) / 5.0,
+        I3: 0.4 * m * a * a,
+        mu: 0.3,
+    };
     let (md, r) = (0.1, 0.04);
-    let disk = EulerDiskGliding { m: md, g: 9.81, R: r, I1: 0.25 * md * r * r, I3: 0.5 * md * r * r, mu: 0.3 };
-    let rolling_disk = EulerDisk { m: md, g: 9.81, R: r, I1: 0.25 * md * r * r, I3: 0.5 * md * r * r };
+    let disk = EulerDiskGliding {
+        m: md,
+        g: 9.81,
+        R: r,
+        I1: 0.25 * md * r * r,
+        I3: 0.5 * md * r * r,
+        mu: 0.3,
+    };
+    let rolling_disk = EulerDisk {
+        m: md,
+        g: 9.81,
+        R: r,
+        I1: 0.25 * md * r * r,
+        I3: 0.5 * md * r * r,
+    };
 
-    fn run<P: PreparedBody, const N: usize>(b: &mut criterion::Bencher<'_>, p: &P, ys: &[[f64; N]]) {
+    fn run<P: PreparedBody, const N: usize>(
+        b: &mut criterion::Bencher<'_>,
+        p: &P,
+        ys: &[[f64; N]],
+    ) {
         let mut dydt = [0.0; N];
         b.iter(|| {
             let mut acc = 0.0;
@@ -161,20 +187,30 @@ fn shapes(c: &mut Criterion) {
     }
     let mut group = c.benchmark_group("shapes_euler_rhs");
     group.throughput(Throughput::Elements(STATES as u64));
-    let (p_top, p_egg, p_disk, p_rolling) = (top.prepare(), egg.prepare(), disk.prepare(), rolling_disk.prepare());
+    let (p_top, p_egg, p_disk, p_rolling) = (
+        top.prepare(),
+        egg.prepare(),
+        disk.prepare(),
+        rolling_disk.prepare(),
+    );
     group.bench_function("tippe_top", |bch| run(bch, &p_top, &arrays));
     group.bench_function("spinning_egg", |bch| run(bch, &p_egg, &arrays));
     group.bench_function("euler_disk_gliding", |bch| run(bch, &p_disk, &arrays));
     group.bench_function("euler_disk_rolling", |bch| run(bch, &p_rolling, &rolling));
     group.finish();
 
-    let vector_of = |f: &dyn Fn(&EulerState) -> [f64; 8]| states.iter().map(f).collect::<Vec<[f64; 8]>>();
+    let vector_of =
+        |f: &dyn Fn(&EulerState) -> [f64; 8]| states.iter().map(f).collect::<Vec<[f64; 8]>>();
     let v_top = vector_of(&|s| top.to_vector_state(s).to_array());
     let v_egg = vector_of(&|s| egg.to_vector_state(s).to_array());
     let v_disk = vector_of(&|s| disk.to_vector_state(s).to_array());
     let mut group = c.benchmark_group("shapes_vector_rhs");
     group.throughput(Throughput::Elements(STATES as u64));
-    let (q_top, q_egg, q_disk) = (top.prepare_vector(), egg.prepare_vector(), disk.prepare_vector());
+    let (q_top, q_egg, q_disk) = (
+        top.prepare_vector(),
+        egg.prepare_vector(),
+        disk.prepare_vector(),
+    );
     group.bench_function("tippe_top", |bch| run(bch, &q_top, &v_top));
     group.bench_function("spinning_egg", |bch| run(bch, &q_egg, &v_egg));
     group.bench_function("euler_disk_gliding", |bch| run(bch, &q_disk, &v_disk));

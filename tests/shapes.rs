@@ -609,3 +609,75 @@ fn the_oblate_spheroid_tends_to_the_disk_with_second_order_error() {
     println!("spheroid(a, b) -> disk(a): error ratio at b and b/2 within [{lo:.3}, {hi:.3}]");
     assert!(lo > 3.9 && hi < 4.1, "[{lo}, {hi}]");
 }
+
+/// A sphere whose support height is written as a quotient by an expression
+/// of theta, R (2 + cos) / (2 + cos): an auxiliary 1/(2 + cos(theta)) and its
+/// derivative -(1/q)^2 q' in every stage, and still the centred sphere.
+#[derive(ContactBody, Debug, Clone, Copy)]
+#[body(
+    shape = support(R * (2.0 + cos(theta)) / (2.0 + cos(theta))),
+    inertia = axisymmetric(I1, I3),
+    friction = viscous(mu),
+)]
+struct QuotientSphere {
+    m: f64,
+    g: f64,
+    R: f64,
+    I1: f64,
+    I3: f64,
+    mu: f64,
+}
+
+#[derive(ContactBody, Debug, Clone, Copy)]
+#[body(shape = sphere(R), inertia = axisymmetric(I1, I3), friction = viscous(mu))]
+struct Sphere {
+    m: f64,
+    g: f64,
+    R: f64,
+    I1: f64,
+    I3: f64,
+    mu: f64,
+}
+
+#[test]
+fn a_quotient_by_an_expression_of_theta_is_exact() {
+    let mut r = rng(9006);
+    for _ in 0..200 {
+        let t = random_tippe_top(&mut r);
+        let q = QuotientSphere {
+            m: t.m,
+            g: t.g,
+            R: t.R,
+            I1: t.I1,
+            I3: t.I3,
+            mu: t.mu,
+        };
+        let s = Sphere {
+            m: t.m,
+            g: t.g,
+            R: t.R,
+            I1: t.I1,
+            I3: t.I3,
+            mu: t.mu,
+        };
+        let y = random_state(&mut r).to_array();
+        let (mut a, mut b) = ([0.0; 6], [0.0; 6]);
+        q.rhs(&y, &mut a);
+        s.rhs(&y, &mut b);
+        for i in 0..6 {
+            assert!(close(a[i], b[i], 1e-12), "rate {i}: {} vs {}", a[i], b[i]);
+        }
+        let (va, vb) = (q.euler_to_vector(&y), s.euler_to_vector(&y));
+        let (mut a, mut b) = ([0.0; 8], [0.0; 8]);
+        q.vector_rhs(&va, &mut a);
+        s.vector_rhs(&vb, &mut b);
+        for i in 0..8 {
+            assert!(
+                close(a[i], b[i], 1e-12),
+                "vector rate {i}: {} vs {}",
+                a[i],
+                b[i]
+            );
+        }
+    }
+}
