@@ -681,3 +681,138 @@ fn a_quotient_by_an_expression_of_theta_is_exact() {
         }
     }
 }
+
+/// Rolling bodies have a vector form too: Euler's disk and the rolling tippe
+/// top follow the same trajectory in both forms, conserving the energy.
+#[test]
+fn rolling_bodies_follow_the_same_flow_in_both_forms() {
+    use tt_model::simulate::{EulerForm, Outcome};
+    let (m, R) = (0.1, 0.04);
+    let disk = EulerDisk {
+        m,
+        g: 9.81,
+        R,
+        I1: m * R * R / 4.0,
+        I3: m * R * R / 2.0,
+    };
+    let top = tt_model::RollingTippeTop {
+        m: 0.02,
+        g: 9.81,
+        R: 0.02,
+        alpha: 0.3,
+        I1: 1.5e-6,
+        I3: 1.6e-6,
+    };
+    let options = Options {
+        t_end: 2.0,
+        dt: 0.01,
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Options::default()
+    };
+    let compare = |name: &str, euler: Outcome, vector: Outcome| {
+        assert_eq!(euler.stop, StopReason::Completed, "{name}: {}", euler.stop);
+        assert_eq!(
+            vector.stop,
+            StopReason::Completed,
+            "{name}: {}",
+            vector.stop
+        );
+        let (a, b) = (
+            euler.samples.last().unwrap(),
+            vector.samples.last().unwrap(),
+        );
+        for i in 0..4 {
+            assert!(
+                close(a.euler[i], b.euler[i], 1e-7),
+                "{name}: coordinate {i}: {} vs {}",
+                a.euler[i],
+                b.euler[i]
+            );
+        }
+        // rolling: the gliding velocity the vector form's r' implies stays 0
+        assert!(
+            b.euler[4].abs() < 1e-9 && b.euler[5].abs() < 1e-9,
+            "{name}: {:?}",
+            b.euler
+        );
+        let e0 = vector.samples[0].energy;
+        let drift = vector
+            .samples
+            .iter()
+            .map(|s| (s.energy - e0).abs())
+            .fold(0.0, f64::max);
+        assert!(drift <= 1e-9 * e0.abs(), "{name}: energy drift {drift}");
+    };
+    let y = RollingState {
+        theta: 1.0,
+        theta_dot: 0.3,
+        phi_dot: 2.0,
+        omega3: 20.0,
+    }
+    .to_array();
+    let euler = simulate(&EulerForm::new(disk), &y, &options).expect("valid");
+    let vector = simulate(
+        &VectorEquations::new(disk),
+        &disk.euler_to_vector(&y),
+        &options,
+    )
+    .expect("valid");
+    compare("disk", euler, vector);
+    let y = RollingState {
+        theta: 0.5,
+        theta_dot: 0.0,
+        phi_dot: 5.0,
+        omega3: 100.0,
+    }
+    .to_array();
+    let euler = simulate(&EulerForm::new(top), &y, &options).expect("valid");
+    let vector = simulate(
+        &VectorEquations::new(top),
+        &top.euler_to_vector(&y),
+        &options,
+    )
+    .expect("valid");
+    compare("rolling tippe top", euler, vector);
+}
+
+/// Moffatt's steady state in the vector form: the disk precesses with theta
+/// fixed, its rolling kept.
+#[test]
+fn the_rolling_disk_precesses_steadily_in_the_vector_form() {
+    let (m, R) = (0.2, 0.05);
+    let disk = EulerDisk {
+        m,
+        g: 9.81,
+        R,
+        I1: m * R * R / 4.0,
+        I3: m * R * R / 2.0,
+    };
+    let theta: f64 = 0.3;
+    let omega = (m * disk.g * R / (disk.I1 * theta.sin())).sqrt();
+    let y = RollingState {
+        theta,
+        theta_dot: 0.0,
+        phi_dot: omega,
+        omega3: 0.0,
+    }
+    .to_array();
+    let options = Options {
+        t_end: 1.0,
+        dt: 0.01,
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Options::default()
+    };
+    let outcome = simulate(
+        &VectorEquations::new(disk),
+        &disk.euler_to_vector(&y),
+        &options,
+    )
+    .expect("valid");
+    assert_eq!(outcome.stop, StopReason::Completed, "{}", outcome.stop);
+    for s in &outcome.samples {
+        assert!((s.theta() - theta).abs() < 1e-8, "{}", s.theta());
+        assert!(close(s.euler[2], omega, 1e-8), "{:?}", s.euler);
+    }
+}

@@ -248,18 +248,18 @@ pub fn simulate_command(args: &SimulateArgs) -> Result<Simulation, SimulateError
         BodyName::EulerDiskGliding => {
             simulate_body::<EulerDiskGliding>(args, vector_runner::<EulerDiskGliding>(args))?
         }
-        BodyName::EccentricCylinder | BodyName::RollingTippeTop | BodyName::EulerDisk => {
+        BodyName::EulerDisk => simulate_body::<EulerDisk>(args, vector_runner::<EulerDisk>(args))?,
+        BodyName::RollingTippeTop => {
+            simulate_body::<RollingTippeTop>(args, vector_runner::<RollingTippeTop>(args))?
+        }
+        BodyName::EccentricCylinder => {
             if args.form == Some(FormName::Vector) {
                 return Err(SimulateError::Usage(format!(
                     "--form vector: the {} has only the Euler form",
                     args.body.name()
                 )));
             }
-            match args.body {
-                BodyName::EccentricCylinder => simulate_body::<EccentricCylinder>(args, None)?,
-                BodyName::RollingTippeTop => simulate_body::<RollingTippeTop>(args, None)?,
-                _ => simulate_body::<EulerDisk>(args, None)?,
-            }
+            simulate_body::<EccentricCylinder>(args, None)?
         }
     };
     if let (Some(path), Some(format)) = (&args.output, format) {

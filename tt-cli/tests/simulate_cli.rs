@@ -249,15 +249,25 @@ fn the_rolling_top_simulates_and_keeps_its_energy() {
         .and_then(|v| v.parse().ok())
         .expect("the summary gives the energy lost");
     assert!(lost.abs() < 1e-12, "energy lost {lost}");
-    // it has no vector form
+    // the same in the Euler form; the planar cylinder has no vector form
     let output = tt(&[
         "simulate",
         "--body",
         "rolling-tippe-top",
         "--form",
+        "euler",
+        "--t-end",
+        "0.2",
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let output = tt(&[
+        "simulate",
+        "--body",
+        "eccentric-cylinder",
+        "--form",
         "vector",
     ]);
-    assert_eq!(output.status.code(), Some(2));
+    assert_usage_error(&output, "only the Euler form");
 }
 
 #[test]

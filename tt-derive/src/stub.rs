@@ -133,7 +133,7 @@ pub fn items(input: &DeriveInput) -> TokenStream {
             }
         }
     }
-    let vector = if kind == StateKind::Spatial {
+    let vector = if kind != StateKind::Planar {
         let vector_prepared = format_ident!("{}VectorPrepared", ident);
         quote! {
             #[doc(hidden)]
@@ -158,7 +158,7 @@ pub fn items(input: &DeriveInput) -> TokenStream {
                 pub fn vector_g_n_denominator(&self, state: &::tt_model::VectorState) -> f64 { #never }
                 pub fn vector_energy(&self, state: &::tt_model::VectorState) -> f64 { #never }
                 pub fn vector_jellett(&self, state: &::tt_model::VectorState) -> f64 { #never }
-                pub fn to_vector_state(&self, state: &::tt_model::EulerState) -> ::tt_model::VectorState { #never }
+                pub fn to_vector_state(&self, state: &#state_ty) -> ::tt_model::VectorState { #never }
                 pub fn to_euler_state(&self, state: &::tt_model::VectorState) -> ::tt_model::EulerState { #never }
                 pub fn prepare_vector(&self) -> #vector_prepared { #never }
                 pub fn vector_domain(&self, state: &::tt_model::VectorState) -> ::std::vec::Vec<f64> { #never }

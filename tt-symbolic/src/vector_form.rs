@@ -9,8 +9,10 @@
 //!
 //! The contact vector is the body frame's, converted ([`crate::inertial`]);
 //! the moments of inertia and the mass must be products of parameters (so
-//! that their reciprocals are); bodies outside that, and rolling or planar
-//! bodies, have only the Euler-angle form.
+//! that their reciprocals are); bodies outside that, and planar bodies, have
+//! only the Euler-angle form. A rolling body's horizontal contact force is
+//! solved for with g_n (v_A = 0 differentiated once), and its r' follows
+//! m r'' = F_h, staying -(omega x a)_h.
 
 use crate::aux::{Aux, AuxKind};
 use crate::error::Error;
@@ -48,7 +50,7 @@ fn var(c: VecCoord) -> Poly {
 impl VectorForm {
     /// Derives the vector form; `Ok(None)` when the body has none (see the module docs).
     pub fn new(model: &Model) -> Result<Option<VectorForm>, Error> {
-        if model.motion == Motion::Planar || model.rolling {
+        if model.motion == Motion::Planar {
             return Ok(None);
         }
         let Some((a, domain, mut aux)) = crate::inertial::contact(model) else {
@@ -71,11 +73,24 @@ impl VectorForm {
             .add(&e3.scale(&(&l.dot(&e3) * &(&inv_i3 - &inv_i1))));
         let omega_cross_a = omega.cross(&a);
         let horizontal = |v: &Vec3| Vec3::new(v.0[0].clone(), v.0[1].clone(), Poly::zero());
-        let v_a = horizontal(&r_dot.add(&omega_cross_a));
+        // rolling: v_A = 0 and the horizontal contact force (F_x, F_y along
+        // X, Y) is an unknown; r' follows m r'' = F_h and stays -(omega x a)_h
+        let v_a = if model.rolling {
+            Vec3::zero()
+        } else {
+            horizontal(&r_dot.add(&omega_cross_a))
+        };
 
         // friction; Coulomb's regularised 1/|v_A| anew in the vector state
         let g_n = Poly::var(Var::NormalForce);
         let mut force = ez.scale(&g_n);
+        if model.rolling {
+            force = force.add(&Vec3::new(
+                Poly::var(Var::ContactForce(0)),
+                Poly::var(Var::ContactForce(1)),
+                Poly::zero(),
+            ));
+        }
         for term in &model.friction {
             let k = match term {
                 FrictionTerm::Viscous { mu } => mu.clone(),
@@ -137,15 +152,31 @@ impl VectorForm {
         let s_z_acc = form.time_derivative(&s_z_rate)?;
         let g = &model.gravity;
         let constraint = &(&(m * &s_z_acc) - &g_n) + &(m * g);
-        let solution = solve(
-            &[Equation {
-                name: "Newton's equation along ez (the contact constraint differentiated twice)"
-                    .into(),
-                poly: constraint,
-            }],
-            &[Var::NormalForce],
-        )?;
-        let s_dot = r_dot.add(&ez.scale(&s_z_rate));
+        let mut equations = vec![Equation {
+            name: "Newton's equation along ez (the contact constraint differentiated twice)".into(),
+            poly: constraint,
+        }];
+        let mut unknowns = vec![Var::NormalForce];
+        if model.rolling {
+            // m d/dt (-(omega x a)_h) = F_h: the rolling constraint differentiated once
+            for (i, axis) in ["X", "Y"].iter().enumerate() {
+                let acc = form.time_derivative(&-&omega_cross_a.0[i])?;
+                equations.push(Equation {
+                    name: format!(
+                        "Newton's equation along {axis} (rolling: v_A = 0 differentiated once)"
+                    ),
+                    poly: &(m * &acc) - &Poly::var(Var::ContactForce(i as u8)),
+                });
+                unknowns.push(Var::ContactForce(i as u8));
+            }
+        }
+        let solution = solve(&equations, &unknowns)?;
+        // the centre of mass moves with v_A - omega x a (v_A = 0 when rolling)
+        let s_dot = if model.rolling {
+            horizontal(&omega_cross_a.scale(&Poly::int(-1))).add(&ez.scale(&s_z_rate))
+        } else {
+            r_dot.add(&ez.scale(&s_z_rate))
+        };
         let half = Poly::constant(ratio(1, 2));
         let energy = &(&(&(m * &s_dot.dot(&s_dot)) + &omega.dot(&l)) * &half) + &(&(m * g) * &s_z);
         Ok(Some(VectorForm {

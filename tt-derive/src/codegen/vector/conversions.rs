@@ -28,10 +28,11 @@ fn to_vector_state(ctx: &VectorContext<'_>) -> TokenStream {
     let map_names: Vec<&str> = to_vector.iter().map(|(n, _)| n.as_str()).collect();
     let (map_body, map_outs) = Emitter::new(&map).emit(&map_names);
     let map_idents: Vec<Ident> = map_names.iter().map(|n| format_ident!("{}", n)).collect();
+    let (state_ty, _) = crate::codegen::context::state_types(d);
     quote! {
         /// The vector state of an Euler state, the frame K taken at phi = 0 (X = x, Y = y).
         #[allow(non_snake_case, unused_variables, clippy::all)]
-        pub fn to_vector_state(&self, state: &::tt_model::EulerState) -> ::tt_model::VectorState {
+        pub fn to_vector_state(&self, state: &#state_ty) -> ::tt_model::VectorState {
             #map_body
             ::tt_model::VectorState { #( #map_idents: #map_outs ),* }
         }
@@ -46,7 +47,8 @@ fn to_euler_state(ctx: &VectorContext<'_>) -> TokenStream {
         (&back_out[0], &back_out[1], &back_out[2], &back_out[3]);
     quote! {
         /// The Euler state of a vector state. The Euler angles are singular where
-        /// sin(theta) = 0: there phi_dot is not finite.
+        /// sin(theta) = 0: there phi_dot is not finite. (A rolling body's nu_x,
+        /// nu_y are what r' has drifted from rolling: 0 up to the solver's error.)
         #[allow(non_snake_case, unused_variables, clippy::all)]
         pub fn to_euler_state(&self, state: &::tt_model::VectorState) -> ::tt_model::EulerState {
             #back_body

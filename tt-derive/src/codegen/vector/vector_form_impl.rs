@@ -8,6 +8,7 @@ use quote::quote;
 /// `impl VectorForm`, delegating to the body's vector-form methods.
 pub(crate) fn vector_form_impl(ctx: &VectorContext<'_>) -> TokenStream {
     let (ident, prepared) = (ctx.ident, &ctx.prepared);
+    let (state_ty, _) = crate::codegen::context::state_types(ctx.d);
     quote! {
         impl ::tt_model::VectorForm for #ident {
             type VectorPrepared = #prepared;
@@ -42,7 +43,10 @@ pub(crate) fn vector_form_impl(ctx: &VectorContext<'_>) -> TokenStream {
             }
 
             fn euler_to_vector(&self, euler: &[f64]) -> [f64; 8] {
-                self.to_vector_state(&::tt_model::EulerState::from_slice(euler)).to_array()
+                // the body's own state; a longer Euler state (a rolling body's
+                // with nu_x = nu_y = 0 appended) is cut to it
+                let n = <#state_ty>::DIM.min(euler.len());
+                self.to_vector_state(&<#state_ty>::from_slice(&euler[..n])).to_array()
             }
 
             fn vector_to_euler(&self, y: &[f64]) -> [f64; 6] {
