@@ -204,16 +204,27 @@ fn shapes(c: &mut Criterion) {
     let v_top = vector_of(&|s| top.to_vector_state(s).to_array());
     let v_egg = vector_of(&|s| egg.to_vector_state(s).to_array());
     let v_disk = vector_of(&|s| disk.to_vector_state(s).to_array());
+    let v_rolling = vector_of(&|s| {
+        let r = tt_model::RollingState {
+            theta: s.theta,
+            theta_dot: s.theta_dot,
+            phi_dot: s.phi_dot,
+            omega3: s.omega3,
+        };
+        rolling_disk.to_vector_state(&r).to_array()
+    });
     let mut group = c.benchmark_group("shapes_vector_rhs");
     group.throughput(Throughput::Elements(STATES as u64));
-    let (q_top, q_egg, q_disk) = (
+    let (q_top, q_egg, q_disk, q_rolling) = (
         top.prepare_vector(),
         egg.prepare_vector(),
         disk.prepare_vector(),
+        rolling_disk.prepare_vector(),
     );
     group.bench_function("tippe_top", |bch| run(bch, &q_top, &v_top));
     group.bench_function("spinning_egg", |bch| run(bch, &q_egg, &v_egg));
     group.bench_function("euler_disk_gliding", |bch| run(bch, &q_disk, &v_disk));
+    group.bench_function("euler_disk_rolling", |bch| run(bch, &q_rolling, &v_rolling));
     group.finish();
 }
 

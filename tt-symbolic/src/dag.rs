@@ -9,7 +9,7 @@
 use crate::aux::AuxKind;
 use crate::mechanics::Derivation;
 use crate::poly::{coeff_to_f64, Coeff, Monomial, Poly};
-use crate::var::Var;
+use crate::var::{Var, VecCoord};
 use std::collections::HashMap;
 
 /// A node index.
@@ -434,8 +434,35 @@ impl Program {
         let mut bound = HashMap::new();
         p.bind_aux(&v.aux, &mut bound);
         let (solved, g_n_den) = p.solve_blocks(&v.solution, &mut bound);
-        for (c, rate) in &v.rates {
-            let id = p.dag.poly(rate, &bound);
+        // the rates as the products they are: a x F, omega x e3, F_h / m
+        let parts = &v.parts;
+        let nodes = |w: &crate::vector::Vec3, p: &mut Program| -> [NodeId; 3] {
+            [0, 1, 2].map(|i| p.dag.poly(w.component(i), &bound))
+        };
+        let (a, f) = (nodes(&parts.a, &mut p), nodes(&parts.force, &mut p));
+        let (w, e3) = (nodes(&parts.omega, &mut p), nodes(&parts.e3, &mut p));
+        let inv_m = p.dag.poly(&parts.inv_m, &bound);
+        let cross = |p: &mut Program, u: [NodeId; 3], v: [NodeId; 3]| {
+            [(1, 2), (2, 0), (0, 1)].map(|(i, j)| {
+                let l = p.dag.mul(u[i], v[j]);
+                let r = p.dag.mul(u[j], v[i]);
+                p.dag.sub(l, r)
+            })
+        };
+        let l_rate = cross(&mut p, a, f);
+        let e3_rate = cross(&mut p, w, e3);
+        let r_ddot = [p.dag.mul(f[0], inv_m), p.dag.mul(f[1], inv_m)];
+        for (c, _) in &v.rates {
+            let id = match c {
+                VecCoord::LX => l_rate[0],
+                VecCoord::LY => l_rate[1],
+                VecCoord::LZ => l_rate[2],
+                VecCoord::E3X => e3_rate[0],
+                VecCoord::E3Y => e3_rate[1],
+                VecCoord::E3Z => e3_rate[2],
+                VecCoord::VX => r_ddot[0],
+                VecCoord::VY => r_ddot[1],
+            };
             p.outputs.push((c.rate_name().to_string(), id));
         }
         if let Some(&g_n) = solved.get(&0) {

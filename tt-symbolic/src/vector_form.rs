@@ -41,6 +41,27 @@ pub struct VectorForm {
     pub inertia: (Poly, Poly),
     /// The values of the model's domain conditions in the vector state (same order).
     pub domain: Vec<Poly>,
+    /// The factors the rates are products of, for code generation: the rates
+    /// are `a x F`, `omega x e3` and `F_h / m`.
+    pub parts: RateParts,
+}
+
+/// The vectors the vector form's rates are built from (with the unknowns
+/// g_n and, when rolling, F_X, F_Y left in): emitted as nodes and crossed
+/// there, so that the generated code keeps the products instead of their
+/// expansion.
+#[derive(Debug, Clone)]
+pub struct RateParts {
+    /// The contact vector a.
+    pub a: Vec3,
+    /// The angular velocity.
+    pub omega: Vec3,
+    /// The contact force F.
+    pub force: Vec3,
+    /// The symmetry axis e3.
+    pub e3: Vec3,
+    /// 1/m.
+    pub inv_m: Poly,
 }
 
 fn var(c: VecCoord) -> Poly {
@@ -140,6 +161,13 @@ impl VectorForm {
             aux,
             inertia: (i1.clone(), i3.clone()),
             domain,
+            parts: RateParts {
+                a: a.clone(),
+                omega: omega.clone(),
+                force: force.clone(),
+                e3: e3.clone(),
+                inv_m: inv_m.clone(),
+            },
         };
         // the constraint: the height of the centre of mass, twice differentiated
         let s_z = -&a.dot(&ez);
