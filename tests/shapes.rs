@@ -744,35 +744,32 @@ fn rolling_bodies_follow_the_same_flow_in_both_forms() {
             .fold(0.0, f64::max);
         assert!(drift <= 1e-9 * e0.abs(), "{name}: energy drift {drift}");
     };
-    let y = RollingState {
-        theta: 1.0,
-        theta_dot: 0.3,
-        phi_dot: 2.0,
-        omega3: 20.0,
+    fn both<B: tt_model::VectorForm + Copy>(
+        body: B,
+        y: [f64; 4],
+        options: &Options,
+    ) -> (Outcome, Outcome) {
+        let euler = simulate(&EulerForm::new(body), &y, options).expect("valid");
+        let vector = simulate(
+            &VectorEquations::new(body),
+            &body.euler_to_vector(&y),
+            options,
+        )
+        .expect("valid");
+        (euler, vector)
     }
-    .to_array();
-    let euler = simulate(&EulerForm::new(disk), &y, &options).expect("valid");
-    let vector = simulate(
-        &VectorEquations::new(disk),
-        &disk.euler_to_vector(&y),
-        &options,
-    )
-    .expect("valid");
+    let state = |theta, theta_dot, phi_dot, omega3| {
+        RollingState {
+            theta,
+            theta_dot,
+            phi_dot,
+            omega3,
+        }
+        .to_array()
+    };
+    let (euler, vector) = both(disk, state(1.0, 0.3, 2.0, 20.0), &options);
     compare("disk", euler, vector);
-    let y = RollingState {
-        theta: 0.5,
-        theta_dot: 0.0,
-        phi_dot: 5.0,
-        omega3: 100.0,
-    }
-    .to_array();
-    let euler = simulate(&EulerForm::new(top), &y, &options).expect("valid");
-    let vector = simulate(
-        &VectorEquations::new(top),
-        &top.euler_to_vector(&y),
-        &options,
-    )
-    .expect("valid");
+    let (euler, vector) = both(top, state(0.5, 0.0, 5.0, 100.0), &options);
     compare("rolling tippe top", euler, vector);
 }
 

@@ -515,15 +515,7 @@ impl Description {
         shape_rules: &[crate::shape::SizeRule],
     ) -> Result<Vec<Rule>, Vec<Error>> {
         use crate::expr::CmpOp;
-        let subject = |p: &Poly| {
-            p.vars()
-                .into_iter()
-                .find_map(|v| match v {
-                    Var::Param(n) => Some(n.to_string()),
-                    _ => None,
-                })
-                .unwrap_or_default()
-        };
+        let subject = crate::model::subject_of;
         let mut rules: Vec<Rule> = Vec::new();
         let mut push = |lhs: Poly, op: CmpOp, rhs: Poly, text: String| {
             if (lhs.as_constant().is_some() && rhs.as_constant().is_some())

@@ -98,15 +98,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
     if !errors.is_empty() {
         return Err(errors);
     }
-    let subject = |p: &Poly| {
-        p.vars()
-            .into_iter()
-            .find_map(|v| match v {
-                Var::Param(n) => Some(n.to_string()),
-                _ => None,
-            })
-            .unwrap_or_default()
-    };
+    let subject = crate::model::subject_of;
     let rule = |value: &Poly, op: CmpOp, text: String, model: &mut Model| {
         if value.as_constant().is_none() && !model.rules.iter().any(|r| r.text == text) {
             model.rules.push(Rule {

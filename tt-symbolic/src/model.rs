@@ -5,7 +5,20 @@
 use crate::aux::Aux;
 use crate::error::Loc;
 use crate::poly::Poly;
+use crate::var::Var;
 use crate::vector::Vec3;
+
+/// The parameter a rule on `p` is about, named in its error: the first
+/// parameter `p` contains (empty if none).
+pub fn subject_of(p: &Poly) -> String {
+    p.vars()
+        .into_iter()
+        .find_map(|v| match v {
+            Var::Param(n) => Some(n.to_string()),
+            _ => None,
+        })
+        .unwrap_or_default()
+}
 
 /// A rule on the parameter values, checked when a body is constructed.
 #[derive(Debug, Clone, PartialEq)]
