@@ -175,7 +175,12 @@ impl VectorForm {
         // v_A is horizontal exactly when d(a . ez)/dt = (omega x a) . ez
         let mismatch = crate::aux::reduce(&(&s_z_rate + &omega_cross_a.dot(&ez)), &form.aux);
         if !crate::inertial::on_unit_axis(&mismatch).is_zero() {
-            return Ok(None);
+            // the body frame passed this check: a failure here is the engine's
+            return Err(Error::at(
+                model.contact_loc,
+                "internal: the contact vector converted to the vector form does not glide horizontally; \
+                 please report this description",
+            ));
         }
         let s_z_acc = form.time_derivative(&s_z_rate)?;
         let g = &model.gravity;
