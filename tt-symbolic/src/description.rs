@@ -326,7 +326,6 @@ impl Description {
         let scope = Scope {
             params: &self.params,
             body: &self.name,
-            frame: crate::value::Frame::Body,
             extra: &[],
             roots: None,
         };

@@ -53,17 +53,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
     let points = sample::points(&model.params, &model.rules);
     let list = model.aux.clone();
     let mut errors = Vec::new();
-    let abbreviated = |p: &Poly| {
-        let t = p.to_string();
-        if t.len() > 120 {
-            format!(
-                "{} ...",
-                &t[..t.char_indices().nth(120).map(|(i, _)| i).unwrap_or(t.len())]
-            )
-        } else {
-            t
-        }
-    };
+    let abbreviated = crate::mechanics::abbreviate;
     if !kappa.is_zero() && sample::below_everywhere(&kappa, &list, &points) {
         errors.push(Error::at(
             at,

@@ -69,7 +69,7 @@ pub fn reduce_roots(p: &Poly, aux: &[crate::aux::Aux]) -> Poly {
 }
 
 /// A polynomial for a message: its first terms and how many there are.
-fn abbreviate(p: &Poly) -> String {
+pub(crate) fn abbreviate(p: &Poly) -> String {
     let text = p.to_string();
     if text.len() <= 160 {
         return text;
@@ -312,7 +312,7 @@ impl Derivation {
         &mut self,
         description: &Description,
     ) -> Result<Vec<DerivedQuantity>, Vec<Error>> {
-        use crate::value::{Frame, Scope, Value};
+        use crate::value::{Scope, Value};
         let ez = Vec3::ez();
         let height = -&self.model.contact.dot(&ez);
         let coord = |c: Coord| {
@@ -341,7 +341,6 @@ impl Derivation {
             let scope = Scope {
                 params: &description.params,
                 body: &description.name,
-                frame: Frame::Body,
                 extra: &extra,
                 roots: Some(&roots),
             };

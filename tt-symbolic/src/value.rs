@@ -4,7 +4,7 @@
 use crate::error::{did_you_mean, Error};
 use crate::expr::{BinOp, Expr, ExprKind};
 use crate::poly::Poly;
-use crate::var::{Var, VecCoord};
+use crate::var::Var;
 use crate::vector::Vec3;
 use num_traits::ToPrimitive;
 
@@ -32,17 +32,6 @@ pub const MAX_EXPONENT: u32 = 32;
 /// The frame vectors a description may use.
 pub const FRAME_VECTORS: [&str; 6] = ["e1", "e2", "e3", "ez", "x", "y"];
 
-/// The frame vectors are resolved in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Frame {
-    /// The frame (e1, e2, e3) of the Euler-angle form.
-    #[default]
-    Body,
-    /// The inertial frame of the vector form, where e3 is a state variable and
-    /// only e3, ez and cos(theta) = e3 . ez are available.
-    Inertial,
-}
-
 /// Evaluates expressions over a body's parameters.
 #[derive(Clone, Copy)]
 pub struct Scope<'a> {
@@ -50,8 +39,6 @@ pub struct Scope<'a> {
     pub params: &'a [String],
     /// The body's name, for messages.
     pub body: &'a str,
-    /// The frame vectors are resolved in.
-    pub frame: Frame,
     /// Further symbols (the kinematic quantities L, omega, a, v_A, ... of
     /// declared quantities), looked up before the parameters.
     pub extra: &'a [(&'a str, Value)],
@@ -117,20 +104,6 @@ impl Scope<'_> {
         }
         if self.params.iter().any(|p| p == name) {
             return Ok(Value::Scalar(Poly::param(name)));
-        }
-        if self.frame == Frame::Inertial {
-            return match name {
-                "e3" => Ok(Value::Vector(Vec3::new(
-                    Poly::var(Var::Vector(VecCoord::E3X)),
-                    Poly::var(Var::Vector(VecCoord::E3Y)),
-                    Poly::var(Var::Vector(VecCoord::E3Z)),
-                ))),
-                "ez" => Ok(Value::Vector(Vec3::new(Poly::zero(), Poly::zero(), Poly::one()))),
-                _ => Err(Error::at(
-                    e.loc,
-                    format!("the vector form has no `{name}`: it writes the contact vector with e3, ez and cos(theta) only"),
-                )),
-            };
         }
         let v = match name {
             "e1" => Vec3::e1(),
@@ -269,16 +242,6 @@ impl Scope<'_> {
         match name {
             "sin" | "cos" => {
                 arity(1)?;
-                if self.frame == Frame::Inertial {
-                    return if name == "cos" && args[0].as_symbol() == Some("theta") {
-                        Ok(Value::Scalar(Poly::var(Var::Vector(VecCoord::E3Z))))
-                    } else {
-                        Err(Error::at(
-                            e.loc,
-                            "the vector form has cos(theta) = e3 . ez but no sin(theta)",
-                        ))
-                    };
-                }
                 if args[0].as_symbol() != Some("theta") {
                     return Err(Error::at(
                         args[0].loc,
