@@ -130,16 +130,17 @@ pub struct SimulateArgs {
     #[arg(long = "init", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub init: Vec<(String, f64)>,
     /// The end time (s).
-    #[arg(long, default_value_t = 12.0, value_parser = parse_positive)]
+    #[arg(long, default_value_t = 12.0, value_parser = parse_positive, allow_negative_numbers = true)]
     pub t_end: f64,
-    /// The relative tolerance.
-    #[arg(long, default_value_t = 1e-10, value_parser = parse_positive)]
+    /// The relative tolerance (at least 2.2e-15, ten machine epsilons; below 1).
+    #[arg(long, default_value_t = 1e-10, value_parser = parse_positive, allow_negative_numbers = true)]
     pub rtol: f64,
-    /// The absolute tolerance.
-    #[arg(long, default_value_t = 1e-12, value_parser = parse_positive)]
+    /// The absolute tolerance (below the largest coordinate of the initial state).
+    #[arg(long, default_value_t = 1e-12, value_parser = parse_positive, allow_negative_numbers = true)]
     pub atol: f64,
-    /// The output sampling interval (s).
-    #[arg(long, default_value_t = 0.01, value_parser = parse_positive)]
+    /// The output sampling interval (s), at most --t-end; the final state is
+    /// always the last sample, also where --t-end is not a multiple of --dt.
+    #[arg(long, default_value_t = 0.01, value_parser = parse_positive, allow_negative_numbers = true)]
     pub dt: f64,
     /// The integration method.
     #[arg(long, value_enum, default_value = "dop853")]
@@ -156,6 +157,10 @@ pub struct SimulateArgs {
     /// Write an SVG plot of theta, energy, g_n and omega3 against t to PATH (.svg).
     #[arg(long, value_name = "PATH")]
     pub plot: Option<PathBuf>,
+    /// Exit with 0 even if the monitors show that the result cannot be
+    /// trusted (the warnings are still printed).
+    #[arg(long)]
+    pub ignore_monitors: bool,
 }
 
 /// Parses `KEY=VALUE` with a finite number as the value: the parser of

@@ -6,6 +6,7 @@
 //! `tt eval`'s answer format ([`transcript`]). The binary only parses the
 //! arguments and calls [`run`].
 
+pub mod atomic_file;
 pub mod bodies;
 pub mod cli;
 pub mod eval;

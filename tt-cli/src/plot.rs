@@ -1,8 +1,6 @@
 //! `tt simulate --plot`: an SVG of theta, energy, g_n and omega3 against t,
 //! in stacked panels (plotters' SVG backend: no fonts or bitmaps needed).
 
-use std::path::Path;
-
 use plotters::prelude::*;
 use tt_model::simulate::Sample;
 
@@ -54,14 +52,21 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (low - pad, high + pad)
 }
 
-/// Writes the plot of `simulation` to `path`.
-pub fn write_svg(path: &Path, simulation: &Simulation) -> Result<(), String> {
-    let samples = &simulation.outcome.samples;
+/// The plot of `simulation` (its [`Simulation::plot_samples`]) as SVG text.
+pub fn render_svg(simulation: &Simulation) -> Result<String, String> {
+    let mut svg = String::new();
+    draw(&mut svg, simulation)?;
+    Ok(svg)
+}
+
+/// Draws the plot of `simulation` into `svg`.
+fn draw(svg: &mut String, simulation: &Simulation) -> Result<(), String> {
+    let samples = &simulation.plot_samples;
     let t_end = samples
         .last()
         .map_or(simulation.options.t_end, |s| s.t)
         .max(simulation.options.dt);
-    let root = SVGBackend::new(path, SIZE).into_drawing_area();
+    let root = SVGBackend::with_string(svg, SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let title = format!(
         "tt simulate: {} ({})",

@@ -14,6 +14,7 @@ use tt::cli::{parse_key_value, parse_positive, Cli, Command};
 use tt::eval::eval_stream;
 use tt::simulate::simulate_command;
 use tt::transcript::{check, Answer};
+use tt_model::simulate::StopReason;
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
     SpinningEgg, TippeTop,
@@ -408,8 +409,9 @@ proptest! {
     #![proptest_config(config(48))]
 
     /// `tt simulate` with arbitrary finite parameters and initial values (a
-    /// short run): a result whose samples are finite, or a usage error (exit
-    /// status 2) with a message. Never a panic.
+    /// short run): a result whose samples are finite and whose CSV holds only
+    /// finite numbers or empty fields, or a usage error (exit status 2) with
+    /// a message. Never a panic.
     #[test]
     fn simulate_answers_any_parameters(
         (body, assignments) in body_name().prop_flat_map(|b| (Just(b), prop::collection::vec(assignment(b), 0..4))),
@@ -422,15 +424,33 @@ proptest! {
         // a body whose time scale is far below the run's (g = 1e113) takes
         // every step it may: keep that to a test's budget
         args.extend(["--t-end=0.05".to_string(), "--dt=0.01".to_string(), "--max-steps=100000".to_string()]);
+        let folder = tempfile::tempdir().map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let csv = folder.path().join("run.csv");
+        args.push(format!("--output={}", csv.display()));
         let cli = Cli::try_parse_from(&args).map_err(|e| TestCaseError::fail(format!("{args:?}: {e}")))?;
         let Command::Simulate(simulate) = cli.command else {
             return Err(TestCaseError::fail("not the simulate command"));
         };
         match simulate_command(&simulate) {
             Ok(simulation) => {
-                for sample in &simulation.outcome.samples {
+                let undefined_at_end = matches!(simulation.outcome.stop, StopReason::InvalidModel { .. });
+                for (i, sample) in simulation.plot_samples.iter().enumerate() {
                     prop_assert!(sample.y.iter().all(|v| v.is_finite()), "{:?}", sample.y);
-                    prop_assert!(sample.g_n.is_finite() && sample.energy.is_finite());
+                    prop_assert!(sample.energy.is_finite());
+                    // g_n is not defined where its denominator vanishes, at the stop
+                    let last = i + 1 == simulation.plot_samples.len();
+                    prop_assert!(sample.g_n.is_finite() || (last && undefined_at_end), "{:?}", sample);
+                }
+                let text = std::fs::read_to_string(&csv).map_err(|e| TestCaseError::fail(e.to_string()))?;
+                let mut lines = text.lines();
+                let width = lines.next().map_or(0, |header| header.split(',').count());
+                for line in lines {
+                    let fields: Vec<&str> = line.split(',').collect();
+                    prop_assert_eq!(fields.len(), width, "{}", line);
+                    for field in fields.iter().filter(|f| !f.is_empty()) {
+                        let value: f64 = field.parse().map_err(|_| TestCaseError::fail(format!("{field:?} in {line}")))?;
+                        prop_assert!(value.is_finite(), "{}", line);
+                    }
                 }
             }
             Err(e) => {

@@ -176,7 +176,7 @@ fn other_bodies_and_radau5() {
 }
 
 #[test]
-fn an_early_stop_keeps_the_samples_and_exits_with_3() {
+fn an_initial_state_where_the_equations_are_undefined_is_refused() {
     // Large friction and gliding: the denominator of g_n has the wrong sign.
     let path = temp_path("stop", "run.csv");
     let output = tt(&[
@@ -190,10 +190,16 @@ fn an_early_stop_keeps_the_samples_and_exits_with_3() {
         "--output",
         path.to_str().unwrap(),
     ]);
-    assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
-    assert!(stderr(&output).contains("the denominator of g_n vanishes"));
-    let text = std::fs::read_to_string(&path).unwrap();
-    assert_eq!(text.lines().count(), 2, "{text}");
+    assert_eq!(output.status.code(), Some(2), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("the equations are not defined at the initial state"),
+        "{}",
+        stderr(&output)
+    );
+    // nothing is left under the output's name (nor a temporary beside it)
+    assert!(!path.exists());
+    let folder = path.parent().unwrap();
+    assert_eq!(std::fs::read_dir(folder).unwrap().count(), 0);
 }
 
 #[test]
@@ -351,8 +357,10 @@ fn a_disk_landing_flat_stops_with_the_reason_and_exit_status_3() {
     // what was computed before is kept, and no row is below the plane
     let text = std::fs::read_to_string(&path).expect("the CSV was written");
     let rows: Vec<&str> = text.lines().skip(1).collect();
-    // landing after 0.08 s: samples at 0, 0.01, ..., 0.07
-    assert_eq!(rows.len(), 8, "{text}");
+    // landing after 0.08 s: samples at 0, 0.01, ..., 0.07, then the landing
+    assert_eq!(rows.len(), 9, "{text}");
+    let landing: f64 = rows[8].split(',').next().unwrap().parse().unwrap();
+    assert!(landing > 0.07 && landing < 0.08, "{landing}");
     for row in rows {
         let theta: f64 = row.split(',').nth(1).unwrap().parse().unwrap();
         assert!(theta > 0.0, "{row}");

@@ -74,3 +74,12 @@ pub trait Dynamics {
         &[]
     }
 }
+
+/// The name of state coordinate `i` of `model` (`y[i]` if the model does
+/// not name it).
+pub(crate) fn state_name<M: Dynamics + ?Sized>(model: &M, i: usize) -> String {
+    match model.state_names().get(i) {
+        Some(name) => (*name).to_string(),
+        None => format!("y[{i}]"),
+    }
+}

@@ -23,8 +23,12 @@
 //! ```
 
 mod dense;
+mod domain;
 mod dynamics;
 mod euler;
+mod initial_step;
+mod monitors;
+mod observer;
 mod options;
 mod outcome;
 mod recorder;
@@ -35,7 +39,12 @@ mod vector;
 
 pub use dynamics::Dynamics;
 pub use euler::EulerForm;
-pub use options::{InputError, Method, Options, MAX_SAMPLES};
-pub use outcome::{Monitors, Outcome, Sample, Stats, StopReason};
-pub use run::{simulate, simulate_observed};
-pub use vector::VectorEquations;
+pub use monitors::{
+    MonitorWarning, Monitors, AXIS_NORM_LIMIT, AXIS_NORM_PER_RTOL, ENERGY_INCREASE_PER_RTOL,
+    JELLETT_DRIFT_PER_RTOL,
+};
+pub use observer::Observer;
+pub use options::{InputError, Method, Options, MAX_SAMPLES, MIN_RTOL};
+pub use outcome::{Outcome, Sample, Stats, StopReason};
+pub use run::{simulate, simulate_streaming};
+pub use vector::{VectorEquations, AXIS_VERTICAL_SIN_THETA};

@@ -65,12 +65,28 @@ impl Default for Options {
 }
 
 /// The most samples one run may produce (`t_end / dt`), to keep a typing
-/// mistake from exhausting the memory.
+/// mistake from running for days or filling a disk.
 pub const MAX_SAMPLES: f64 = 1.0e8;
 
+/// The smallest relative tolerance: ten machine epsilons (about 2.2e-15).
+/// Below it the local error cannot be estimated in double precision (Hairer's
+/// codes refuse `rtol <= 10 u` for the same reason).
+pub const MIN_RTOL: f64 = 10.0 * f64::EPSILON;
+
 impl Options {
-    /// Checks the options: every number finite and positive, `dt <= t_end`
-    /// and not too many samples.
+    /// Checks the options: every number finite and positive, `rtol` in
+    /// `[MIN_RTOL, 1)`, `dt <= t_end` and not too many samples. (The
+    /// absolute tolerance is checked against the initial state by
+    /// [`crate::simulate::simulate`].)
+    ///
+    /// ```
+    /// use tt_model::simulate::{InputError, Options};
+    /// assert!(Options::default().validate().is_ok());
+    /// let tight = Options { rtol: 1e-16, ..Options::default() };
+    /// assert!(matches!(tight.validate(), Err(InputError::RtolTooSmall { .. })));
+    /// let sparse = Options { t_end: 1.0, dt: 2.0, ..Options::default() };
+    /// assert!(matches!(sparse.validate(), Err(InputError::DtLongerThanRun { .. })));
+    /// ```
     pub fn validate(&self) -> Result<(), InputError> {
         let positive = [
             ("t_end", self.t_end),
@@ -82,6 +98,18 @@ impl Options {
             if !(value.is_finite() && value > 0.0) {
                 return Err(InputError::NotPositive { name, value });
             }
+        }
+        if self.rtol < MIN_RTOL {
+            return Err(InputError::RtolTooSmall { rtol: self.rtol });
+        }
+        if self.rtol >= 1.0 {
+            return Err(InputError::RtolTooLarge { rtol: self.rtol });
+        }
+        if self.dt > self.t_end {
+            return Err(InputError::DtLongerThanRun {
+                dt: self.dt,
+                t_end: self.t_end,
+            });
         }
         if self.t_end / self.dt > MAX_SAMPLES {
             return Err(InputError::TooManySamples {
@@ -127,6 +155,45 @@ pub enum InputError {
     },
     /// `max_steps` is 0.
     NoSteps,
+    /// `rtol` is below [`MIN_RTOL`].
+    RtolTooSmall {
+        /// The relative tolerance.
+        rtol: f64,
+    },
+    /// `rtol` is 1 or more: no digit would be right.
+    RtolTooLarge {
+        /// The relative tolerance.
+        rtol: f64,
+    },
+    /// `dt` is longer than the run.
+    DtLongerThanRun {
+        /// The sampling interval.
+        dt: f64,
+        /// The end time.
+        t_end: f64,
+    },
+    /// `atol` is not smaller than the scale of the initial state (its
+    /// largest coordinate): the solver would control no digit of it.
+    AtolTooLarge {
+        /// The absolute tolerance.
+        atol: f64,
+        /// The largest `|y0_i|`.
+        scale: f64,
+    },
+    /// The initial state is outside the domain of the model's description
+    /// ([`crate::ContactBody::DOMAIN`]).
+    OutsideDomain {
+        /// The condition that fails.
+        condition: String,
+        /// What that means.
+        failure: String,
+    },
+    /// The equations are not defined at the initial state: the denominator
+    /// of `g_n` is 0 or has the sign it has where friction cannot act.
+    UndefinedAtStart {
+        /// The denominator of `g_n` there.
+        denominator: f64,
+    },
     /// The initial state does not have the model's dimension.
     WrongDimension {
         /// The model's dimension.
@@ -161,6 +228,39 @@ impl fmt::Display for InputError {
                 t_end / dt
             ),
             InputError::NoSteps => write!(f, "max_steps must be at least 1"),
+            InputError::RtolTooSmall { rtol } => write!(
+                f,
+                "rtol = {rtol:e} is below what double precision can deliver; \
+                 use at least {MIN_RTOL:.1e} (ten machine epsilons)"
+            ),
+            InputError::RtolTooLarge { rtol } => {
+                write!(
+                    f,
+                    "rtol = {rtol:e} must be below 1 (1e-6 to 1e-12 is usual)"
+                )
+            }
+            InputError::DtLongerThanRun { dt, t_end } => write!(
+                f,
+                "the sampling interval dt = {dt} s is longer than the run (t_end = {t_end} s); \
+                 use dt <= t_end"
+            ),
+            InputError::AtolTooLarge { atol, scale } => write!(
+                f,
+                "atol = {atol:e} is not smaller than the initial state's scale \
+                 (its largest coordinate is {scale:.3e}): no digit would be controlled; \
+                 use a much smaller atol"
+            ),
+            InputError::OutsideDomain { condition, failure } => write!(
+                f,
+                "the initial state is outside the body's domain: {condition} does not hold \
+                 ({failure})"
+            ),
+            InputError::UndefinedAtStart { denominator } => write!(
+                f,
+                "the equations are not defined at the initial state: the denominator of g_n \
+                 is {denominator:e}, of the wrong sign (the friction mu is too large for this \
+                 state)"
+            ),
             InputError::WrongDimension { expected, got } => write!(
                 f,
                 "the initial state has {got} coordinates, the model has {expected}"

@@ -3,6 +3,8 @@
 
 use std::fmt;
 
+use crate::simulate::Monitors;
+
 /// The state and the monitored quantities at one time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sample {
@@ -10,7 +12,10 @@ pub struct Sample {
     pub t: f64,
     /// The model's state vector.
     pub y: Vec<f64>,
-    /// The state in Euler coordinates, [`crate::simulate::Dynamics::euler_state`].
+    /// The state in Euler coordinates, [`crate::simulate::Dynamics::euler_state`];
+    /// a coordinate that is not defined at this state (`phi_dot` on the
+    /// symmetry axis, where the Euler angles are singular) is NaN: read it
+    /// with [`Sample::euler_coordinate`].
     pub euler: [f64; 6],
     /// The normal force `g_n` (N).
     pub g_n: f64,
@@ -25,6 +30,23 @@ pub struct Sample {
 }
 
 impl Sample {
+    /// Euler coordinate `i` (`theta, theta_dot, phi_dot, omega3, nu_x,
+    /// nu_y`), `None` where it is not defined at this state.
+    ///
+    /// ```
+    /// use tt_model::simulate::{Dynamics, VectorEquations};
+    /// use tt_model::{TippeTop, VectorForm};
+    /// let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
+    /// let form = VectorEquations::new(top);
+    /// // upright: phi_dot is not defined
+    /// let euler = form.euler_state(&top.euler_to_vector(&[0.0, 0.0, 0.0, 155.0, 0.0, 0.0]));
+    /// assert!(euler[2].is_nan());
+    /// assert!((euler[3] - 155.0).abs() < 1e-9);
+    /// ```
+    pub fn euler_coordinate(&self, i: usize) -> Option<f64> {
+        self.euler.get(i).copied().filter(|v| v.is_finite())
+    }
+
     /// The nutation angle `theta` (rad).
     pub fn theta(&self) -> f64 {
         self.euler[0]
@@ -94,6 +116,12 @@ pub enum StopReason {
         /// When (s).
         t: f64,
     },
+    /// The caller stopped the run ([`crate::simulate::Observer::interrupted`]:
+    /// `tt simulate` on SIGINT or SIGTERM).
+    Interrupted {
+        /// When (s): the last accepted time.
+        t: f64,
+    },
     /// The solver failed in another way (its message).
     SolverError {
         /// When (s): the last accepted time.
@@ -111,7 +139,7 @@ impl StopReason {
 
     /// A short machine-readable name (`completed`, `lift_off`,
     /// `invalid_model`, `left_domain`, `non_finite`, `step_size_underflow`, `stiff`,
-    /// `max_steps`, `solver_error`).
+    /// `max_steps`, `interrupted`, `solver_error`).
     pub fn kind(&self) -> &'static str {
         match self {
             StopReason::Completed => "completed",
@@ -122,6 +150,7 @@ impl StopReason {
             StopReason::StepSizeUnderflow { .. } => "step_size_underflow",
             StopReason::Stiff { .. } => "stiff",
             StopReason::MaxSteps { .. } => "max_steps",
+            StopReason::Interrupted { .. } => "interrupted",
             StopReason::SolverError { .. } => "solver_error",
         }
     }
@@ -137,6 +166,7 @@ impl StopReason {
             | StopReason::StepSizeUnderflow { t, .. }
             | StopReason::Stiff { t }
             | StopReason::MaxSteps { t }
+            | StopReason::Interrupted { t }
             | StopReason::SolverError { t, .. } => Some(*t),
         }
     }
@@ -202,6 +232,7 @@ impl fmt::Display for StopReason {
                     "the run used up its maximum number of steps at t = {t:.9} s"
                 )
             }
+            StopReason::Interrupted { t } => write!(f, "interrupted at t = {t:.9} s"),
             StopReason::SolverError { t, message } => {
                 write!(f, "the solver failed after t = {t:.9} s: {message}")
             }
@@ -232,26 +263,15 @@ impl Stats {
     }
 }
 
-/// The invariant monitors, over every sample and every accepted step.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Monitors {
-    /// The largest `|lambda(t) - lambda(0)| / |lambda(0)|` of the Jellett
-    /// integral (absolute if `lambda(0) = 0`); `None` if the model has none.
-    pub jellett_drift: Option<f64>,
-    /// The largest increase of the energy over its smallest earlier value
-    /// (J), `>= 0`: friction only dissipates, so this measures the error.
-    pub energy_increase: f64,
-    /// [`Monitors::energy_increase`] relative to `|E(0)|`.
-    pub energy_increase_relative: f64,
-    /// The largest `| |e3| - 1 |`; `None` if the state has no `e3`.
-    pub axis_norm_deviation: Option<f64>,
-}
-
 /// Everything a run gives.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outcome {
-    /// The samples at `k * dt`, every one computed before the run stopped.
+    /// The samples at `k * dt`, every one computed before the run stopped,
+    /// then the final state ([`Outcome::last`]) if it is not one of them.
+    /// Empty for [`crate::simulate::simulate_streaming`], whose observer got them.
     pub samples: Vec<Sample>,
+    /// The initial state.
+    pub first: Sample,
     /// The state where the run ended: at `t_end`, or at the event or failure.
     pub last: Sample,
     /// Why the run ended.
@@ -267,10 +287,7 @@ pub struct Outcome {
 impl Outcome {
     /// The energy lost between the start and the end of the run (J).
     pub fn energy_lost(&self) -> f64 {
-        match self.samples.first() {
-            Some(first) => first.energy - self.last.energy,
-            None => 0.0,
-        }
+        self.first.energy - self.last.energy
     }
 }
 

@@ -1,5 +1,6 @@
 //! The recorder: the solver's output hook that samples the dense output at
-//! `k * dt`, evaluates the monitors, and locates and acts on the events.
+//! `k * dt` for the [`Observer`], updates the monitors, and locates and acts
+//! on the events.
 
 use std::f64::consts::FRAC_PI_2;
 
@@ -9,17 +10,16 @@ use differential_equations::solout::Solout;
 use differential_equations::solution::Solution;
 
 use crate::simulate::dense::Dense;
-use crate::simulate::outcome::{Monitors, Sample, StopReason};
+use crate::simulate::domain::{condition_value, left_domain, outside};
+use crate::simulate::dynamics::state_name;
+use crate::simulate::monitors::Monitoring;
 use crate::simulate::roots::locate;
 use crate::simulate::system::{Buffer, System};
-use crate::simulate::{Dynamics, Options};
+use crate::simulate::{Dynamics, InputError, Method, Observer, Options, Sample, StopReason};
 
 /// How many points of a step before a located lift-off are checked for a
 /// dip of the g_n denominator through 0 (see [`Recorder::denominator_dip`]).
 const DIP_SCAN: usize = 32;
-
-/// The most domain conditions evaluated on the stack.
-const STACK_CONDITIONS: usize = 16;
 
 /// The event quantities at one state, cheap enough for every step.
 #[derive(Debug, Clone, Copy)]
@@ -37,81 +37,117 @@ pub(crate) struct Recorder<'a, M: Dynamics + ?Sized> {
     model: &'a M,
     system: &'a System<'a, M>,
     options: Options,
-    /// Called with every sample as it is made.
-    on_sample: &'a mut dyn FnMut(&Sample),
-    pub(crate) samples: Vec<Sample>,
+    /// Gets every sample as it is made.
+    observer: &'a mut dyn Observer,
+    /// The initial state.
+    pub(crate) first: Sample,
     /// The index of the next sample time.
     next: usize,
     /// The number of sample times.
     count: usize,
-    /// The last accepted state (or the event state), as a sample.
-    pub(crate) last: Option<Sample>,
+    /// The time of the last sample given to the observer.
+    emitted_t: f64,
+    /// The last accepted state (or the event state, or the latest sample).
+    last_t: f64,
+    last_y: Vec<f64>,
+    /// Scratch space for the rates at an accepted state.
+    rates: Vec<f64>,
     /// The event quantities at the last accepted step.
-    previous: Option<Events>,
-    /// The sign of the g_n denominator at the start.
+    previous: Events,
+    /// The sign of the g_n denominator where the model is valid.
     denominator_positive: bool,
     pub(crate) stop: Option<StopReason>,
     pub(crate) theta_crossing: Option<f64>,
     pub(crate) accepted: usize,
     /// Whether the solver's dense output needs [`Dense`]'s DOP853 correction.
     correct_dense_output: bool,
-    // Monitors.
-    jellett0: Option<f64>,
-    energy0: f64,
-    energy_min: f64,
-    pub(crate) monitors: Monitors,
+    pub(crate) monitoring: Monitoring,
 }
 
 impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
+    /// The recorder of a run from `y0` at `t = 0`: gives the observer the
+    /// first sample, and sets [`Recorder::stop`] if the run ends right there
+    /// (non-finite rates or monitors, `g_n <= 0`). An initial state outside
+    /// the domain, or where the equations are not defined, is an error.
     pub(crate) fn new(
         model: &'a M,
         system: &'a System<'a, M>,
         options: Options,
-        on_sample: &'a mut dyn FnMut(&Sample),
-    ) -> Self {
-        Recorder {
+        observer: &'a mut dyn Observer,
+        y0: &[f64],
+    ) -> Result<Self, InputError> {
+        let first = sample(model, 0.0, y0);
+        let events = events(model, y0);
+        if let Some(index) = events.outside {
+            let c = model.domain_conditions()[index];
+            return Err(InputError::OutsideDomain {
+                condition: c.text.to_string(),
+                failure: c.failure.to_string(),
+            });
+        }
+        let valid_sign = model
+            .valid_denominator_sign(y0)
+            .unwrap_or(events.denominator.signum());
+        let denominator_positive = valid_sign > 0.0;
+        let mut recorder = Recorder {
             model,
             system,
             options,
-            on_sample,
-            samples: Vec::with_capacity(options.sample_count().min(1 << 20)),
-            next: 0,
+            observer,
+            first: first.clone(),
+            next: 1,
             count: options.sample_count(),
-            last: None,
-            previous: None,
-            denominator_positive: true,
+            emitted_t: 0.0,
+            last_t: 0.0,
+            last_y: y0.to_vec(),
+            rates: vec![0.0; y0.len()],
+            previous: events,
+            denominator_positive,
             stop: None,
             theta_crossing: None,
             accepted: 0,
-            correct_dense_output: options.method == crate::simulate::Method::Dop853,
-            jellett0: None,
-            energy0: 0.0,
-            energy_min: f64::INFINITY,
-            monitors: Monitors::default(),
+            correct_dense_output: options.method == Method::Dop853,
+            monitoring: Monitoring::new(&first),
+        };
+        if events.denominator.is_finite()
+            && (events.denominator == 0.0 || recorder.denominator_changed(events.denominator))
+        {
+            return Err(InputError::UndefinedAtStart {
+                denominator: events.denominator,
+            });
         }
-    }
-
-    /// The name of state coordinate `i`.
-    fn state_name(&self, i: usize) -> String {
-        crate::simulate::run::state_name(self.model, i)
-    }
-
-    fn events(&self, y: &[f64]) -> Events {
-        Events {
-            g_n: self.model.normal_force(y),
-            denominator: self.model.normal_force_denominator(y),
-            theta: self.model.euler_state(y)[0] - FRAC_PI_2,
-            outside: outside(self.model, y),
+        let quantity = recorder
+            .non_finite(y0, &events)
+            .or_else(|| Monitoring::non_finite(&first).map(String::from));
+        if let Some(quantity) = quantity {
+            recorder.stop = Some(StopReason::NonFinite { quantity, t: 0.0 });
+            return Ok(recorder);
         }
+        recorder.observer.sample(&first);
+        if events.g_n <= 0.0 {
+            recorder.stop = Some(StopReason::LiftOff {
+                t: 0.0,
+                state: y0.to_vec(),
+            });
+        }
+        Ok(recorder)
     }
 
-    /// The first non-finite quantity among the state and its event quantities.
-    fn non_finite(&self, y: &[f64], events: &Events) -> Option<String> {
+    /// The first non-finite quantity among the state, its rates and its
+    /// event quantities. The rates are evaluated again only if the solver
+    /// met a non-finite rate since the last accepted step: a rejected trial
+    /// step beyond the valid region does not stop the run, only an accepted
+    /// state does.
+    fn non_finite(&mut self, y: &[f64], events: &Events) -> Option<String> {
         if let Some(i) = y.iter().position(|v| !v.is_finite()) {
-            return Some(self.state_name(i));
+            return Some(state_name(self.model, i));
         }
-        if let Some(i) = self.system.non_finite() {
-            return Some(format!("d({})/dt", self.state_name(i)));
+        if self.system.non_finite().is_some() || self.accepted == 0 {
+            self.model.rhs(y, &mut self.rates);
+            self.system.clear_non_finite();
+            if let Some(i) = self.rates.iter().position(|v| !v.is_finite()) {
+                return Some(format!("d({})/dt", state_name(self.model, i)));
+            }
         }
         if !events.g_n.is_finite() {
             return Some("g_n".into());
@@ -122,120 +158,53 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         None
     }
 
-    /// The full sample at `(t, y)`.
-    fn sample(&self, t: f64, y: &[f64]) -> Sample {
-        Sample {
-            t,
-            y: y.to_vec(),
-            euler: self.model.euler_state(y),
-            g_n: self.model.normal_force(y),
-            g_n_denominator: self.model.normal_force_denominator(y),
-            energy: self.model.energy(y),
-            jellett: self.model.jellett(y),
-            axis_norm: self.model.axis_norm(y),
+    /// The time of the last accepted state.
+    pub(crate) fn last_time(&self) -> f64 {
+        self.last_t
+    }
+
+    /// Makes `(t, y)` the last state of the run (if it is later).
+    fn set_last(&mut self, t: f64, y: &[f64]) {
+        if t >= self.last_t {
+            self.last_t = t;
+            self.last_y.copy_from_slice(y);
         }
     }
 
-    /// Updates the monitors with `sample`; the name of a non-finite monitored
-    /// quantity, if there is one.
-    fn monitor(&mut self, sample: &Sample) -> Option<&'static str> {
-        if !sample.energy.is_finite() {
-            return Some("energy");
-        }
-        if sample.jellett.is_some_and(|j| !j.is_finite()) {
-            return Some("jellett");
-        }
-        if sample.axis_norm.is_some_and(|a| !a.is_finite()) {
-            return Some("|e3|");
-        }
-        let m = &mut self.monitors;
-        if self.energy_min.is_finite() {
-            let increase = (sample.energy - self.energy_min).max(0.0);
-            if increase > m.energy_increase {
-                m.energy_increase = increase;
-                m.energy_increase_relative = increase / self.energy0.abs().max(f64::MIN_POSITIVE);
-            }
-        }
-        self.energy_min = self.energy_min.min(sample.energy);
-        if let (Some(j0), Some(j)) = (self.jellett0, sample.jellett) {
-            let drift = if j0 == 0.0 {
-                j.abs()
-            } else {
-                ((j - j0) / j0).abs()
-            };
-            let largest = m.jellett_drift.get_or_insert(0.0);
-            *largest = largest.max(drift);
-        }
-        if let Some(a) = sample.axis_norm {
-            let largest = m.axis_norm_deviation.get_or_insert(0.0);
-            *largest = largest.max((a - 1.0).abs());
-        }
-        None
-    }
-
-    /// Records `sample` as a sample time; false if the run must stop (a
+    /// Gives `sample` to the observer; false if the run must stop (a
     /// monitored quantity is not finite).
     fn record(&mut self, sample: Sample, previous_t: f64) -> bool {
-        if let Some(quantity) = self.monitor(&sample) {
+        if let Some(quantity) = Monitoring::non_finite(&sample) {
             self.stop = Some(StopReason::NonFinite {
                 quantity: quantity.into(),
                 t: previous_t,
             });
             return false;
         }
-        (self.on_sample)(&sample);
-        self.samples.push(sample);
+        self.monitoring.update(&sample);
+        self.observer.sample(&sample);
+        self.emitted_t = sample.t;
+        self.set_last(sample.t, &sample.y);
         true
     }
 
-    /// The first state: sample 0, the reference values, and the events that
-    /// hold already at the start.
-    fn start<Y: Buffer>(&mut self, t: f64, y: &Y) -> ControlFlag<f64, Y> {
-        let y = y.as_ref();
-        let events = self.events(y);
-        let first = self.sample(t, y);
-        self.last = Some(first.clone());
-        if let Some(quantity) = self.non_finite(y, &events) {
-            self.stop = Some(StopReason::NonFinite { quantity, t });
-            return ControlFlag::Terminate;
+    /// The end of the run, stopped by `stop`: gives the observer the final
+    /// state if it is not the last sample, and returns it. Where the
+    /// denominator of g_n vanishes, g_n is not defined: NaN.
+    pub(crate) fn finish(&mut self, stop: &StopReason) -> Sample {
+        let mut last = sample(self.model, self.last_t, &self.last_y);
+        if matches!(stop, StopReason::InvalidModel { .. }) {
+            last.g_n = f64::NAN;
         }
-        self.jellett0 = first.jellett;
-        self.energy0 = first.energy;
-        let valid_sign = self
-            .model
-            .valid_denominator_sign(y)
-            .unwrap_or(events.denominator.signum());
-        self.denominator_positive = valid_sign > 0.0;
-        self.previous = Some(events);
-        if self.monitors.jellett_drift.is_none() && first.jellett.is_some() {
-            self.monitors.jellett_drift = Some(0.0);
+        if self.last_t > self.emitted_t && Monitoring::non_finite(&last).is_none() {
+            self.monitoring.update(&last);
+            self.observer.sample(&last);
+            self.emitted_t = last.t;
         }
-        if !self.record(first, t) {
-            return ControlFlag::Terminate;
-        }
-        self.next = 1;
-        if events.denominator == 0.0 || self.denominator_changed(events.denominator) {
-            self.stop = Some(StopReason::InvalidModel {
-                t,
-                state: y.to_vec(),
-            });
-            return ControlFlag::Terminate;
-        }
-        if let Some(index) = events.outside {
-            self.stop = Some(left_domain(self.model, index, t, y.to_vec()));
-            return ControlFlag::Terminate;
-        }
-        if events.g_n <= 0.0 {
-            self.stop = Some(StopReason::LiftOff {
-                t,
-                state: y.to_vec(),
-            });
-            return ControlFlag::Terminate;
-        }
-        ControlFlag::Continue
+        last
     }
 
-    /// Whether the denominator has left its initial sign.
+    /// Whether the denominator has left its valid sign.
     fn denominator_changed(&self, denominator: f64) -> bool {
         if self.denominator_positive {
             denominator <= 0.0
@@ -283,12 +252,14 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         (t_curr, y_curr): (f64, &Y),
         interpolator: &mut I,
     ) -> ControlFlag<f64, Y> {
-        let Some(previous) = self.previous else {
-            return self.start(t_curr, y_curr);
-        };
+        if t_curr <= t_prev {
+            // the solver's first call, at the initial state
+            return ControlFlag::Continue;
+        }
+        let previous = self.previous;
         self.accepted += 1;
         let y = y_curr.as_ref();
-        let events = self.events(y);
+        let events = events(self.model, y);
         let model = self.model;
         let mut dense = Dense::new(
             interpolator,
@@ -443,7 +414,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             let Some(state) = dense.at(t) else {
                 break;
             };
-            let sample = self.sample(t, state.as_ref());
+            let sample = sample(model, t, state.as_ref());
             if !self.record(sample, t_prev) {
                 return ControlFlag::Terminate;
             }
@@ -452,15 +423,18 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
 
         match stop {
             None => {
-                self.last = Some(self.sample(t_curr, y));
-                self.previous = Some(events);
-                self.system.clear_non_finite();
+                self.set_last(t_curr, y);
+                self.previous = events;
+                if self.observer.interrupted() {
+                    self.stop = Some(StopReason::Interrupted { t: t_curr });
+                    return ControlFlag::Terminate;
+                }
                 ControlFlag::Continue
             }
             Some(mut reason) => {
                 if let Some(state) = dense.at(end) {
                     let state = state.as_ref().to_vec();
-                    self.last = Some(self.sample(end, &state));
+                    self.set_last(end, &state);
                     match &mut reason {
                         StopReason::LiftOff { state: s, .. }
                         | StopReason::InvalidModel { state: s, .. }
@@ -475,52 +449,27 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
     }
 }
 
-/// The value of domain condition `index` of `model` at `y`.
-fn condition_value<M: Dynamics + ?Sized>(model: &M, y: &[f64], index: usize) -> f64 {
-    let n = model.domain_conditions().len();
-    if n <= STACK_CONDITIONS {
-        let mut out = [0.0; STACK_CONDITIONS];
-        model.domain(y, &mut out[..n]);
-        out[index]
-    } else {
-        let mut out = vec![0.0; n];
-        model.domain(y, &mut out);
-        out[index]
+/// The event quantities of `model` at `y`.
+fn events<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Events {
+    Events {
+        g_n: model.normal_force(y),
+        denominator: model.normal_force_denominator(y),
+        theta: model.euler_state(y)[0] - FRAC_PI_2,
+        outside: outside(model, y),
     }
 }
 
-/// The first domain condition of `model` violated at `y`.
-fn outside<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Option<usize> {
-    let conditions = model.domain_conditions();
-    let n = conditions.len();
-    if n == 0 {
-        return None;
-    }
-    let check = |out: &[f64]| conditions.iter().zip(out).position(|(c, v)| c.violated(*v));
-    if n <= STACK_CONDITIONS {
-        let mut out = [0.0; STACK_CONDITIONS];
-        model.domain(y, &mut out[..n]);
-        check(&out[..n])
-    } else {
-        let mut out = vec![0.0; n];
-        model.domain(y, &mut out);
-        check(&out)
-    }
-}
-
-/// The stop for leaving the domain through condition `index` at `t`.
-fn left_domain<M: Dynamics + ?Sized>(
-    model: &M,
-    index: usize,
-    t: f64,
-    state: Vec<f64>,
-) -> StopReason {
-    let c = model.domain_conditions()[index];
-    StopReason::LeftDomain {
+/// The full sample of `model` at `(t, y)`.
+fn sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64]) -> Sample {
+    Sample {
         t,
-        state,
-        condition: c.text.to_string(),
-        failure: c.failure.to_string(),
+        y: y.to_vec(),
+        euler: model.euler_state(y),
+        g_n: model.normal_force(y),
+        g_n_denominator: model.normal_force_denominator(y),
+        energy: model.energy(y),
+        jellett: model.jellett(y),
+        axis_norm: model.axis_norm(y),
     }
 }
 

@@ -6,20 +6,26 @@ use differential_equations::error::Error;
 use differential_equations::methods::{ExplicitRungeKutta, ImplicitRungeKutta, Ordinary};
 use differential_equations::ode::solve_ode;
 
-use crate::simulate::outcome::{Outcome, Sample, Stats, StopReason};
+use crate::simulate::dynamics::state_name;
+use crate::simulate::initial_step::initial_step;
+use crate::simulate::observer::Keep;
+use crate::simulate::outcome::{Outcome, Stats, StopReason};
 use crate::simulate::recorder::Recorder;
 use crate::simulate::system::{Buffer, System};
-use crate::simulate::{Dynamics, InputError, Method, Options};
+use crate::simulate::{Dynamics, InputError, Method, Observer, Options};
 
 /// Integrates `model` from `y0` at `t = 0` to `options.t_end`, sampling at
 /// every `k * options.dt`, and stops at the first event: the body leaving the
-/// plane (`g_n <= 0`), the denominator of `g_n` leaving its initial sign, a
-/// non-finite value, or a failure of the solver. Every sample computed
-/// before the stop is kept.
+/// plane (`g_n <= 0`), the denominator of `g_n` leaving its valid sign, the
+/// state leaving the model's domain, a non-finite value, or a failure of the
+/// solver. Every sample computed before the stop is kept in
+/// [`Outcome::samples`], and the final state is the last of them.
 ///
 /// Errors only for inputs that cannot start a run (bad options, an initial
-/// state of the wrong length or not finite); everything that happens during
-/// the run is in [`Outcome::stop`]. Never panics.
+/// state of the wrong length, not finite, outside the model's domain or
+/// where its equations are not defined, an `atol` not below the state's
+/// scale); everything that happens during the run is in [`Outcome::stop`].
+/// Never panics.
 ///
 /// ```
 /// use tt_model::simulate::{simulate, EulerForm, Options};
@@ -29,23 +35,29 @@ use crate::simulate::{Dynamics, InputError, Method, Options};
 /// let outcome = simulate(&EulerForm::new(top), &[0.1, 0.0, 0.0, 155.0, 0.0, 0.0], &options).unwrap();
 /// assert!(outcome.stop.completed());
 /// assert_eq!(outcome.samples.len(), 11);
+/// assert_eq!(outcome.samples.last(), Some(&outcome.last));
 /// assert!(outcome.monitors.jellett_drift.unwrap() < 1e-9);
+/// assert!(outcome.monitors.warnings(&options).is_empty());
 /// ```
 pub fn simulate<M: Dynamics + ?Sized>(
     model: &M,
     y0: &[f64],
     options: &Options,
 ) -> Result<Outcome, InputError> {
-    simulate_observed(model, y0, options, &mut |_| {})
+    let mut keep = Keep::default();
+    let mut outcome = simulate_streaming(model, y0, options, &mut keep)?;
+    outcome.samples = keep.0;
+    Ok(outcome)
 }
 
-/// [`simulate`], calling `on_sample` with every sample as it is made (for a
-/// progress display).
-pub fn simulate_observed<M: Dynamics + ?Sized>(
+/// [`simulate`], giving every sample to `observer` as it is made instead of
+/// keeping it ([`Outcome::samples`] stays empty), so that a run of any
+/// length takes constant memory; the observer can also interrupt the run.
+pub fn simulate_streaming<M: Dynamics + ?Sized>(
     model: &M,
     y0: &[f64],
     options: &Options,
-    on_sample: &mut dyn FnMut(&Sample),
+    observer: &mut dyn Observer,
 ) -> Result<Outcome, InputError> {
     options.validate()?;
     let dim = model.dim();
@@ -61,13 +73,20 @@ pub fn simulate_observed<M: Dynamics + ?Sized>(
             value: y0[i],
         });
     }
+    let scale = y0.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+    if scale > 0.0 && options.atol >= scale {
+        return Err(InputError::AtolTooLarge {
+            atol: options.atol,
+            scale,
+        });
+    }
     // Fixed-size states (no allocation per stage). The solver's Vec states
     // are not usable: differential-equations 0.7.0 sizes some of its work
     // vectors with `Y::zeros()`, which is empty for a Vec, and panics.
     macro_rules! dispatch {
         ($($n:literal)*) => {
             match dim {
-                $($n => Ok(run::<M, [f64; $n]>(model, y0, options, on_sample)),)*
+                $($n => run::<M, [f64; $n]>(model, y0, options, observer),)*
                 _ => Err(InputError::UnsupportedDimension { dim }),
             }
         };
@@ -80,35 +99,46 @@ fn run<M: Dynamics + ?Sized, Y: Buffer>(
     model: &M,
     y0: &[f64],
     options: &Options,
-    on_sample: &mut dyn FnMut(&Sample),
-) -> Outcome {
+    observer: &mut dyn Observer,
+) -> Result<Outcome, InputError> {
     let clock = Instant::now();
     let system = System::new(model);
-    let mut recorder = Recorder::new(model, &system, *options, on_sample);
-    let y0 = Y::from_slice(y0);
-    let result = match options.method {
-        Method::Dop853 => {
-            let mut method = ExplicitRungeKutta::dop853()
-                .rtol(options.rtol)
-                .atol(options.atol)
-                .max_steps(options.max_steps);
-            solve_ode(&mut method, &system, 0.0, options.t_end, &y0, &mut recorder)
-        }
-        Method::Radau5 => {
-            // newton_tol 0 selects Hairer's default, max(10 eps / rtol',
-            // min(0.03, sqrt(rtol'))), which follows the tolerance; the
-            // library's own default (3e-3) stops Newton too early for tight
-            // tolerances (errors near 1e-5 at rtol 1e-12).
-            let mut method = ImplicitRungeKutta::<Ordinary, _, f64, Y, 5, 3, 3>::radau5()
-                .rtol(options.rtol)
-                .atol(options.atol)
-                .newton_tol(0.0)
-                .max_steps(options.max_steps);
-            solve_ode(&mut method, &system, 0.0, options.t_end, &y0, &mut recorder)
-        }
+    let mut recorder = Recorder::new(model, &system, *options, observer, y0)?;
+    let result = if recorder.stop.is_some() {
+        // the run ends at its initial state
+        None
+    } else {
+        let mut f0 = vec![0.0; y0.len()];
+        model.rhs(y0, &mut f0);
+        let tolerances = (options.rtol, options.atol);
+        let y0 = Y::from_slice(y0);
+        Some(match options.method {
+            Method::Dop853 => {
+                let h0 = initial_step(model, y0.as_ref(), &f0, 8, tolerances, options.t_end);
+                let mut method = ExplicitRungeKutta::dop853()
+                    .rtol(options.rtol)
+                    .atol(options.atol)
+                    .h0(h0)
+                    .max_steps(options.max_steps);
+                solve_ode(&mut method, &system, 0.0, options.t_end, &y0, &mut recorder)
+            }
+            Method::Radau5 => {
+                let h0 = initial_step(model, y0.as_ref(), &f0, 5, tolerances, options.t_end);
+                // newton_tol 0 selects Hairer's default, max(10 eps / rtol',
+                // min(0.03, sqrt(rtol'))), which follows the tolerance; the
+                // library's own default (3e-3) stops Newton too early for tight
+                // tolerances (errors near 1e-5 at rtol 1e-12).
+                let mut method = ImplicitRungeKutta::<Ordinary, _, f64, Y, 5, 3, 3>::radau5()
+                    .rtol(options.rtol)
+                    .atol(options.atol)
+                    .h0(h0)
+                    .newton_tol(0.0)
+                    .max_steps(options.max_steps);
+                solve_ode(&mut method, &system, 0.0, options.t_end, &y0, &mut recorder)
+            }
+        })
     };
     let wall_time = clock.elapsed().as_secs_f64();
-    let last_t = recorder.last.as_ref().map_or(0.0, |s| s.t);
     let mut stats = Stats {
         accepted_steps: recorder.accepted,
         rejected_steps: 0,
@@ -117,39 +147,37 @@ fn run<M: Dynamics + ?Sized, Y: Buffer>(
         wall_time,
     };
     let stop = match result {
-        Ok(solution) => {
+        None => recorder.stop.take().unwrap_or(StopReason::Completed),
+        Some(Ok(solution)) => {
             stats.rejected_steps = solution.steps.rejected;
             recorder.stop.take().unwrap_or(StopReason::Completed)
         }
-        Err(error) => match recorder.stop.take() {
+        Some(Err(error)) => match recorder.stop.take() {
             Some(stop) => stop,
-            None => failure(&system, error, last_t),
+            None => failure(&system, error, recorder.last_time()),
         },
     };
-    let last = recorder.last.take().unwrap_or_else(|| {
-        recorder
-            .samples
-            .last()
-            .cloned()
-            .unwrap_or_else(|| empty(model))
-    });
-    Outcome {
-        samples: recorder.samples,
+    let last = recorder.finish(&stop);
+    Ok(Outcome {
+        samples: Vec::new(),
+        first: recorder.first.clone(),
         last,
         stop,
         theta_crosses_half_pi: recorder.theta_crossing,
         stats,
-        monitors: recorder.monitors,
-    }
+        monitors: recorder.monitoring.monitors,
+    })
 }
 
-/// The stop reason for a solver error.
+/// The stop reason for a solver error after the last accepted time
+/// `last_t`, in the user's terms.
 fn failure<M: Dynamics + ?Sized, Y: Buffer>(
     system: &System<'_, M>,
     error: Error<f64, Y>,
     last_t: f64,
 ) -> StopReason {
     if let Some(i) = system.non_finite() {
+        // the solver could not find a step whose trial states have finite rates
         let name = state_name(system.model(), i);
         return StopReason::NonFinite {
             quantity: format!("d({name})/dt"),
@@ -163,33 +191,20 @@ fn failure<M: Dynamics + ?Sized, Y: Buffer>(
         },
         Error::Stiffness { t, .. } => StopReason::Stiff { t },
         Error::MaxSteps { t, .. } => StopReason::MaxSteps { t },
+        Error::LinearAlgebra { t, .. } => StopReason::SolverError {
+            t,
+            message: "the Newton iteration's linear system is singular \
+                      (try a tighter rtol, or --method dop853)"
+                .into(),
+        },
+        Error::BadInput { msg } => StopReason::SolverError {
+            t: last_t,
+            message: format!("the solver refused its input: {msg}"),
+        },
         other => StopReason::SolverError {
             t: last_t,
             message: format!("{other:?}"),
         },
-    }
-}
-
-/// The name of state coordinate `i` (`y[i]` if the model does not name it).
-pub(crate) fn state_name<M: Dynamics + ?Sized>(model: &M, i: usize) -> String {
-    match model.state_names().get(i) {
-        Some(name) => (*name).to_string(),
-        None => format!("y[{i}]"),
-    }
-}
-
-/// A sample of zeros (only when the run made no sample at all, which the
-/// recorder's start prevents).
-fn empty<M: Dynamics + ?Sized>(model: &M) -> Sample {
-    Sample {
-        t: 0.0,
-        y: vec![0.0; model.dim()],
-        euler: [0.0; 6],
-        g_n: 0.0,
-        g_n_denominator: 0.0,
-        energy: 0.0,
-        jellett: None,
-        axis_norm: None,
     }
 }
 
@@ -342,9 +357,10 @@ mod tests {
         };
         assert!((t - 0.55).abs() < 1e-12, "{t}");
         assert!((state[0] - 0.55).abs() < 1e-12);
-        // The samples before the event: 0, 0.1, ..., 0.5.
-        assert_eq!(outcome.samples.len(), 6);
+        // The samples before the event, 0, 0.1, ..., 0.5, and the event state.
+        assert_eq!(outcome.samples.len(), 7);
         assert!((outcome.last.t - 0.55).abs() < 1e-12);
+        assert_eq!(outcome.samples.last(), Some(&outcome.last));
         assert!(outcome
             .stop
             .to_string()
@@ -365,7 +381,8 @@ mod tests {
             panic!("{:?}", outcome.stop)
         };
         assert!((t - 0.35).abs() < 1e-12, "{t}");
-        assert_eq!(outcome.samples.len(), 4);
+        // 0, 0.1, 0.2, 0.3 and the state at 0.35
+        assert_eq!(outcome.samples.len(), 5);
         assert!(outcome
             .stop
             .to_string()
@@ -390,8 +407,11 @@ mod tests {
             panic!("{:?}", outcome.stop)
         };
         assert!((t - 0.349).abs() < 1e-9, "{t}");
-        assert_eq!(outcome.samples.len(), 4);
-        assert!(outcome.samples.iter().all(|s| s.g_n > 0.0));
+        assert_eq!(outcome.samples.len(), 5);
+        // g_n is positive up to the stop, where it is not defined
+        let (last, before) = outcome.samples.split_last().unwrap();
+        assert!(before.iter().all(|s| s.g_n > 0.0));
+        assert!(last.g_n.is_nan());
     }
 
     #[test]
@@ -447,14 +467,20 @@ mod tests {
         let outcome = run_clock(&clock);
         assert!(matches!(outcome.stop, StopReason::LiftOff { t: 0.0, .. }));
         assert_eq!(outcome.samples.len(), 1);
+        // The equations are not defined at the initial state: refused.
         let clock = Clock {
             denominator: |_| 0.0,
             ..Clock::default()
         };
-        assert!(matches!(
-            run_clock(&clock).stop,
-            StopReason::InvalidModel { t: 0.0, .. }
-        ));
+        let options = Options {
+            t_end: 1.0,
+            dt: 0.1,
+            ..Options::default()
+        };
+        assert_eq!(
+            simulate(&clock, &[0.0], &options).unwrap_err(),
+            InputError::UndefinedAtStart { denominator: 0.0 }
+        );
     }
 
     #[test]

@@ -4,6 +4,11 @@
 use crate::simulate::Dynamics;
 use crate::{PreparedBody, VectorForm};
 
+/// Where `sin(theta)` is below this, the symmetry axis is taken as vertical
+/// and `phi_dot` as not defined (NaN in [`Dynamics::euler_state`]): its
+/// rounding error grows like `1 / sin(theta)`.
+pub const AXIS_VERTICAL_SIN_THETA: f64 = 1e-6;
+
 /// The names of the vector form's coordinates.
 const VECTOR_NAMES: [&str; 8] = [
     "L_x", "L_y", "L_z", "e3_x", "e3_y", "e3_z", "r_dot_x", "r_dot_y",
@@ -13,7 +18,8 @@ const VECTOR_NAMES: [&str; 8] = [
 /// right-hand side, the generated Jacobian, and the body's own functions as
 /// monitors. It passes through theta = 0 and theta = pi, where the Euler form
 /// is singular; only the Euler coordinates written out at the samples are
-/// singular there (phi_dot is not finite where sin(theta) = 0).
+/// singular there: `phi_dot` is NaN (not defined) where
+/// `sin(theta) < `[`AXIS_VERTICAL_SIN_THETA`].
 ///
 /// ```
 /// use tt_model::simulate::{Dynamics, VectorEquations};
@@ -102,7 +108,13 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
     }
 
     fn euler_state(&self, y: &[f64]) -> [f64; 6] {
-        self.body.vector_to_euler(y)
+        let mut euler = self.body.vector_to_euler(y);
+        let norm = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5]).sqrt();
+        let sin_theta = (y[3] * y[3] + y[4] * y[4]).sqrt() / norm;
+        if !(sin_theta >= AXIS_VERTICAL_SIN_THETA) {
+            euler[2] = f64::NAN;
+        }
+        euler
     }
 
     fn axis_norm(&self, y: &[f64]) -> Option<f64> {

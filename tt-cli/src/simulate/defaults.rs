@@ -1,0 +1,200 @@
+//! The defaults of `tt simulate`: each body's parameters and initial state,
+//! and the merging of the `--param` / `--init` values with them.
+
+use crate::bodies::BodyName;
+use crate::simulate::SimulateError;
+
+/// The default parameters of `body`, as a function of the parameters given
+/// so far (the moments of inertia default to the paper's fractions of
+/// `m R^2` with the `m` and `R` in force).
+pub(crate) fn default_parameter(
+    body: BodyName,
+    name: &str,
+    given: &dyn Fn(&str) -> f64,
+) -> Option<f64> {
+    let m = || given("m");
+    Some(match (body, name) {
+        // a uniform prolate spheroid, 2 by 3 cm, of 50 g
+        (BodyName::SpinningEgg, "m") => 0.05,
+        (BodyName::SpinningEgg, "a") => 0.02,
+        (BodyName::SpinningEgg, "b") => 0.03,
+        (BodyName::SpinningEgg, "h") => 0.0,
+        (BodyName::SpinningEgg, "I1") => m() * (given("a").powi(2) + given("b").powi(2)) / 5.0,
+        (BodyName::SpinningEgg, "I3") => 0.4 * m() * given("a").powi(2),
+        // a uniform thin disk of 4 cm radius and 100 g
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "m") => 0.1,
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "R") => 0.04,
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "I1") => 0.25 * m() * given("R").powi(2),
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "I3") => 0.5 * m() * given("R").powi(2),
+        (_, "m") => 0.02,
+        (_, "g") => 9.81,
+        (_, "mu") => 0.3,
+        (BodyName::TippeTop | BodyName::RollingTippeTop | BodyName::EccentricCylinder, "R") => 0.02,
+        (BodyName::TippeTop | BodyName::RollingTippeTop | BodyName::EccentricCylinder, "alpha") => {
+            0.3
+        }
+        (BodyName::TippeTop | BodyName::RollingTippeTop, "I1") => {
+            235.0 / 625.0 * m() * given("R").powi(2)
+        }
+        (BodyName::TippeTop | BodyName::RollingTippeTop, "I3") => 0.4 * m() * given("R").powi(2),
+        (BodyName::GlidingHst, "l") => 0.02,
+        (BodyName::GlidingHst, "I1") => 235.0 / 625.0 * m() * given("l").powi(2),
+        (BodyName::GlidingHst, "I3") => 0.4 * m() * given("l").powi(2),
+        (BodyName::EccentricCylinder, "I") => 0.4 * m() * given("R").powi(2),
+        _ => return None,
+    })
+}
+
+/// The default initial value of a state coordinate (given the others): the
+/// paper's tippe top at theta = 0.1 spinning at 155 rad/s; the egg lying
+/// near its side (theta = 1.4) spun about the vertical at 80 rad/s, fast
+/// enough to rise; the disks tilted by 1 rad, rolling at 20 rad/s about their axis.
+pub(crate) fn default_initial(body: BodyName, name: &str, given: &dyn Fn(&str) -> f64) -> f64 {
+    match (body, name) {
+        (BodyName::SpinningEgg, "theta") => 1.4,
+        (BodyName::SpinningEgg, "phi_dot") => 80.0,
+        (BodyName::SpinningEgg, "omega3") => given("phi_dot") * given("theta").cos(),
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "theta") => 1.0,
+        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "omega3") => 20.0,
+        (_, "theta") => 0.1,
+        (_, "omega3") => 155.0,
+        _ => 0.0,
+    }
+}
+
+/// A default value: `default(name, given)` with `given` giving the values
+/// of the other keys, explicit or default.
+type Default<'a> = &'a dyn Fn(&str, &dyn Fn(&str) -> f64) -> Option<f64>;
+
+/// The values for `names`: the `given` ones, the defaults for the others.
+/// `what` names the flag in messages.
+pub(crate) fn values(
+    names: &'static [&'static str],
+    given: &[(String, f64)],
+    what: &str,
+    body: BodyName,
+    default: Default<'_>,
+) -> Result<Vec<(&'static str, f64)>, SimulateError> {
+    if let Some((key, _)) = given.iter().find(|(key, _)| !names.contains(&key.as_str())) {
+        return Err(SimulateError::Usage(format!(
+            "unknown {what} key {key:?} for {}; expected one of {}",
+            body.name(),
+            names.join(", ")
+        )));
+    }
+    let explicit = |name: &str| {
+        given
+            .iter()
+            .rev()
+            .find(|(key, _)| key == name)
+            .map(|(_, v)| *v)
+    };
+    // Defaults may depend on other parameters (given or default, one level).
+    let lookup = |name: &str| {
+        explicit(name)
+            .or_else(|| default(name, &|_| f64::NAN))
+            .unwrap_or(f64::NAN)
+    };
+    names
+        .iter()
+        .map(|name| {
+            let value = explicit(name)
+                .or_else(|| default(name, &lookup))
+                .ok_or_else(|| {
+                    SimulateError::Usage(format!(
+                        "{what} {name} has no default for {}; pass --{what} {name}=VALUE",
+                        body.name()
+                    ))
+                })?;
+            Ok((*name, value))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use tt_model::{
+        ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
+        SpinningEgg, TippeTop,
+    };
+
+    #[test]
+    fn tippe_top_defaults_are_the_papers() {
+        let parameters = values(
+            TippeTop::PARAMETERS,
+            &[],
+            "param",
+            BodyName::TippeTop,
+            &|n, g| default_parameter(BodyName::TippeTop, n, g),
+        )
+        .unwrap();
+        let get = |name: &str| parameters.iter().find(|(n, _)| *n == name).unwrap().1;
+        assert_eq!(get("m"), 0.02);
+        assert_eq!(get("R"), 0.02);
+        assert_eq!(get("alpha"), 0.3);
+        assert_eq!(get("mu"), 0.3);
+        assert_eq!(get("g"), 9.81);
+        assert!((get("I1") - 235.0 / 625.0 * 0.02 * 0.0004).abs() < 1e-20);
+        assert!((get("I3") - 0.4 * 0.02 * 0.0004).abs() < 1e-20);
+    }
+
+    #[test]
+    fn inertia_follows_the_given_mass_and_radius() {
+        let given = [("m".to_string(), 0.1), ("R".to_string(), 0.03)];
+        let parameters = values(
+            TippeTop::PARAMETERS,
+            &given,
+            "param",
+            BodyName::TippeTop,
+            &|n, g| default_parameter(BodyName::TippeTop, n, g),
+        )
+        .unwrap();
+        let get = |name: &str| parameters.iter().find(|(n, _)| *n == name).unwrap().1;
+        assert!((get("I3") - 0.4 * 0.1 * 0.0009).abs() < 1e-18);
+    }
+
+    #[test]
+    fn unknown_keys_are_named() {
+        let given = [("mass".to_string(), 1.0)];
+        let error = values(
+            TippeTop::PARAMETERS,
+            &given,
+            "param",
+            BodyName::TippeTop,
+            &|n, g| default_parameter(BodyName::TippeTop, n, g),
+        )
+        .unwrap_err();
+        assert_eq!(
+            error,
+            SimulateError::Usage(
+                "unknown param key \"mass\" for tippe-top; expected one of m, g, R, alpha, I1, I3, mu"
+                    .into()
+            )
+        );
+        assert_eq!(error.exit_code(), 2);
+    }
+
+    #[test]
+    fn every_body_has_defaults() {
+        for body in BodyName::ALL {
+            let names = match body {
+                BodyName::TippeTop => TippeTop::PARAMETERS,
+                BodyName::GlidingHst => GlidingHst::PARAMETERS,
+                BodyName::EccentricCylinder => EccentricCylinder::PARAMETERS,
+                BodyName::RollingTippeTop => RollingTippeTop::PARAMETERS,
+                BodyName::SpinningEgg => SpinningEgg::PARAMETERS,
+                BodyName::EulerDisk => EulerDisk::PARAMETERS,
+                BodyName::EulerDiskGliding => EulerDiskGliding::PARAMETERS,
+            };
+            let parameters = values(names, &[], "param", body, &|n, g| {
+                default_parameter(body, n, g)
+            })
+            .unwrap();
+            assert!(
+                parameters.iter().all(|(_, v)| v.is_finite() && *v >= 0.0),
+                "{parameters:?}"
+            );
+        }
+    }
+}

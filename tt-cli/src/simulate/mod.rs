@@ -1,0 +1,492 @@
+//! `tt simulate`: integrate a body from an initial state (tt_model::simulate)
+//! and report, write and plot the run. The samples are written as they are
+//! made ([`sink`]), so a run of any length takes constant memory; every
+//! output file is created before the run and appears under its name only
+//! when complete; SIGINT and SIGTERM stop the run at its next step and what
+//! was computed is written ([`signals`]).
+
+mod defaults;
+mod progress;
+pub mod signals;
+pub mod sink;
+
+use std::fmt;
+use std::io::{self, Write};
+use std::path::Path;
+use std::process::ExitCode;
+
+use tt_model::simulate::{
+    simulate_streaming, Dynamics, EulerForm, Method, MonitorWarning, Options, Outcome, Sample,
+    StopReason, VectorEquations,
+};
+use tt_model::{
+    ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
+    SpinningEgg, TippeTop, VectorForm,
+};
+
+use crate::atomic_file::AtomicFile;
+use crate::bodies::BodyName;
+use crate::cli::{FormName, MethodName, SimulateArgs};
+use crate::output::csv::CsvWriter;
+use crate::output::json::JsonWriter;
+use crate::output::{self, Format, Layout};
+use crate::plot;
+use defaults::{default_initial, default_parameter, values};
+use sink::{DataWriter, Sink};
+
+/// Exit status when the run stopped before `--t-end`.
+pub const EXIT_STOPPED_EARLY: u8 = 3;
+
+/// Exit status when the run reached `--t-end` but its monitors show that the
+/// result cannot be trusted (unless `--ignore-monitors`).
+pub const EXIT_UNTRUSTED: u8 = 4;
+
+/// A run that was made: what it was made from and its outcome.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// The body's name.
+    pub body: &'static str,
+    /// The parameters, in the body's order.
+    pub parameters: Vec<(&'static str, f64)>,
+    /// The initial state, in the body's order.
+    pub initial: Vec<(&'static str, f64)>,
+    /// The options.
+    pub options: Options,
+    /// The outcome (its `samples` are empty: they were written as they came).
+    pub outcome: Outcome,
+    /// The samples kept for the plot: every one for runs of up to
+    /// [`sink::PLOT_POINTS`] samples, evenly thinned beyond, and the final state.
+    pub plot_samples: Vec<Sample>,
+    /// What the monitors say against the tolerance (empty if the run can be trusted).
+    pub warnings: Vec<MonitorWarning>,
+    /// What the paper's analysis says of this run (for the tippe top: whether it can invert).
+    pub notes: Vec<String>,
+    /// The outputs that could not be written (the run itself is complete).
+    pub output_errors: Vec<String>,
+}
+
+/// Why `tt simulate` could not do its job.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimulateError {
+    /// A bad argument (exit status 2).
+    Usage(String),
+    /// An output cannot be created (exit status 1).
+    Io(String),
+}
+
+impl SimulateError {
+    /// The exit status.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            SimulateError::Usage(_) => 2,
+            SimulateError::Io(_) => 1,
+        }
+    }
+}
+
+impl fmt::Display for SimulateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimulateError::Usage(message) | SimulateError::Io(message) => f.write_str(message),
+        }
+    }
+}
+
+/// The output format of `--output`, checked before the run.
+fn output_format(path: &Path) -> Result<Format, SimulateError> {
+    Format::from_path(path).ok_or_else(|| {
+        SimulateError::Usage(format!(
+            "--output {}: unknown extension; use .csv or .json",
+            path.display()
+        ))
+    })
+}
+
+/// `tt simulate`: runs, writes, prints; the exit status: 0 for a complete
+/// run that can be trusted, 1 if an output could not be written, 2 for a
+/// bad argument, 3 if the run stopped early, 4 if the monitors show that
+/// the result cannot be trusted (0 with `--ignore-monitors`), 130 / 143
+/// after SIGINT / SIGTERM.
+pub fn run_simulate(args: &SimulateArgs) -> ExitCode {
+    signals::install();
+    let interrupted = || signals::received().is_some();
+    let simulation = match simulate_interruptible(args, &interrupted) {
+        Ok(simulation) => simulation,
+        Err(error) => {
+            // Not eprintln!, which panics if stderr is gone.
+            let _ = writeln!(io::stderr(), "tt simulate: {error}");
+            return ExitCode::from(error.exit_code());
+        }
+    };
+    if let Err(error) = print_summary(&simulation) {
+        let _ = writeln!(io::stderr(), "tt simulate: {error}");
+        return ExitCode::from(error.exit_code());
+    }
+    ExitCode::from(exit_code(&simulation, args.ignore_monitors))
+}
+
+/// The exit status of a run that was made (see [`run_simulate`]).
+pub fn exit_code(simulation: &Simulation, ignore_monitors: bool) -> u8 {
+    let outcome = &simulation.outcome;
+    if !simulation.output_errors.is_empty() {
+        1
+    } else if let StopReason::Interrupted { .. } = outcome.stop {
+        signals::received().map_or(130, signals::Signal::exit_code)
+    } else if !outcome.stop.completed() {
+        EXIT_STOPPED_EARLY
+    } else if !simulation.warnings.is_empty() && !ignore_monitors {
+        EXIT_UNTRUSTED
+    } else {
+        0
+    }
+}
+
+/// Prints the summary on stdout, and on stderr why the run stopped early,
+/// the warnings, and the outputs that could not be written. A closed stdout
+/// (broken pipe) is not an error.
+fn print_summary(simulation: &Simulation) -> Result<(), SimulateError> {
+    let summary = output::summary(simulation);
+    let mut stdout = io::stdout().lock();
+    match stdout
+        .write_all(summary.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
+            return Err(SimulateError::Io(format!("stdout: {e}")))
+        }
+        _ => {}
+    }
+    let mut stderr = io::stderr().lock();
+    let stop = &simulation.outcome.stop;
+    if let StopReason::Interrupted { .. } = stop {
+        let _ = writeln!(
+            stderr,
+            "tt simulate: {stop}; the samples up to then are written"
+        );
+    } else if !stop.completed() {
+        let _ = writeln!(stderr, "tt simulate: stopped early: {stop}");
+    }
+    for warning in &simulation.warnings {
+        let _ = writeln!(stderr, "tt simulate: warning: {warning}");
+    }
+    for error in &simulation.output_errors {
+        let _ = writeln!(stderr, "tt simulate: {error}");
+    }
+    Ok(())
+}
+
+/// The output files, created before the run.
+struct Outputs {
+    data: Option<(Format, AtomicFile)>,
+    plot: Option<AtomicFile>,
+}
+
+impl Outputs {
+    /// Checks the paths of `--output` and `--plot` and creates their files.
+    fn create(args: &SimulateArgs) -> Result<Outputs, SimulateError> {
+        let format = args.output.as_deref().map(output_format).transpose()?;
+        if let Some(path) = &args.plot {
+            if !path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+            {
+                return Err(SimulateError::Usage(format!(
+                    "--plot {}: the plot is an SVG file; use a path ending in .svg",
+                    path.display()
+                )));
+            }
+        }
+        let create = |flag: &str, path: &Path| {
+            AtomicFile::create(path).map_err(|e| {
+                SimulateError::Io(format!("{flag} {}: cannot be written: {e}", path.display()))
+            })
+        };
+        let data = match (&args.output, format) {
+            (Some(path), Some(format)) => Some((format, create("--output", path)?)),
+            _ => None,
+        };
+        let plot = args
+            .plot
+            .as_deref()
+            .map(|path| create("--plot", path))
+            .transpose()?;
+        Ok(Outputs { data, plot })
+    }
+
+    /// The writer of the data file for a run with columns `layout`.
+    fn data_writer(&mut self, layout: &Layout) -> Result<Option<DataWriter>, SimulateError> {
+        let Some((format, file)) = self.data.take() else {
+            return Ok(None);
+        };
+        let path = file.path().to_path_buf();
+        let failed = |e: io::Error| {
+            SimulateError::Io(format!(
+                "--output {}: cannot be written: {e}",
+                path.display()
+            ))
+        };
+        Ok(Some(match format {
+            Format::Csv => DataWriter::Csv(CsvWriter::new(file, layout).map_err(failed)?),
+            Format::Json => {
+                let folder = match path.parent() {
+                    Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+                    _ => ".".into(),
+                };
+                DataWriter::Json(JsonWriter::new(layout, &folder).map_err(failed)?, file)
+            }
+        }))
+    }
+}
+
+/// Everything `tt simulate` does but printing: the run, and the files of
+/// `--output` and `--plot` (written whatever stopped the run).
+pub fn simulate_command(args: &SimulateArgs) -> Result<Simulation, SimulateError> {
+    simulate_interruptible(args, &|| false)
+}
+
+/// [`simulate_command`], stopping at the next step once `interrupted()`.
+pub fn simulate_interruptible(
+    args: &SimulateArgs,
+    interrupted: &dyn Fn() -> bool,
+) -> Result<Simulation, SimulateError> {
+    let mut outputs = Outputs::create(args)?;
+    let mut context = Context {
+        outputs: &mut outputs,
+        interrupted,
+        data: None,
+    };
+    let mut simulation = match args.body {
+        BodyName::TippeTop => simulate_body(args, vector_runner::<TippeTop>(args), &mut context)?,
+        BodyName::GlidingHst => {
+            simulate_body(args, vector_runner::<GlidingHst>(args), &mut context)?
+        }
+        BodyName::SpinningEgg => {
+            simulate_body(args, vector_runner::<SpinningEgg>(args), &mut context)?
+        }
+        BodyName::EulerDiskGliding => {
+            simulate_body(args, vector_runner::<EulerDiskGliding>(args), &mut context)?
+        }
+        BodyName::EulerDisk => simulate_body(args, vector_runner::<EulerDisk>(args), &mut context)?,
+        BodyName::RollingTippeTop => {
+            simulate_body(args, vector_runner::<RollingTippeTop>(args), &mut context)?
+        }
+        BodyName::EccentricCylinder => {
+            if args.form == Some(FormName::Vector) {
+                return Err(SimulateError::Usage(format!(
+                    "--form vector: the {} has only the Euler form",
+                    args.body.name()
+                )));
+            }
+            simulate_body::<EccentricCylinder>(args, None, &mut context)?
+        }
+    };
+    let data = context.data.take();
+    finish_outputs(&mut simulation, data, outputs.plot.take());
+    Ok(simulation)
+}
+
+/// Completes the data file and the plot, and commits them; what fails goes
+/// to [`Simulation::output_errors`].
+fn finish_outputs(
+    simulation: &mut Simulation,
+    data: Option<(DataWriter, Option<io::Error>)>,
+    plot: Option<AtomicFile>,
+) {
+    if let Some((writer, error)) = data {
+        let (path, result) = match writer {
+            DataWriter::Csv(csv) => {
+                let file = csv.into_inner();
+                let path = file.path().to_path_buf();
+                (path, error.map_or_else(|| file.commit(), Err))
+            }
+            DataWriter::Json(json, mut file) => {
+                let path = file.path().to_path_buf();
+                let result = match error {
+                    Some(e) => Err(e),
+                    None => json
+                        .finish(simulation, &mut file)
+                        .and_then(|()| file.commit()),
+                };
+                (path, result)
+            }
+        };
+        if let Err(e) = result {
+            simulation.output_errors.push(format!(
+                "--output {}: cannot be written: {e}",
+                path.display()
+            ));
+        }
+    }
+    if let Some(mut file) = plot {
+        let path = file.path().to_path_buf();
+        let result = plot::render_svg(simulation).and_then(|svg| {
+            file.write_all(svg.as_bytes())
+                .and_then(|()| file.commit())
+                .map_err(|e| e.to_string())
+        });
+        if let Err(e) = result {
+            simulation
+                .output_errors
+                .push(format!("--plot {}: cannot be written: {e}", path.display()));
+        }
+    }
+}
+
+/// What a run needs besides the body: where its samples go.
+struct Context<'a> {
+    outputs: &'a mut Outputs,
+    interrupted: &'a dyn Fn() -> bool,
+    /// The data writer after the run, with its first error.
+    data: Option<(DataWriter, Option<io::Error>)>,
+}
+
+/// What a run gives the command.
+struct Ran {
+    outcome: Outcome,
+    plot: Vec<Sample>,
+}
+
+/// Runs a body's vector form from an Euler initial state.
+type Runner<B> = fn(B, &[f64], &Options, &mut Context<'_>) -> Result<Ran, SimulateError>;
+
+/// The vector form's runner, unless `--form euler` asks for the Euler form.
+fn vector_runner<B: VectorForm>(args: &SimulateArgs) -> Option<Runner<B>> {
+    if args.form == Some(FormName::Euler) {
+        return None;
+    }
+    Some(|body, euler0, options, context| {
+        let y0 = body.euler_to_vector(euler0);
+        let given = B::STATE
+            .iter()
+            .zip(euler0)
+            .filter_map(|(name, value)| {
+                let slot = EULER_NAMES.iter().position(|n| n == name)?;
+                Some((slot, *value))
+            })
+            .collect();
+        run_form(&VectorEquations::new(body), &y0, given, options, context)
+    })
+}
+
+/// The names of the Euler coordinates.
+const EULER_NAMES: [&str; 6] = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
+
+/// Runs `model` from `y0` (its own coordinates) with the samples going to
+/// the context's outputs; `initial_euler` is the initial state as given
+/// (slot, value) where the model's coordinates are not the Euler coordinates.
+fn run_form<D: Dynamics>(
+    model: &D,
+    y0: &[f64],
+    initial_euler: Vec<(usize, f64)>,
+    options: &Options,
+    context: &mut Context<'_>,
+) -> Result<Ran, SimulateError> {
+    let names = model.state_names();
+    let layout = Layout {
+        state: if names.iter().all(|n| EULER_NAMES.contains(n)) {
+            Vec::new()
+        } else {
+            names.iter().map(|n| n.to_string()).collect()
+        },
+        axis: model.axis_norm(y0).is_some(),
+    };
+    let data = context.outputs.data_writer(&layout)?;
+    let mut sink = Sink::new(options, data, initial_euler, context.interrupted);
+    let outcome = simulate_streaming(model, y0, options, &mut sink)
+        .map_err(|e| SimulateError::Usage(e.to_string()))?;
+    sink.finish(&outcome.last);
+    if let Some(data) = sink.data.take() {
+        context.data = Some((data, sink.data_error.take()));
+    }
+    Ok(Ran {
+        outcome,
+        plot: std::mem::take(&mut sink.plot),
+    })
+}
+
+/// Builds the body `B` and its initial state (Euler coordinates) from the
+/// arguments, and runs the vector form through `vector` if given, else the Euler form.
+fn simulate_body<B: ContactBody>(
+    args: &SimulateArgs,
+    vector: Option<Runner<B>>,
+    context: &mut Context<'_>,
+) -> Result<Simulation, SimulateError> {
+    let parameters = values(
+        B::PARAMETERS,
+        &args.params,
+        "param",
+        args.body,
+        &|name, given| default_parameter(args.body, name, given),
+    )?;
+    let initial = values(B::STATE, &args.init, "init", args.body, &|name, given| {
+        Some(default_initial(args.body, name, given))
+    })?;
+    let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
+    let body = B::from_parameters(&numbers)
+        .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
+    let y0: Vec<f64> = initial.iter().map(|(_, v)| *v).collect();
+    let options = Options {
+        t_end: args.t_end,
+        rtol: args.rtol,
+        atol: args.atol,
+        dt: args.dt,
+        method: match args.method {
+            MethodName::Dop853 => Method::Dop853,
+            MethodName::Radau5 => Method::Radau5,
+        },
+        max_steps: args.max_steps,
+    };
+    let ran = match vector {
+        Some(run) => run(body, &y0, &options, context)?,
+        None => run_form(&EulerForm::new(body), &y0, Vec::new(), &options, context)?,
+    };
+    let notes = inversion_notes(args.body, &numbers, &y0);
+    let warnings = ran.outcome.monitors.warnings(&options);
+    Ok(Simulation {
+        body: args.body.name(),
+        parameters,
+        initial,
+        options,
+        outcome: ran.outcome,
+        plot_samples: ran.plot,
+        warnings,
+        notes,
+        output_errors: Vec::new(),
+    })
+}
+
+/// For a valid tippe top that cannot invert, why (not an error: the run goes
+/// on): the moments of inertia outside 1 - alpha < gamma < 1 + alpha, or the
+/// Jellett integral below the threshold above which only the inverted spinning
+/// state is stable.
+fn inversion_notes(body: BodyName, parameters: &[f64], euler: &[f64]) -> Vec<String> {
+    if body != BodyName::TippeTop || euler.len() != 6 {
+        return Vec::new();
+    }
+    let Ok(top) = TippeTop::from_parameters(parameters) else {
+        return Vec::new();
+    };
+    let Ok(analysis) = tt_model::analysis::TippeTopAnalysis::new(&top) else {
+        return Vec::new();
+    };
+    let mut notes = Vec::new();
+    if !analysis.tumbling_at_every_inclination() {
+        notes.push(format!(
+            "this top cannot invert: gamma = I1/I3 = {:.4} is outside (1 - alpha, 1 + alpha) = ({:.4}, {:.4})",
+            analysis.gamma(),
+            1.0 - top.alpha,
+            1.0 + top.alpha
+        ));
+    }
+    if let Ok(threshold) = analysis.lambda_threshold() {
+        let lambda = analysis.jellett(&tt_model::EulerState::from_slice(euler));
+        if lambda.abs() <= threshold {
+            notes.push(format!(
+                "this spin cannot force inversion: |lambda| = {:.4e} is not above the threshold {:.4e} kg m^3/s",
+                lambda.abs(),
+                threshold
+            ));
+        }
+    }
+    notes
+}

@@ -1,0 +1,114 @@
+//! [`Sink`]: where the samples of a `tt simulate` run go as they are made:
+//! the `--output` file, a thinned copy for the plot, the progress bar.
+
+use std::io;
+
+use tt_model::simulate::{Observer, Options, Sample};
+
+use crate::atomic_file::AtomicFile;
+use crate::output::csv::CsvWriter;
+use crate::output::json::JsonWriter;
+use crate::simulate::progress::Progress;
+
+/// The most samples kept for the plot; longer runs keep every k-th.
+pub const PLOT_POINTS: usize = 4000;
+
+/// The data file being written.
+#[derive(Debug)]
+pub enum DataWriter {
+    /// CSV rows, straight into the file.
+    Csv(CsvWriter<AtomicFile>),
+    /// JSON columns, spilled until the document is assembled into the file.
+    Json(JsonWriter, AtomicFile),
+}
+
+impl DataWriter {
+    fn row(&mut self, sample: &Sample) -> io::Result<()> {
+        match self {
+            DataWriter::Csv(csv) => csv.row(sample),
+            DataWriter::Json(json, _) => json.row(sample),
+        }
+    }
+}
+
+/// The observer of a `tt simulate` run.
+pub struct Sink<'a> {
+    /// The data file, if `--output` was given.
+    pub data: Option<DataWriter>,
+    /// The first error writing it (the run goes on; the summary says so).
+    pub data_error: Option<io::Error>,
+    /// The samples kept for the plot (every `stride`-th).
+    pub plot: Vec<Sample>,
+    stride: usize,
+    seen: usize,
+    progress: Progress,
+    /// The initial Euler coordinates as given (slot in `Sample::euler`,
+    /// value), written in the first row instead of their round trip through
+    /// the integrated form.
+    initial_euler: Vec<(usize, f64)>,
+    interrupted: &'a dyn Fn() -> bool,
+}
+
+impl<'a> Sink<'a> {
+    /// A sink for a run with `options`, writing to `data`.
+    pub fn new(
+        options: &Options,
+        data: Option<DataWriter>,
+        initial_euler: Vec<(usize, f64)>,
+        interrupted: &'a dyn Fn() -> bool,
+    ) -> Self {
+        let count = options.sample_count();
+        Sink {
+            data,
+            data_error: None,
+            plot: Vec::with_capacity(count.min(PLOT_POINTS) + 2),
+            stride: count.div_ceil(PLOT_POINTS).max(1),
+            seen: 0,
+            progress: Progress::new(count),
+            initial_euler,
+            interrupted,
+        }
+    }
+
+    /// The end of the run: clears the progress bar, and keeps `last` (the
+    /// final state) for the plot if it is not kept yet.
+    pub fn finish(&mut self, last: &Sample) {
+        self.progress.finish();
+        if self.plot.last().is_none_or(|s| s.t < last.t) {
+            self.plot.push(last.clone());
+        }
+    }
+
+    fn take(&mut self, sample: &Sample) {
+        if let Some(data) = &mut self.data {
+            if self.data_error.is_none() {
+                if let Err(e) = data.row(sample) {
+                    self.data_error = Some(e);
+                }
+            }
+        }
+        if self.seen % self.stride == 0 {
+            self.plot.push(sample.clone());
+        }
+        self.seen += 1;
+        self.progress.update();
+    }
+}
+
+impl Observer for Sink<'_> {
+    fn sample(&mut self, sample: &Sample) {
+        if self.seen == 0 && !self.initial_euler.is_empty() {
+            let mut first = sample.clone();
+            for (slot, value) in std::mem::take(&mut self.initial_euler) {
+                first.euler[slot] = value;
+            }
+            self.take(&first);
+        } else {
+            self.take(sample);
+        }
+    }
+
+    fn interrupted(&mut self) -> bool {
+        (self.interrupted)()
+    }
+}

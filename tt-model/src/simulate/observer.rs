@@ -1,0 +1,59 @@
+//! [`Observer`]: what a run tells its caller while it goes, so that the
+//! samples can be written as they are made instead of kept.
+
+use crate::simulate::Sample;
+
+/// Receives the samples of a run as they are made, and may interrupt it.
+///
+/// Any `FnMut(&Sample)` closure is an observer that never interrupts.
+///
+/// ```
+/// use tt_model::simulate::{simulate_streaming, EulerForm, Observer, Options, Sample, StopReason};
+/// use tt_model::TippeTop;
+/// /// Counts the samples and stops the run after ten.
+/// struct Ten(usize);
+/// impl Observer for Ten {
+///     fn sample(&mut self, _sample: &Sample) {
+///         self.0 += 1;
+///     }
+///     fn interrupted(&mut self) -> bool {
+///         self.0 >= 10
+///     }
+/// }
+/// let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
+/// let mut ten = Ten(0);
+/// let y0 = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
+/// let outcome = simulate_streaming(&EulerForm::new(top), &y0, &Options::default(), &mut ten)?;
+/// assert!(matches!(outcome.stop, StopReason::Interrupted { .. }));
+/// assert!(outcome.samples.is_empty()); // they went to the observer
+/// assert!(ten.0 >= 10 && ten.0 < 1201);
+/// # Ok::<(), tt_model::simulate::InputError>(())
+/// ```
+pub trait Observer {
+    /// Called with every sample, in time order: the samples at `k * dt`,
+    /// then the final state if it is not one of them.
+    fn sample(&mut self, sample: &Sample);
+
+    /// Asked after every accepted step: `true` stops the run there with
+    /// [`crate::simulate::StopReason::Interrupted`] (the samples up to then
+    /// are kept). By default never.
+    fn interrupted(&mut self) -> bool {
+        false
+    }
+}
+
+impl<F: FnMut(&Sample)> Observer for F {
+    fn sample(&mut self, sample: &Sample) {
+        self(sample)
+    }
+}
+
+/// The observer of [`crate::simulate::simulate`]: keeps every sample.
+#[derive(Debug, Default)]
+pub(crate) struct Keep(pub(crate) Vec<Sample>);
+
+impl Observer for Keep {
+    fn sample(&mut self, sample: &Sample) {
+        self.0.push(sample.clone());
+    }
+}
