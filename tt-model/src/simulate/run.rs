@@ -233,9 +233,23 @@ mod tests {
         }
     }
 
+    /// The samples of x'' = -x from x = 1 at rtol 1e-10 against cos t and
+    /// -sin t, over 10 s sampled every 0.01 s (mostly inside the steps, which
+    /// are about 0.3 s long).
+    ///
+    /// DOP853: its steps are accurate to 7e-11 at t = 10, and the corrected
+    /// order-7 dense output (simulate/dense.rs) keeps the samples as accurate
+    /// (measured: 1.9e-10 at worst, at t = 0.38), so the bound is 1e-9.
+    /// Without the correction the samples are off by 6e-7 (docs/integration.md).
+    ///
+    /// Radau5 is less accurate than asked (docs/integration.md): its steps
+    /// are off by 1e-8 at t = 10 and its samples by 1.4e-7. It is being
+    /// worked on elsewhere, so its bound, 1e-6, only guards against a broken
+    /// interpolation (a sample taken from the wrong step or at the wrong
+    /// time is off by about 1e-2 at dt = 0.01); tighten it with the fix.
     #[test]
     fn dense_output_is_accurate() {
-        for method in [Method::Dop853, Method::Radau5] {
+        for (method, bound) in [(Method::Dop853, 1e-9), (Method::Radau5, 1e-6)] {
             let options = Options {
                 t_end: 10.0,
                 dt: 0.01,
@@ -245,26 +259,23 @@ mod tests {
                 ..Options::default()
             };
             let outcome = simulate(&Oscillator, &[1.0, 0.0], &options).unwrap();
+            assert_eq!(outcome.stop, StopReason::Completed);
             assert_eq!(outcome.samples.len(), 1001);
-            let error = outcome
-                .samples
-                .iter()
-                .map(|s| (s.y[0] - s.t.cos()).abs().max((s.y[1] + s.t.sin()).abs()))
-                .fold(0.0, f64::max);
-            let l = &outcome.last;
-            let end = (l.y[0] - l.t.cos()).abs().max((l.y[1] + l.t.sin()).abs());
+            let error = |s: &Sample| (s.y[0] - s.t.cos()).abs().max((s.y[1] + s.t.sin()).abs());
             let worst = outcome
                 .samples
                 .iter()
-                .max_by(|a, b| {
-                    (a.y[0] - a.t.cos())
-                        .abs()
-                        .total_cmp(&(b.y[0] - b.t.cos()).abs())
-                })
+                .max_by(|a, b| error(a).total_cmp(&error(b)))
                 .unwrap();
-            eprintln!(
-                "{method}: {error:e} end {end:e} at {} worst t {} {:?}",
-                l.t, worst.t, outcome.stats
+            assert!(
+                error(worst) < bound,
+                "{method}: the samples are off by up to {:e} (at t = {}), beyond {bound:e}; \
+                 at the end t = {} by {:e} ({:?})",
+                error(worst),
+                worst.t,
+                outcome.last.t,
+                error(&outcome.last),
+                outcome.stats
             );
         }
     }
