@@ -41,7 +41,7 @@ pub fn run(cli: Cli) -> ExitCode {
 fn run_eval(args: &EvalArgs) -> ExitCode {
     let input = io::stdin().lock();
     let output = io::stdout().lock();
-    match eval::eval_stream(args.body, input, output) {
+    match eval::eval_stream_with(args.body, input, output, eval::Flush::for_stdout()) {
         Ok(summary) => ExitCode::from(summary.exit_code()),
         Err(error) => {
             // Not eprintln!, which panics if stderr is gone.

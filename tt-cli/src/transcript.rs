@@ -1,10 +1,13 @@
 //! The contract between `tt eval`'s input and its output, as a check: one
-//! answer per non-blank input line, in order, each a JSON object of finite
+//! answer per non-blank input line (blank: empty or only ASCII spaces, tabs
+//! and carriage returns, and at most [`MAX_LINE_BYTES`] long), in order, each a JSON object of finite
 //! numbers or `{"error": "line N: message"}` with the input line's number.
 //! The property tests and the fuzz targets hold [`crate::eval::eval_stream`] to
 //! it; a user can hold a recorded run to it too.
 
 use serde_json::Value;
+
+use crate::eval::MAX_LINE_BYTES;
 
 /// One answer of a transcript.
 #[derive(Debug, Clone, PartialEq)]
@@ -30,7 +33,7 @@ pub fn check(input: &[u8], output: &str) -> Result<Vec<(usize, Answer)>, String>
     let numbers: Vec<usize> = input
         .split_inclusive(|&b| b == b'\n')
         .enumerate()
-        .filter(|(_, line)| std::str::from_utf8(line).map_or(true, |t| !t.trim().is_empty()))
+        .filter(|(_, line)| !is_blank(line))
         .map(|(i, _)| i + 1)
         .collect();
     let lines: Vec<&str> = output.lines().collect();
@@ -46,6 +49,13 @@ pub fn check(input: &[u8], output: &str) -> Result<Vec<(usize, Answer)>, String>
         .zip(lines)
         .map(|(number, line)| Ok((number, answer(number, line)?)))
         .collect()
+}
+
+/// Whether the input line `line` (with its newline, if it has one) gets no
+/// answer.
+fn is_blank(line: &[u8]) -> bool {
+    let text = line.strip_suffix(b"\n").unwrap_or(line);
+    text.len() <= MAX_LINE_BYTES && text.iter().all(|b| matches!(b, b' ' | b'\t' | b'\r'))
 }
 
 /// The answer `line` to input line `number`, checked.

@@ -1,13 +1,20 @@
 //! End-to-end tests of `tt eval`: the real binary on the three real bodies.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::io::{BufRead, BufReader, Write};
+use std::process::{Child, Command, Output, Stdio};
+use std::sync::mpsc;
+use std::time::Duration;
 
 use serde_json::Value;
 use tt_model::{ContactBody, EccentricCylinder, GlidingHst, TippeTop};
 
 /// Runs `tt` with `args`, `input` on stdin.
 fn tt(args: &[&str], input: &str) -> Output {
+    tt_bytes(args, input.as_bytes().to_vec())
+}
+
+/// Runs `tt` with `args`, the bytes `input` on stdin.
+fn tt_bytes(args: &[&str], input: Vec<u8>) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_tt"))
         .args(args)
         .stdin(Stdio::piped())
@@ -17,9 +24,8 @@ fn tt(args: &[&str], input: &str) -> Output {
         .expect("start tt");
     let mut stdin = child.stdin.take().expect("stdin is piped");
     // Write from another thread so that a large output cannot deadlock.
-    let input = input.to_string();
     let writer = std::thread::spawn(move || {
-        let _ = stdin.write_all(input.as_bytes());
+        let _ = stdin.write_all(&input);
     });
     let output = child.wait_with_output().expect("wait for tt");
     writer.join().expect("writer thread");
@@ -257,4 +263,241 @@ fn closed_stdout_ends_quietly() {
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert_eq!(output.status.code(), Some(0), "{stderr}");
+}
+
+/// The good tippe-top line.
+fn good() -> String {
+    format!("{{{TIPPE_TOP_PARAMS}, {TIPPE_TOP_STATE}}}")
+}
+
+/// The error messages of `output`'s lines, `None` for a good line.
+fn errors(output: &Output) -> Vec<Option<String>> {
+    lines(output)
+        .iter()
+        .map(|line| {
+            let value: Value = serde_json::from_str(line).expect("output line is JSON");
+            value
+                .get("error")
+                .and_then(Value::as_str)
+                .map(str::to_string)
+        })
+        .collect()
+}
+
+#[test]
+fn a_key_twice_is_a_bad_line() {
+    let good = good();
+    let state_with = |extra: &str| {
+        format!(
+            "{{{TIPPE_TOP_PARAMS}, \"state\": {{{extra}\"theta\": 0.1, \"theta_dot\": 0.5, \"phi_dot\": 2.0, \"omega3\": 150.0, \"nu_x\": 0.01, \"nu_y\": -0.02}}}}"
+        )
+    };
+    let input = [
+        format!("{{{TIPPE_TOP_PARAMS}, {TIPPE_TOP_PARAMS}, {TIPPE_TOP_STATE}}}"),
+        format!("{{{TIPPE_TOP_PARAMS}, {TIPPE_TOP_STATE}, \"body\": \"tippe-top\", \"body\": \"gliding-hst\"}}"),
+        state_with("\"theta\": 0.2, "),
+        good.replacen("\"m\": 0.02", "\"m\": 0.02, \"m\": 0.03", 1),
+        state_with("\"nu\\u005fx\": 0, "),
+        good.clone(),
+    ]
+    .join("\n");
+    let output = tt(&["eval", "--body", "tippe-top"], &input);
+    assert_eq!(output.status.code(), Some(2));
+    let errors = errors(&output);
+    assert_eq!(
+        errors[..5],
+        [
+            Some("line 1: duplicate key \"params\"".to_string()),
+            Some("line 2: duplicate key \"body\"".to_string()),
+            Some("line 3: duplicate state key \"theta\"".to_string()),
+            Some("line 4: duplicate params key \"m\"".to_string()),
+            Some("line 5: duplicate state key \"nu_x\"".to_string()),
+        ]
+    );
+    assert_eq!(errors[5], None);
+    assert_eq!(errors.len(), 6);
+}
+
+#[test]
+fn only_ascii_blank_lines_go_unanswered() {
+    let good = good();
+    // Lines 2 and 6 are blank; 3, 4 and 5 hold other whitespace.
+    let input = format!("{good}\n \t\r\n\x0c\n\u{a0}\n\u{2028}\n\n{good}\n");
+    let output = tt(&["eval", "--body", "tippe-top"], &input);
+    assert_eq!(output.status.code(), Some(2));
+    let errors = errors(&output);
+    assert_eq!(errors.len(), 5, "{errors:?}");
+    assert_eq!((&errors[0], &errors[4]), (&None, &None));
+    for (error, number) in errors[1..4].iter().zip(3..) {
+        let error = error.as_deref().unwrap_or_default();
+        assert!(
+            error.starts_with(&format!("line {number}: not JSON: ")),
+            "{error}"
+        );
+    }
+}
+
+#[test]
+fn a_byte_order_mark_and_bad_utf8_are_named() {
+    let good = good();
+    let mut input = b"\xEF\xBB\xBF".to_vec();
+    input.extend(format!("{good}\n{good}\n").bytes());
+    input.extend(b"\xEF\xBB\xBF\n{\"params\": \"\xC3\x28\"}\n");
+    input.extend(format!("{good}\n").bytes());
+    let output = tt_bytes(&["eval", "--body", "tippe-top"], input);
+    assert_eq!(output.status.code(), Some(2));
+    let bom = "starts with a UTF-8 byte-order mark (U+FEFF); remove it";
+    assert_eq!(
+        errors(&output),
+        [
+            Some(format!("line 1: {bom}")),
+            None,
+            Some(format!("line 3: {bom}")),
+            Some("line 4: not UTF-8 text from byte 13 (0xC3) on".to_string()),
+            None,
+        ]
+    );
+}
+
+#[test]
+fn a_line_over_1_mib_is_a_bad_line_and_the_next_is_read() {
+    let good = good();
+    // 5 MiB of one line that would be good JSON, between two good lines.
+    let long = format!("{{\"params\": \"{}\"}}", "x".repeat(5 << 20));
+    let input = format!("{good}\n{long}\n{good}\n");
+    let output = tt(&["eval", "--body", "tippe-top"], &input);
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(
+        errors(&output),
+        [
+            None,
+            Some("line 2: longer than 1 MiB (1048576 bytes)".to_string()),
+            None,
+        ]
+    );
+}
+
+#[test]
+fn long_keys_and_names_are_cut_in_messages() {
+    let key = "k".repeat(1_000_000);
+    let cut = format!("\"{}...", "k".repeat(39));
+    let input = [
+        format!("{{\"params\": {{\"{key}\": 1}}, {TIPPE_TOP_STATE}}}"),
+        format!("{{{TIPPE_TOP_PARAMS}, {TIPPE_TOP_STATE}, \"body\": \"{key}\"}}"),
+        format!("{{{TIPPE_TOP_PARAMS}, {TIPPE_TOP_STATE}, \"{key}\": 1}}"),
+    ]
+    .join("\n");
+    let output = tt(&["eval", "--body", "tippe-top"], &input);
+    assert!(output.stdout.len() < 1000, "{} bytes", output.stdout.len());
+    let errors = errors(&output);
+    assert_eq!(
+        errors[0].as_deref(),
+        Some(
+            format!(
+                "line 1: unknown params key {cut}; expected one of {}",
+                TippeTop::PARAMETERS.join(", ")
+            )
+            .as_str()
+        )
+    );
+    let body = errors[1].as_deref().unwrap_or_default();
+    assert!(
+        body.starts_with(&format!(
+            "line 2: unknown body {cut}; expected one of tippe-top, "
+        )),
+        "{body}"
+    );
+    assert_eq!(
+        errors[2].as_deref(),
+        Some(format!("line 3: unknown key {cut}; expected one of params, state, body").as_str())
+    );
+}
+
+/// Starts `tt eval --body tippe-top` with piped stdin and stdout, and a
+/// thread that sends each stdout line down the channel.
+fn start_eval() -> (Child, mpsc::Receiver<String>) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_tt"))
+        .args(["eval", "--body", "tippe-top"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("start tt");
+    let stdout = child.stdout.take().expect("stdout is piped");
+    let (send, receive) = mpsc::channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines() {
+            let Ok(line) = line else { break };
+            if send.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    (child, receive)
+}
+
+#[test]
+fn a_line_at_a_time_is_answered_at_once() {
+    // A program that writes a line and waits for its answer before the next
+    // (the input stays open): tt must not sit on its buffered answers.
+    let (mut child, answers) = start_eval();
+    let mut stdin = child.stdin.take().expect("stdin is piped");
+    for n in 1..=3 {
+        let line = if n == 2 { "{".to_string() } else { good() };
+        writeln!(stdin, "{line}").expect("write a line");
+        stdin.flush().expect("flush");
+        let answer = answers
+            .recv_timeout(Duration::from_secs(20))
+            .unwrap_or_else(|_| panic!("no answer to line {n} while the input stays open"));
+        let value: Value = serde_json::from_str(&answer).expect("answer is JSON");
+        assert_eq!(value.get("error").is_some(), n == 2, "{answer}");
+    }
+    drop(stdin);
+    assert_eq!(child.wait().expect("wait for tt").code(), Some(2));
+}
+
+/// The number of write system calls the process `pid` has made so far, if
+/// the system says (`syscw` of `/proc/PID/io`, Linux).
+fn write_calls(pid: u32) -> Option<u64> {
+    let io = std::fs::read_to_string(format!("/proc/{pid}/io")).ok()?;
+    io.lines()
+        .find_map(|line| line.strip_prefix("syscw:"))
+        .and_then(|n| n.trim().parse().ok())
+}
+
+#[test]
+fn answers_to_a_pipe_are_written_in_few_calls() {
+    // 2000 lines in one go, the input left open: once all the answers are
+    // in, tt waits for more input, and its write calls can be counted.
+    const LINES: usize = 2000;
+    let (mut child, answers) = start_eval();
+    let Some(before) = write_calls(child.id()) else {
+        eprintln!("no /proc/PID/io here: the count of write calls is not checked");
+        let _ = child.kill();
+        let _ = child.wait();
+        return;
+    };
+    let mut stdin = child.stdin.take().expect("stdin is piped");
+    let input = format!("{}\n", good()).repeat(LINES);
+    let writer = std::thread::spawn(move || {
+        stdin.write_all(input.as_bytes()).expect("write the input");
+        stdin
+    });
+    for n in 0..LINES {
+        let answer = answers
+            .recv_timeout(Duration::from_secs(60))
+            .unwrap_or_else(|_| panic!("{n} answers of {LINES}"));
+        assert_outputs(&answer, TippeTop::OUTPUTS);
+    }
+    let stdin = writer.join().expect("writer thread");
+    let calls = write_calls(child.id()).expect("/proc/PID/io was there before") - before;
+    drop(stdin);
+    assert_eq!(child.wait().expect("wait for tt").code(), Some(0));
+    // One write per line would be 2000; tt writes when its 8 KiB output
+    // buffer is full or it has used up what it has read (8 KiB at a time).
+    assert!(
+        calls <= LINES as u64 / 5,
+        "{calls} write calls for {LINES} answers"
+    );
+    eprintln!("{calls} write calls for {LINES} answers");
 }

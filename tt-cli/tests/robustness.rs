@@ -333,6 +333,43 @@ proptest! {
         evaluate(lines.as_bytes(), None)?;
     }
 
+    /// A valid request with one of its keys (of the line, its params or its
+    /// state) written a second time is an error that names the key.
+    #[test]
+    fn eval_refuses_a_key_twice(
+        (body, request) in body_name().prop_flat_map(|b| (Just(b), valid_request(b))),
+        s in 0..3usize,
+        index in 0..8usize,
+        value in json(),
+    ) {
+        let (line, message) = repeated_key(&request, s, index, &value);
+        let answers = evaluate(format!("{line}\n").as_bytes(), Some(body))?;
+        prop_assert_eq!(&answers[0].1, &Answer::Error(message), "{}", line);
+    }
+
+    /// Lines of other whitespace than ASCII space, tab and CR, and lines
+    /// with a byte-order mark, are answered (with an error), each in its place.
+    #[test]
+    fn eval_answers_odd_whitespace_and_byte_order_marks(
+        pieces in prop::collection::vec(prop::sample::select(vec![
+            "", " ", "\t", "\r", "\u{c}", "\u{b}", "\u{a0}", "\u{2028}", "\u{2029}", "\u{3000}", "\u{feff}", "{}",
+        ]), 0..12),
+        default in prop::option::of(body_name()),
+    ) {
+        let input: String = pieces.concat().replace("{}", "{}\n");
+        let answers = evaluate(input.as_bytes(), default)?;
+        for (number, answer) in &answers {
+            let line = input.split('\n').nth(number - 1).expect("the line is there");
+            prop_assert!(matches!(answer, Answer::Error(_)), "{:?}", line);
+            if line.starts_with('\u{feff}') {
+                prop_assert_eq!(
+                    answer,
+                    &Answer::Error("starts with a UTF-8 byte-order mark (U+FEFF); remove it".to_string())
+                );
+            }
+        }
+    }
+
     /// `--param`/`--init`: any text gives a finite value under a trimmed,
     /// non-empty key, or a message.
     #[test]
@@ -439,4 +476,31 @@ proptest! {
             }
         }
     }
+}
+
+/// `request` written with the `index`-th key of section `s` (params, state or
+/// the line) given a second time, with `value`; and the error message that
+/// names the key.
+fn repeated_key(request: &Value, s: usize, index: usize, value: &Value) -> (String, String) {
+    let mut request = request.clone();
+    let map = section(&mut request, s).expect("a valid request has its sections");
+    let key = map.keys().nth(index % map.len()).expect("a key").clone();
+    let member = format!("{}:{},", Value::from(key.as_str()), value);
+    let message = match s {
+        0 => format!("duplicate params key \"{key}\""),
+        1 => format!("duplicate state key \"{key}\""),
+        _ => format!("duplicate key \"{key}\""),
+    };
+    let text = |v: &Value| serde_json::to_string(v).expect("a Value serialises");
+    let line = match s {
+        0 | 1 => {
+            let name = if s == 0 { "params" } else { "state" };
+            let inner = text(&request[name]);
+            let mut outer = request.clone();
+            outer[name] = Value::from("__section__");
+            text(&outer).replacen("\"__section__\"", &format!("{{{member}{}", &inner[1..]), 1)
+        }
+        _ => format!("{{{member}{}", &text(&request)[1..]),
+    };
+    (line, message)
 }
