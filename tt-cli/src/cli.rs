@@ -26,6 +26,10 @@ pub enum Command {
     /// Each input line is {"params": {...}, "state": {...}}, optionally with
     /// "body": NAME (overriding --body). Each non-blank line gets one JSON
     /// line on stdout: the outputs by name, or {"error": "line N: ..."}.
+    /// Blank means empty or only spaces, tabs and CRs. A line longer than
+    /// 1 MiB, not UTF-8, starting with a byte-order mark or giving a key
+    /// twice is a bad line. Answers are written at once on a terminal, and
+    /// otherwise whenever tt has answered all the input it has read.
     /// Exits with 2 if any line was bad, 0 otherwise.
     Eval(EvalArgs),
     /// Integrate a body's equations of motion from an initial state.
