@@ -501,3 +501,49 @@ fn answers_to_a_pipe_are_written_in_few_calls() {
     );
     eprintln!("{calls} write calls for {LINES} answers");
 }
+
+/// The peak resident memory of the process `pid` so far, in KiB, if the
+/// system says (`VmHWM` of `/proc/PID/status`, Linux).
+fn peak_memory_kib(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    status
+        .lines()
+        .find_map(|line| line.strip_prefix("VmHWM:"))
+        .and_then(|n| n.trim().trim_end_matches("kB").trim().parse().ok())
+}
+
+#[test]
+fn a_long_line_is_not_held_in_memory() {
+    // 64 MiB of one line, the input left open: once the line is answered,
+    // tt's peak memory says whether it held the line.
+    let (mut child, answers) = start_eval();
+    if peak_memory_kib(child.id()).is_none() {
+        eprintln!("no /proc/PID/status here: the memory is not checked");
+        let _ = child.kill();
+        let _ = child.wait();
+        return;
+    }
+    let mut stdin = child.stdin.take().expect("stdin is piped");
+    let writer = std::thread::spawn(move || {
+        let chunk = vec![b' '; 1 << 20];
+        stdin.write_all(b"{\"params\": \"").expect("write");
+        for _ in 0..64 {
+            stdin.write_all(&chunk).expect("write");
+        }
+        stdin.write_all(b"\"}\n").expect("write");
+        stdin
+    });
+    let answer = answers
+        .recv_timeout(Duration::from_secs(120))
+        .expect("an answer to the long line");
+    assert_eq!(
+        error_of(&answer),
+        "line 1: longer than 1 MiB (1048576 bytes)"
+    );
+    let stdin = writer.join().expect("writer thread");
+    let peak = peak_memory_kib(child.id()).expect("/proc/PID/status was there before");
+    drop(stdin);
+    assert_eq!(child.wait().expect("wait for tt").code(), Some(2));
+    assert!(peak < 32 << 10, "peak memory {peak} KiB for a 64 MiB line");
+    eprintln!("peak memory {peak} KiB for a 64 MiB line");
+}
