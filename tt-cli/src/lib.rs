@@ -2,10 +2,12 @@
 //! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
 //! integration command ([`simulate`], with its [`output`] files and [`plot`]),
 //! the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
-//! sharing [`figures`]), the table of known bodies ([`bodies`]) and the check of
-//! `tt eval`'s answer format ([`transcript`]). The binary only parses the
+//! sharing [`figures`]), the table of known bodies ([`bodies`]), the check of
+//! `tt eval`'s answer format ([`transcript`]) and the files written whole or
+//! not at all ([`atomic_file`]). The binary only parses the
 //! arguments and calls [`run`].
 
+pub mod atomic_file;
 pub mod bodies;
 pub mod cli;
 pub mod eval;

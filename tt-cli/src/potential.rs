@@ -8,7 +8,7 @@ use plotters::prelude::*;
 use tt_model::analysis::{InversionEnds, TippeTopAnalysis};
 
 use crate::cli::PotentialArgs;
-use crate::figures::{self, colour, drawing, number, FigureError};
+use crate::figures::{self, colour, drawing, number, FigureError, Written};
 
 /// The size of the picture (pixels).
 const SIZE: (u32, u32) = (1000, 720);
@@ -113,11 +113,24 @@ fn clipped(points: &[(f64, f64)], top: f64) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
-/// `tt potential`: computes and writes the figure; its summary line.
-pub fn potential_command(args: &PotentialArgs) -> Result<String, FigureError> {
+/// `tt potential`: checks the arguments (the rules of [`crate::figures`]),
+/// opens the output, computes and writes the figure; its summary line and
+/// notes. A top that cannot invert is refused: the figure is the potential
+/// along an inversion, from D_0 to D_1.
+pub fn potential_command(args: &PotentialArgs) -> Result<Written, FigureError> {
     figures::check_svg_path(&args.output)?;
     let analysis = figures::analysis(&args.params)?;
+    if let Some(reason) = figures::cannot_invert(&analysis) {
+        return Err(FigureError::Usage(format!(
+            "{reason}: the figure is the potential along an inversion from D_0 to D_1, \
+             and there is none to draw (tt surface draws the minimal surface of any top)"
+        )));
+    }
     let lambda = figures::jellett(&analysis, args.lambda)?;
+    let notes: Vec<String> = figures::below_threshold(&analysis, lambda)
+        .into_iter()
+        .collect();
+    let output = figures::create_output(&args.output)?;
     let data = potential_curves(&analysis, lambda, args.curves as usize).ok_or_else(|| {
         FigureError::Usage("the potential is not finite at these parameters".into())
     })?;
@@ -131,13 +144,15 @@ pub fn potential_command(args: &PotentialArgs) -> Result<String, FigureError> {
         .max(1e-12 * f_high.abs())
         .max(f64::MIN_POSITIVE);
     let y_range = (f_low - 0.1 * span, f_high + 0.6 * span);
-    draw(args, &data, lambda, y_range)?;
+    let mut svg = String::new();
+    draw(&mut svg, &data, lambda, y_range)?;
+    figures::write_output(output, &svg)?;
     let titled = if args.lambda.is_some() {
         String::new()
     } else {
         " (10 lambda_thres)".into()
     };
-    Ok(format!(
+    let summary = format!(
         "tt potential: wrote {}: {} curves of V(cos theta, D, lambda) at lambda = {}{titled} kg m^3/s, \
          D from D_0 = {} to D_1 = {} kg m^2/s; the minimum moves from theta = {:.4} to {:.4} rad, \
          V in [{}, {}] J",
@@ -150,19 +165,19 @@ pub fn potential_command(args: &PotentialArgs) -> Result<String, FigureError> {
         data.minimum.last().map_or(f64::NAN, |p| p.0),
         number(f_low),
         number(f_high),
-    ))
+    );
+    Ok(Written { summary, notes })
 }
 
+/// Draws the curves, the path of the minimum and the legend into `svg`.
 fn draw(
-    args: &PotentialArgs,
+    svg: &mut String,
     data: &PotentialCurves,
     lambda: f64,
     (y_low, y_high): (f64, f64),
 ) -> Result<(), FigureError> {
-    let path = args.output.as_path();
-    let error = drawing(path);
-    let root = SVGBackend::new(path, SIZE).into_drawing_area();
-    root.fill(&WHITE).map_err(&error)?;
+    let root = SVGBackend::with_string(svg, SIZE).into_drawing_area();
+    root.fill(&WHITE).map_err(drawing)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
             format!(
@@ -175,7 +190,7 @@ fn draw(
         .x_label_area_size(50)
         .y_label_area_size(95)
         .build_cartesian_2d(0.0..PI, y_low..y_high)
-        .map_err(&error)?;
+        .map_err(drawing)?;
     chart
         .configure_mesh()
         .label_style(("sans-serif", 13))
@@ -186,7 +201,7 @@ fn draw(
         .y_label_formatter(&|v| format!("{v:.3e}"))
         .light_line_style(WHITE)
         .draw()
-        .map_err(&error)?;
+        .map_err(drawing)?;
     let n = data.curves.len();
     for (k, (d, samples)) in data.curves.iter().enumerate() {
         let style = colour(k as f64 / (n - 1).max(1) as f64).stroke_width(2);
@@ -194,7 +209,7 @@ fn draw(
         for run in clipped(samples, y_high) {
             let series = chart
                 .draw_series(LineSeries::new(run, style))
-                .map_err(&error)?;
+                .map_err(drawing)?;
             if first {
                 series
                     .label(format!("D = {} kg m^2/s", number(*d)))
@@ -206,7 +221,7 @@ fn draw(
     let path_style = BLACK.stroke_width(2);
     chart
         .draw_series(LineSeries::new(data.minimum.iter().copied(), path_style))
-        .map_err(&error)?
+        .map_err(drawing)?
         .label("minimum of V (theta_min, F(D, lambda))")
         .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], path_style));
     // the minimum of each curve, on the path
@@ -216,15 +231,15 @@ fn draw(
                 .iter()
                 .map(|&p| Circle::new(p, 4, BLACK.filled())),
         )
-        .map_err(&error)?;
+        .map_err(drawing)?;
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::UpperMiddle)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .draw()
-        .map_err(&error)?;
-    root.present().map_err(&error)
+        .map_err(drawing)?;
+    root.present().map_err(drawing)
 }
 
 #[cfg(test)]

@@ -4,10 +4,10 @@
 //! inversion at constant `lambda` from `D_0` to `D_1`, and `lambda_thres`.
 
 use plotters::prelude::*;
-use tt_model::analysis::TippeTopAnalysis;
+use tt_model::analysis::{InversionEnds, TippeTopAnalysis};
 
 use crate::cli::SurfaceArgs;
-use crate::figures::{self, colour, drawing, number, FigureError};
+use crate::figures::{self, colour, drawing, number, FigureError, Written};
 
 /// The size of the picture (pixels) and the width of its colour bar.
 const SIZE: (u32, u32) = (1100, 760);
@@ -52,15 +52,32 @@ pub fn surface_grid(analysis: &TippeTopAnalysis, lambda_max: f64) -> Option<Surf
     })
 }
 
-/// `tt surface`: computes and writes the figure; its summary line.
-pub fn surface_command(args: &SurfaceArgs) -> Result<String, FigureError> {
+/// `tt surface`: checks the arguments (the rules of [`crate::figures`]), opens
+/// the output, computes and writes the figure; its summary line and notes.
+/// The inversion at `--lambda` is marked only for a top that can invert.
+pub fn surface_command(args: &SurfaceArgs) -> Result<Written, FigureError> {
     figures::check_svg_path(&args.output)?;
     let analysis = figures::analysis(&args.params)?;
     let lambda = figures::jellett(&analysis, args.lambda)?;
     let not_finite = || FigureError::Usage("the surface is not finite at these parameters".into());
-    let ends = analysis
-        .inversion_at_jellett(lambda)
-        .ok_or_else(not_finite)?;
+    let mut notes = Vec::new();
+    let inversion = match figures::cannot_invert(&analysis) {
+        Some(reason) => {
+            notes.push(format!(
+                "{reason}; the surface and its spinning lines are drawn, without an inversion"
+            ));
+            None
+        }
+        None => {
+            notes.extend(figures::below_threshold(&analysis, lambda));
+            Some(
+                analysis
+                    .inversion_at_jellett(lambda)
+                    .ok_or_else(not_finite)?,
+            )
+        }
+    };
+    let output = figures::create_output(&args.output)?;
     let grid = surface_grid(&analysis, LAMBDA_TOP * lambda).ok_or_else(not_finite)?;
     let (f_low, f_high) = grid
         .values
@@ -71,10 +88,28 @@ pub fn surface_command(args: &SurfaceArgs) -> Result<String, FigureError> {
     if !(f_low.is_finite() && f_high.is_finite() && f_low > 0.0) {
         return Err(not_finite());
     }
-    draw(args, &analysis, &grid, (f_low, f_high), lambda)?;
-    Ok(format!(
+    let mut svg = String::new();
+    draw(
+        &mut svg,
+        &analysis,
+        &grid,
+        (f_low, f_high),
+        lambda,
+        inversion.as_ref(),
+    )?;
+    figures::write_output(output, &svg)?;
+    let marked = match inversion {
+        Some(ends) => format!(
+            "inversion at lambda = {}: D_0 = {}, D_1 = {}",
+            number(lambda),
+            number(ends.d0),
+            number(ends.d1)
+        ),
+        None => "no inversion marked (this top cannot invert)".to_string(),
+    };
+    let summary = format!(
         "tt surface: wrote {}: F(D, lambda) on {} x {} cells, D in [{}, {}] kg m^2/s, \
-         lambda in [0, {}] kg m^3/s, F in [{}, {}] J; inversion at lambda = {}: D_0 = {}, D_1 = {}",
+         lambda in [0, {}] kg m^3/s, F in [{}, {}] J; {marked}",
         args.output.display(),
         CELLS.0,
         CELLS.1,
@@ -83,27 +118,25 @@ pub fn surface_command(args: &SurfaceArgs) -> Result<String, FigureError> {
         number(grid.lambda_range.1),
         number(f_low),
         number(f_high),
-        number(lambda),
-        number(ends.d0),
-        number(ends.d1),
-    ))
+    );
+    Ok(Written { summary, notes })
 }
 
 /// Draws the heat map, its lines and its colour bar (log scale: F grows like
-/// lambda^2, and the structure at small lambda would vanish on a linear one).
+/// lambda^2, and the structure at small lambda would vanish on a linear one)
+/// into `svg`; the inversion at `lambda` where one is given.
 fn draw(
-    args: &SurfaceArgs,
+    svg: &mut String,
     analysis: &TippeTopAnalysis,
     grid: &SurfaceGrid,
     (f_low, f_high): (f64, f64),
     lambda: f64,
+    inversion: Option<&InversionEnds>,
 ) -> Result<(), FigureError> {
-    let path = args.output.as_path();
-    let error = drawing(path);
     let (log_low, log_high) = (f_low.log10(), f_high.log10().max(f_low.log10() + 1e-9));
     let shade = |f: f64| colour((f.log10() - log_low) / (log_high - log_low));
-    let root = SVGBackend::new(path, SIZE).into_drawing_area();
-    root.fill(&WHITE).map_err(&error)?;
+    let root = SVGBackend::with_string(svg, SIZE).into_drawing_area();
+    root.fill(&WHITE).map_err(drawing)?;
     let (main, bar) = root.split_horizontally(SIZE.0 - BAR_WIDTH);
     let (d_low, d_high) = grid.d_range;
     let lambda_max = grid.lambda_range.1;
@@ -116,7 +149,7 @@ fn draw(
         .x_label_area_size(50)
         .y_label_area_size(95)
         .build_cartesian_2d(d_low..d_high, 0.0..lambda_max)
-        .map_err(&error)?;
+        .map_err(drawing)?;
     chart
         .configure_mesh()
         .disable_mesh()
@@ -127,7 +160,7 @@ fn draw(
         .x_label_formatter(&|v| format!("{v:.2e}"))
         .y_label_formatter(&|v| format!("{v:.2e}"))
         .draw()
-        .map_err(&error)?;
+        .map_err(drawing)?;
     let (nx, ny) = CELLS;
     let (dx, dy) = ((d_high - d_low) / nx as f64, lambda_max / ny as f64);
     chart
@@ -140,7 +173,7 @@ fn draw(
                 )
             })
         }))
-        .map_err(&error)?;
+        .map_err(drawing)?;
     let top = analysis
         .spinning_lines(lambda_max)
         .ok_or_else(|| FigureError::Usage("no spinning lines".into()))?;
@@ -150,7 +183,7 @@ fn draw(
             [(0.0, 0.0), (top.upright, lambda_max)],
             upright,
         ))
-        .map_err(&error)?
+        .map_err(drawing)?
         .label("spinning line theta = 0 (upright)")
         .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], upright));
     let inverted = MAGENTA.stroke_width(3);
@@ -159,17 +192,17 @@ fn draw(
             [(0.0, 0.0), (top.inverted, lambda_max)],
             inverted,
         ))
-        .map_err(&error)?
+        .map_err(drawing)?
         .label("spinning line theta = pi (inverted)")
         .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], inverted));
-    if let Some(ends) = analysis.inversion_at_jellett(lambda) {
+    if let Some(&ends) = inversion {
         let path_style = BLACK.stroke_width(2);
         chart
             .draw_series(LineSeries::new(
                 [(ends.d0, lambda), (ends.d1, lambda)],
                 path_style,
             ))
-            .map_err(&error)?
+            .map_err(drawing)?
             .label(format!(
                 "inversion at lambda = {}: D_0 = {} to D_1 = {}",
                 number(lambda),
@@ -183,7 +216,7 @@ fn draw(
                     .into_iter()
                     .map(|p| Circle::new(p, 5, BLACK.filled())),
             )
-            .map_err(&error)?;
+            .map_err(drawing)?;
     }
     if let Ok(threshold) = analysis.lambda_threshold() {
         if threshold < lambda_max {
@@ -193,7 +226,7 @@ fn draw(
                     [(d_low, threshold), (d_high, threshold)],
                     style,
                 ))
-                .map_err(&error)?
+                .map_err(drawing)?
                 .label(format!("lambda_thres = {}", number(threshold)))
                 .legend(move |(x, y)| {
                     PathElement::new([(x, y), (x + 20, y)], BLACK.stroke_width(1))
@@ -206,14 +239,14 @@ fn draw(
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .draw()
-        .map_err(&error)?;
+        .map_err(drawing)?;
     let mut scale = ChartBuilder::on(&bar)
         .margin_top(45)
         .margin_bottom(60)
         .margin_right(10)
         .y_label_area_size(85)
         .build_cartesian_2d(0.0..1.0, log_low..log_high)
-        .map_err(&error)?;
+        .map_err(drawing)?;
     scale
         .configure_mesh()
         .disable_mesh()
@@ -223,7 +256,7 @@ fn draw(
         .y_desc("F [J] (log scale)")
         .y_label_formatter(&|v| format!("{:.2e}", 10f64.powf(*v)))
         .draw()
-        .map_err(&error)?;
+        .map_err(drawing)?;
     let bands = 100;
     let step = (log_high - log_low) / bands as f64;
     scale
@@ -234,6 +267,6 @@ fn draw(
                 colour((k as f64 + 0.5) / bands as f64).filled(),
             )
         }))
-        .map_err(&error)?;
-    root.present().map_err(&error)
+        .map_err(drawing)?;
+    root.present().map_err(drawing)
 }

@@ -217,7 +217,8 @@ fn figures_follow_the_parameters_and_lambda() {
         .unwrap();
     assert!(svg.contains(&format!("D = {:.4e} kg m^2/s", ends.d0)));
     assert!(svg.contains(&format!("D = {:.4e} kg m^2/s", ends.d1)));
-    // without a threshold, --lambda makes the surface all the same
+    // without a threshold, --lambda makes the surface all the same; the top
+    // cannot invert (gamma = 1.5625 > 1 + alpha), so no inversion is marked
     let output = tt_in(
         &dir,
         &[
@@ -225,16 +226,78 @@ fn figures_follow_the_parameters_and_lambda() {
         ],
     );
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
-    assert!(dir.join("flat.svg").exists());
+    assert!(
+        stderr(&output).starts_with(
+            "tt surface: note: this top cannot invert: gamma = I1/I3 = 1.5625 is outside \
+             (1 - alpha, 1 + alpha) = (0.7000, 1.3000); the surface and its spinning lines are drawn"
+        ),
+        "{}",
+        stderr(&output)
+    );
+    let svg = std::fs::read_to_string(dir.join("flat.svg")).expect("flat.svg");
+    assert!(svg.contains("spinning line theta = pi (inverted)"));
+    assert!(!svg.contains("inversion at lambda"));
+    assert!(String::from_utf8_lossy(&output.stdout).contains("no inversion marked"));
+}
+
+#[test]
+fn below_the_threshold_the_figures_are_drawn_with_a_note() {
+    let dir = temp_dir("below");
+    let (analysis, _) = paper();
+    let threshold = analysis.lambda_threshold().unwrap();
+    for figure in ["surface", "potential"] {
+        let output = tt_in(&dir, &[figure, "--lambda", "1e-6"]);
+        assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+        assert_eq!(
+            stderr(&output),
+            format!(
+                "tt {figure}: note: lambda = 1.0000e-6 kg m^3/s is not above lambda_thres = {threshold:.4e} kg m^3/s: \
+                 the inverted spinning position is not the only stable one, so this spin does not force \
+                 the top to invert; D_0 -> D_1 is drawn where an inversion would go\n"
+            )
+        );
+        assert!(dir.join(format!("{figure}.svg")).exists());
+        // above it, no note
+        let output = tt_in(&dir, &[figure, "--lambda", "1e-5"]);
+        assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+        assert_eq!(stderr(&output), "");
+    }
+    let svg = std::fs::read_to_string(dir.join("surface.svg")).unwrap();
+    assert!(svg.contains("inversion at lambda = 1.0000e-5"));
 }
 
 /// Asserts a usage error: exit status 2, a message, no panic, no figure.
 fn assert_usage_error(dir: &Path, args: &[&str], expected: &str) {
+    assert_error(dir, args, 2, expected);
+}
+
+/// Asserts a failure with exit status `code` and a message on stderr
+/// containing `expected` (one line, a sentence, unless it is clap's), no
+/// panic, nothing on stdout.
+fn assert_error(dir: &Path, args: &[&str], code: i32, expected: &str) {
     let output = tt_in(dir, args);
     let message = stderr(&output);
-    assert_eq!(output.status.code(), Some(2), "{args:?}: {message}");
+    assert_eq!(output.status.code(), Some(code), "{args:?}: {message}");
     assert!(message.contains(expected), "{args:?}: {message}");
     assert!(!message.contains("panicked"), "{args:?}: {message}");
+    if !message.starts_with("error:") {
+        assert_eq!(message.lines().count(), 1, "{args:?}: {message}");
+        assert!(
+            !message.contains("Error("),
+            "{args:?}: Debug output {message}"
+        );
+    }
+    assert!(output.stdout.is_empty(), "{args:?}");
+}
+
+/// The names in `dir`, sorted.
+fn names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
 }
 
 #[test]
@@ -249,19 +312,28 @@ fn bad_input_is_a_usage_error() {
         assert_usage_error(
             &dir,
             &[figure, "--param", "alpha=1.5"],
-            "alpha = 1.5 must be in [0, 1)",
+            "tt {figure}: bad parameters: the parameter alpha = 1.5 breaks the rule alpha < 1"
+                .replace("{figure}", figure)
+                .as_str(),
         );
         assert_usage_error(
             &dir,
+            &[
+                figure, "--param", "R=0", "--param", "I1=1e-6", "--param", "I3=1e-6",
+            ],
+            "the parameter R = 0 breaks the rule R > 0",
+        );
+        // R = 0 makes the default moments of inertia 0: the message says so
+        assert_usage_error(
+            &dir,
             &[figure, "--param", "R=0"],
-            "R = 0 must be a finite number > 0",
+            "the parameter I1 = 0 breaks the rule I1 > 0 (I1 was not given: it defaults to 235/625 m R^2)",
         );
         assert_usage_error(
             &dir,
             &[figure, "--param", "m=x"],
             "the value of m is not a number",
         );
-        assert_usage_error(&dir, &[figure, "--param", "I1=5e-6"], "pass --lambda");
         assert_usage_error(
             &dir,
             &[figure, "--lambda", "-1"],
@@ -274,6 +346,24 @@ fn bad_input_is_a_usage_error() {
         );
         assert_usage_error(&dir, &[figure, "--bogus"], "--bogus");
     }
+    // gamma > 1 + alpha: the surface has no default lambda, the potential
+    // no inversion to draw
+    assert_usage_error(
+        &dir,
+        &["surface", "--param", "I1=5e-6"],
+        "no threshold of lambda: 1 + alpha - gamma",
+    );
+    assert_usage_error(&dir, &["surface", "--param", "I1=5e-6"], "pass --lambda");
+    for lambda in [&[][..], &["--lambda", "1e-5"]] {
+        let mut args = vec!["potential", "--param", "I1=5e-6"];
+        args.extend(lambda);
+        assert_usage_error(
+            &dir,
+            &args,
+            "tt potential: this top cannot invert: gamma = I1/I3 = 1.5625 is outside \
+             (1 - alpha, 1 + alpha) = (0.7000, 1.3000): the figure is the potential along an inversion",
+        );
+    }
     assert_usage_error(&dir, &["potential", "--curves", "1"], "--curves");
     assert_usage_error(&dir, &["potential", "--curves", "100"], "--curves");
     let written: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
@@ -281,9 +371,151 @@ fn bad_input_is_a_usage_error() {
 }
 
 #[test]
+fn parameters_that_make_no_rigid_body_are_refused_as_by_simulate() {
+    let dir = temp_dir("rules");
+    for figure in ["surface", "potential"] {
+        // I3 > 2 I1: no rigid body has these moments of inertia
+        assert_usage_error(
+            &dir,
+            &[figure, "--param", "I3=1"],
+            &format!(
+                "tt {figure}: bad parameters: the parameter I3 = 1 breaks the rule I3 <= 2*I1 \
+                 (the moments of inertia of a rigid body obey the triangle inequality)"
+            ),
+        );
+        // mu plays no part in the figures, but a negative one makes no top
+        assert_usage_error(
+            &dir,
+            &[figure, "--param", "mu=-0.1"],
+            &format!(
+                "tt {figure}: bad parameters: the parameter mu = -0.1 breaks the rule mu >= 0"
+            ),
+        );
+        // a given I1 that the defaulted I3 breaks
+        assert_usage_error(
+            &dir,
+            &[figure, "--param", "I1=1e-7"],
+            "breaks the rule I3 <= 2*I1 (the moments of inertia of a rigid body obey the triangle inequality) \
+             (I3 was not given: it defaults to 2/5 m R^2)",
+        );
+    }
+    // the same words as tt simulate's
+    let simulate = tt_in(&dir, &["simulate", "--param", "I3=1", "--t-end", "0.001"]);
+    assert_eq!(simulate.status.code(), Some(2));
+    let surface = tt_in(&dir, &["surface", "--param", "I3=1"]);
+    assert_eq!(
+        stderr(&simulate).replace("tt simulate:", ""),
+        stderr(&surface).replace("tt surface:", "")
+    );
+    assert_eq!(names(&dir), Vec::<String>::new());
+}
+
+#[test]
+fn alpha_zero_has_no_inversion() {
+    let dir = temp_dir("alpha0");
+    // no threshold, so no default lambda
+    assert_usage_error(
+        &dir,
+        &["surface", "--param", "alpha=0"],
+        "tt surface: no threshold of lambda: alpha = 0 puts the centre of mass at the centre of the sphere, \
+         where the upright and the inverted spinning positions are mirror images \
+         and no spin makes the inverted one the only stable one; pass --lambda VALUE",
+    );
+    // the potential has no inversion to follow, with or without --lambda
+    for lambda in [&[][..], &["--lambda", "2e-5"]] {
+        let mut args = vec!["potential", "--param", "alpha=0"];
+        args.extend(lambda);
+        assert_usage_error(
+            &dir,
+            &args,
+            "tt potential: this top cannot invert: with alpha = 0 the centre of mass is at the centre of the sphere \
+             and the interval (1 - alpha, 1 + alpha) where gamma = I1/I3 must lie is empty",
+        );
+    }
+    assert_eq!(names(&dir), Vec::<String>::new());
+    // the surface at a given lambda: drawn, symmetric, without an inversion, and said so
+    let output = tt_in(&dir, &["surface", "--param", "alpha=0", "--lambda", "2e-5"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(
+        stderr(&output).starts_with("tt surface: note: this top cannot invert: with alpha = 0"),
+        "{}",
+        stderr(&output)
+    );
+    assert!(stderr(&output).contains("drawn, without an inversion"));
+    let svg = std::fs::read_to_string(dir.join("surface.svg")).expect("surface.svg");
+    assert!(!svg.contains("inversion at lambda"));
+    assert!(!svg.contains("lambda_thres"));
+    let (low, high) = min_max(&ticks(&texts(&svg), "middle"));
+    assert!(
+        low < 0.0 && high > 0.0 && close(-low, high),
+        "D ticks [{low}, {high}]"
+    );
+    let summary = String::from_utf8_lossy(&output.stdout);
+    assert!(summary.contains("no inversion marked"), "{summary}");
+    assert!(summary.contains("lambda in [0, 2.5000e-5]"), "{summary}");
+}
+
+#[test]
 fn an_unwritable_output_is_an_io_error() {
     let dir = temp_dir("io");
-    let output = tt_in(&dir, &["surface", "--output", "no/such/dir/surface.svg"]);
-    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
-    assert!(!stderr(&output).contains("panicked"));
+    std::fs::create_dir(dir.join("folder.svg")).unwrap();
+    let missing = dir.join("no/such/dir/figure.svg");
+    for figure in ["surface", "potential"] {
+        assert_error(
+            &dir,
+            &[figure, "--output", missing.to_str().unwrap()],
+            1,
+            &format!(
+                "tt {figure}: cannot write {}: No such file or directory (os error 2)",
+                missing.display()
+            ),
+        );
+        assert_error(
+            &dir,
+            &[figure, "--output", "folder.svg"],
+            1,
+            &format!("tt {figure}: cannot write folder.svg: Is a directory (os error 21)"),
+        );
+        // the output is opened before anything is computed: at a lambda
+        // where the figure is not finite, the path is what fails
+        assert_error(
+            &dir,
+            &[
+                figure,
+                "--lambda",
+                "1e300",
+                "--output",
+                missing.to_str().unwrap(),
+            ],
+            1,
+            "cannot write",
+        );
+        // but the arguments are checked first
+        assert_usage_error(
+            &dir,
+            &[figure, "--param", "I3=1", "--output", "folder.svg"],
+            "bad parameters",
+        );
+    }
+    // nothing was left in the folders
+    assert_eq!(names(&dir), ["folder.svg"]);
+    assert!(names(&dir.join("folder.svg")).is_empty());
+}
+
+#[test]
+fn a_failed_figure_leaves_the_old_file_and_no_temporary_one() {
+    let dir = temp_dir("atomic");
+    for figure in ["surface", "potential"] {
+        let path = dir.join(format!("{figure}.svg"));
+        std::fs::write(&path, "old").unwrap();
+        // opened, then the computation fails: not finite at this lambda
+        assert_usage_error(&dir, &[figure, "--lambda", "1e300"], "is not finite");
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "old");
+        // a run that succeeds replaces it whole
+        let output = tt_in(&dir, &[figure]);
+        assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    }
+    assert_eq!(names(&dir), ["potential.svg", "surface.svg"]);
 }

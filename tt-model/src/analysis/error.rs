@@ -23,6 +23,11 @@ pub enum AnalysisError {
         /// `alpha`.
         alpha: f64,
     },
+    /// The threshold does not exist because `alpha = 0`: with the centre of
+    /// mass at the centre of the sphere, the upright and the inverted spinning
+    /// positions are mirror images of each other (`theta -> pi - theta`), so
+    /// no spin makes the inverted one the only stable one (the formula gives 0).
+    NoEccentricity,
 }
 
 impl fmt::Display for AnalysisError {
@@ -37,6 +42,11 @@ impl fmt::Display for AnalysisError {
                 f,
                 "no threshold of lambda: 1 + alpha - gamma = {} <= 0 (gamma = I1/I3 = {gamma}, alpha = {alpha})",
                 1.0 + alpha - gamma
+            ),
+            AnalysisError::NoEccentricity => f.write_str(
+                "no threshold of lambda: alpha = 0 puts the centre of mass at the centre of the sphere, \
+                 where the upright and the inverted spinning positions are mirror images \
+                 and no spin makes the inverted one the only stable one",
             ),
         }
     }

@@ -25,7 +25,10 @@ pub struct Minimum {
 impl TippeTopAnalysis {
     /// The threshold `sqrt(m g R^3 I3 alpha)(1 + alpha)^2 / sqrt(1 + alpha - gamma)`
     /// (kg m^3/s): for `|lambda|` above it, only the inverted spinning position
-    /// `theta = pi` is stable. An error when `1 + alpha - gamma <= 0`.
+    /// `theta = pi` is stable. An error when `1 + alpha - gamma <= 0`, and when
+    /// `alpha = 0` (the paper's model has `0 < alpha < 1`: without eccentricity
+    /// the two spinning positions are mirror images, equally stable at every
+    /// `lambda`, and the formula's 0 would claim the opposite).
     ///
     /// ```
     /// # use tt_model::analysis::TippeTopAnalysis;
@@ -37,8 +40,14 @@ impl TippeTopAnalysis {
     /// let mut flat = top.top();
     /// flat.I1 = 1.4 * flat.I3;           // gamma = 1.4 > 1 + alpha
     /// assert!(TippeTopAnalysis::new(&flat).unwrap().lambda_threshold().is_err());
+    /// let mut centred = top.top();
+    /// centred.alpha = 0.0;
+    /// assert!(TippeTopAnalysis::new(&centred).unwrap().lambda_threshold().is_err());
     /// ```
     pub fn lambda_threshold(&self) -> Result<f64, AnalysisError> {
+        if self.alpha == 0.0 {
+            return Err(AnalysisError::NoEccentricity);
+        }
         let room = 1.0 + self.alpha - self.gamma();
         if room.is_nan() || room <= 0.0 {
             return Err(AnalysisError::NoThreshold {
