@@ -53,16 +53,32 @@ pub enum Command {
     /// to 1.25 times the --lambda of the marked inversion (default 10
     /// lambda_thres). The spinning lines theta = 0 and theta = pi, the
     /// inversion from D_0 to D_1 and lambda_thres are marked. The parameters
-    /// default to the paper's tippe top (mu plays no part). Exits with 2 for
-    /// a bad argument, 1 if the file cannot be written.
+    /// default to the paper's tippe top (mu plays no part) and are checked as
+    /// by tt simulate (m, g, R, I1, I3 > 0, 0 <= alpha < 1, I3 <= 2 I1,
+    /// mu >= 0). Without --lambda, lambda_thres must exist: not for gamma =
+    /// I1/I3 >= 1 + alpha, nor for alpha = 0 (the upright and inverted top are
+    /// mirror images). A top outside 1 - alpha < gamma < 1 + alpha cannot
+    /// invert: its surface is drawn without an inversion, and a note on stderr
+    /// says so; so does one for a --lambda not above lambda_thres, where the
+    /// inversion is marked but not forced. The file is opened before anything
+    /// is computed and written whole or not at all (a temporary file beside
+    /// it, renamed). Exits with 2 for a bad argument, 1 if the file cannot be
+    /// written.
     Surface(SurfaceArgs),
     /// Draw the effective potential V(cos theta, D, lambda) against theta (the paper's Fig. 4) as SVG.
     ///
     /// One curve for each of --curves values of D from D_0 (spinning upright)
     /// to D_1 (spinning inverted) at the Jellett integral --lambda (default 10
     /// lambda_thres), and the path of the minimum of V. The parameters
-    /// default to the paper's tippe top (mu plays no part). Exits with 2 for
-    /// a bad argument, 1 if the file cannot be written.
+    /// default to the paper's tippe top (mu plays no part) and are checked as
+    /// by tt simulate (m, g, R, I1, I3 > 0, 0 <= alpha < 1, I3 <= 2 I1,
+    /// mu >= 0). The figure is the potential along an inversion, so a top
+    /// that cannot invert, outside 1 - alpha < gamma = I1/I3 < 1 + alpha
+    /// (alpha = 0 among them), is refused; a --lambda not above lambda_thres
+    /// is drawn with a note on stderr that this spin does not force the
+    /// inversion. The file is opened before anything is computed and written
+    /// whole or not at all. Exits with 2 for a bad argument, 1 if the file
+    /// cannot be written.
     Potential(PotentialArgs),
 }
 
@@ -75,7 +91,7 @@ pub struct SurfaceArgs {
     /// A tippe top parameter, KEY=VALUE (repeatable; m, g, R, alpha, I1, I3, mu).
     #[arg(long = "param", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub params: Vec<(String, f64)>,
-    /// The Jellett integral of the marked inversion (kg m^3/s; default 10 lambda_thres).
+    /// The Jellett integral of the marked inversion, the lambda axis reaching 1.25 times it (kg m^3/s; default 10 lambda_thres).
     #[arg(long, value_parser = parse_positive, allow_negative_numbers = true)]
     pub lambda: Option<f64>,
 }
