@@ -478,18 +478,14 @@ fn an_unwritable_output_is_an_io_error() {
         );
         // the output is opened before anything is computed: at a lambda
         // where the figure is not finite, the path is what fails
-        assert_error(
-            &dir,
-            &[
-                figure,
-                "--lambda",
-                "1e300",
-                "--output",
-                missing.to_str().unwrap(),
-            ],
-            1,
-            "cannot write",
-        );
+        for path in [missing.to_str().unwrap(), "folder.svg"] {
+            assert_error(
+                &dir,
+                &[figure, "--lambda", "1e300", "--output", path],
+                1,
+                &format!("cannot write {path}"),
+            );
+        }
         // but the arguments are checked first
         assert_usage_error(
             &dir,
@@ -511,11 +507,23 @@ fn a_failed_figure_leaves_the_old_file_and_no_temporary_one() {
         // opened, then the computation fails: not finite at this lambda
         assert_usage_error(&dir, &[figure, "--lambda", "1e300"], "is not finite");
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "old");
-        // a run that succeeds replaces it whole
+        // a run that succeeds replaces it whole, by a rename: a hard link
+        // to the old file (as a reader holding it open) keeps the old content
+        let link = dir.join(format!("{figure}-old.svg"));
+        std::fs::hard_link(&path, &link).unwrap();
         let output = tt_in(&dir, &[figure]);
         assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
         let svg = std::fs::read_to_string(&path).unwrap();
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        assert_eq!(std::fs::read_to_string(&link).unwrap(), "old");
     }
-    assert_eq!(names(&dir), ["potential.svg", "surface.svg"]);
+    assert_eq!(
+        names(&dir),
+        [
+            "potential-old.svg",
+            "potential.svg",
+            "surface-old.svg",
+            "surface.svg"
+        ]
+    );
 }
