@@ -1,42 +1,10 @@
 //! End-to-end tests of `tt simulate`: the real binary, short runs.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
 use serde_json::Value;
 
-/// Runs `tt` with `args`.
-fn tt(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tt"))
-        .args(args)
-        .output()
-        .expect("start tt")
-}
+mod support;
 
-/// A fresh path in a per-test temporary directory.
-fn temp_path(test: &str, file: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tt-simulate-cli-{}-{test}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("create the temporary directory");
-    let path = dir.join(file);
-    let _ = std::fs::remove_file(&path);
-    path
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-/// Asserts a usage error: exit status 2, a message, no panic.
-fn assert_usage_error(output: &Output, expected: &str) {
-    let message = stderr(output);
-    assert_eq!(output.status.code(), Some(2), "{message}");
-    assert!(message.contains(expected), "{message}");
-    assert!(!message.contains("panicked"), "{message}");
-}
+use support::{assert_usage_error, stderr, stdout, temp_path, tt};
 
 const HEADER: &str = "t,theta,theta_dot,phi_dot,omega3,nu_x,nu_y,g_n,energy,jellett";
 

@@ -1,0 +1,302 @@
+//! End-to-end tests of what makes a `tt simulate` result trustworthy: a run
+//! the monitors reject does not exit 0, inputs double precision cannot serve
+//! are refused, no false stop, no NaN written as data, the first and last
+//! rows are the given and the final state, outputs are created before the
+//! run, and an interrupted run keeps what it computed.
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use serde_json::Value;
+
+mod support;
+
+use support::{assert_usage_error, stderr, stdout, temp_path, tt};
+
+/// Every field of the CSV at `path` is empty or a finite number, every row
+/// as wide as the header; the rows.
+fn finite_rows(path: &Path) -> Vec<Vec<String>> {
+    let text = std::fs::read_to_string(path).expect("the CSV was written");
+    let mut lines = text.lines();
+    let header = lines.next().expect("a header");
+    let width = header.split(',').count();
+    lines
+        .map(|line| {
+            let fields: Vec<String> = line.split(',').map(String::from).collect();
+            assert_eq!(fields.len(), width, "{line}");
+            for field in fields.iter().filter(|f| !f.is_empty()) {
+                let value: f64 = field.parse().unwrap_or_else(|_| panic!("{field:?} in {line}"));
+                assert!(value.is_finite(), "{line}");
+            }
+            fields
+        })
+        .collect()
+}
+
+/// The index of column `name` in the CSV at `path`.
+fn column(path: &Path, name: &str) -> usize {
+    let text = std::fs::read_to_string(path).unwrap();
+    let header = text.lines().next().unwrap();
+    header.split(',').position(|c| c == name).expect(name)
+}
+
+#[test]
+fn a_run_whose_monitors_fail_exits_with_4_unless_ignored() {
+    // An atol far above the angular momentum's scale (|L| ~ 5e-4): the solver
+    // controls no digit of L, and the Jellett integral drifts.
+    let path = temp_path("untrusted", "run.json");
+    let output = tt(&["simulate", "--atol", "1e-4", "--output", path.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(4), "{}", stderr(&output));
+    assert!(
+        stdout(&output).contains("warning: the Jellett integral drifted"),
+        "{}",
+        stdout(&output)
+    );
+    assert!(stderr(&output).contains("warning:"));
+    let document: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(document["outcome"]["trusted"], Value::Bool(false));
+    assert!(!document["outcome"]["warnings"].as_array().unwrap().is_empty());
+    let output = tt(&["simulate", "--atol", "1e-4", "--ignore-monitors"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(stdout(&output).contains("warning: the Jellett integral drifted"));
+    // the default run is trusted
+    let output = tt(&["simulate", "--t-end", "1"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(!stdout(&output).contains("warning"), "{}", stdout(&output));
+}
+
+#[test]
+fn tolerances_double_precision_cannot_serve_are_refused() {
+    assert_usage_error(
+        &tt(&["simulate", "--rtol", "1e-16"]),
+        "below what double precision can deliver",
+    );
+    assert_usage_error(&tt(&["simulate", "--rtol", "1"]), "must be below 1");
+    assert_usage_error(
+        &tt(&["simulate", "--atol", "10"]),
+        "not smaller than the initial state's scale",
+    );
+    assert_usage_error(
+        &tt(&["simulate", "--t-end", "1", "--dt", "2"]),
+        "longer than the run",
+    );
+    assert_usage_error(&tt(&["simulate", "--t-end", "-1"]), "must be a finite number > 0");
+    assert_usage_error(&tt(&["simulate", "--dt", "-0.5"]), "must be a finite number > 0");
+    // the tightest tolerance allowed runs
+    let output = tt(&["simulate", "--rtol", "1e-14", "--atol", "1e-16", "--t-end", "0.01"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+}
+
+#[test]
+fn a_rejected_trial_step_does_not_stop_a_run() {
+    // Trial steps from these states meet non-finite rates; only accepted
+    // states may stop a run.
+    for flag in [
+        ["--init", "omega3=1.05e4"],
+        ["--init", "omega3=1.2e4"],
+        ["--init", "omega3=1e6"],
+        ["--param", "R=1e-10"],
+    ] {
+        let output = tt(&["simulate", flag[0], flag[1], "--t-end", "0.01"]);
+        assert_eq!(output.status.code(), Some(0), "{flag:?}: {}", stderr(&output));
+        assert!(
+            stdout(&output).contains("stop: the run reached its end time"),
+            "{flag:?}: {}",
+            stdout(&output)
+        );
+        assert!(stdout(&output).contains("final (t = 0.010000 s)"));
+    }
+}
+
+#[test]
+fn no_nan_is_written_where_the_euler_angles_are_singular() {
+    for theta in ["0", "3.14159265"] {
+        let csv = temp_path(&format!("pole-{theta}"), "run.csv");
+        let json = temp_path(&format!("pole-{theta}"), "run.json");
+        for path in [&csv, &json] {
+            let output = tt(&[
+                "simulate",
+                "--init",
+                &format!("theta={theta}"),
+                "--t-end",
+                "0.05",
+                "--output",
+                path.to_str().unwrap(),
+            ]);
+            assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+        }
+        let rows = finite_rows(&csv);
+        assert_eq!(rows.len(), 6);
+        let phi_dot = column(&csv, "phi_dot");
+        let e3_z = column(&csv, "e3_z");
+        // phi_dot is missing after the first row (the given value), e3 is there
+        for row in &rows[1..] {
+            assert_eq!(row[phi_dot], "", "{row:?}");
+            let e3z: f64 = row[e3_z].parse().unwrap();
+            assert!((e3z.abs() - 1.0).abs() < 1e-12, "{row:?}");
+        }
+        let text = std::fs::read_to_string(&json).unwrap();
+        assert!(!text.contains("NaN") && !text.contains("inf"));
+        let document: Value = serde_json::from_str(&text).unwrap();
+        let values = document["samples"]["phi_dot"].as_array().unwrap();
+        assert!(values[1..].iter().all(Value::is_null), "{values:?}");
+    }
+}
+
+#[test]
+fn the_first_row_is_the_state_given_and_the_last_the_final_state() {
+    let path = temp_path("rows", "run.csv");
+    let output = tt(&[
+        "simulate",
+        "--t-end",
+        "0.025",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let rows = finite_rows(&path);
+    let times: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
+    assert_eq!(times, ["0", "0.01", "0.02", "0.025"]);
+    // theta = 0.1 exactly, not its round trip through the vector form
+    assert_eq!(rows[0][1], "0.1");
+    assert_eq!(rows[0][4], "155");
+    assert!(stdout(&output).contains("final (t = 0.025000 s)"));
+}
+
+#[test]
+fn initial_states_outside_the_domain_are_refused_and_leaving_it_stops_the_run() {
+    // the gliding top's centre of mass is above the plane while cos(theta) > 0
+    assert_usage_error(
+        &tt(&["simulate", "--body", "gliding-hst", "--init", "theta=2"]),
+        "the initial state is outside the body's domain",
+    );
+    let output = tt(&[
+        "simulate",
+        "--body",
+        "gliding-hst",
+        "--init",
+        "theta=1.5",
+        "--init",
+        "omega3=0",
+    ]);
+    assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("the centre of mass comes down to the plane"),
+        "{}",
+        stderr(&output)
+    );
+}
+
+#[test]
+fn json_keeps_the_documented_field_order() {
+    let path = temp_path("order", "run.json");
+    let output = tt(&["simulate", "--t-end", "0.02", "--output", path.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let at = |key: &str| {
+        text.find(&format!("\"{key}\":"))
+            .unwrap_or_else(|| panic!("{key}"))
+    };
+    let order = [
+        "body",
+        "parameters",
+        "initial_state",
+        "options",
+        "samples",
+        "outcome",
+        "summary",
+    ];
+    for pair in order.windows(2) {
+        assert!(at(pair[0]) < at(pair[1]), "{pair:?}");
+    }
+    // parameters in the body's order, columns in the CSV's
+    assert!(at("m") < at("g") && at("g") < at("alpha") && at("alpha") < at("I1"));
+    let samples = &text[at("samples")..];
+    let within = |key: &str| samples.find(&format!("\"{key}\":[")).unwrap_or_else(|| panic!("{key}"));
+    assert!(within("t") < within("theta") && within("g_n") < within("energy"));
+}
+
+#[test]
+fn outputs_that_cannot_be_written_are_refused_before_the_run() {
+    for (flag, path) in [
+        ("--output", "/nonexistent/folder/x.csv"),
+        ("--plot", "/nonexistent/folder/x.svg"),
+    ] {
+        let started = Instant::now();
+        let output = tt(&["simulate", "--t-end", "1e4", flag, path]);
+        assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
+        assert!(stderr(&output).contains(path), "{}", stderr(&output));
+        // refused up front: no run of 10^4 s was made
+        assert!(started.elapsed() < Duration::from_secs(20));
+        assert!(stdout(&output).is_empty());
+    }
+    let folder = temp_path("folder", "x.csv");
+    std::fs::create_dir_all(&folder).unwrap();
+    let output = tt(&["simulate", "--output", folder.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
+}
+
+/// Starts a long run writing to `path`, sends `signal` once its file has
+/// samples, and returns the finished process's output.
+fn interrupted(signal: &str, path: &Path) -> std::process::Output {
+    let child = Command::new(env!("CARGO_BIN_EXE_tt"))
+        .args(["simulate", "--t-end", "1e5", "--output", path.to_str().unwrap()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start tt");
+    // wait for the temporary file beside the output to grow (a CSV), or
+    // for a while (the JSON columns are spilled to unnamed files)
+    let folder = path.parent().unwrap();
+    let started = Instant::now();
+    loop {
+        let written: u64 = std::fs::read_dir(folder)
+            .unwrap()
+            .filter_map(|e| e.ok()?.metadata().ok())
+            .map(|m| m.len())
+            .sum();
+        if written > 100_000 || started.elapsed() > Duration::from_secs(3) {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert!(!path.exists(), "the output appears only when complete");
+    let status = Command::new("kill")
+        .args([signal, &child.id().to_string()])
+        .status()
+        .expect("run kill");
+    assert!(status.success());
+    // the run stops at its next step: a child still running after 20 s
+    // ignored the signal
+    let mut child = child;
+    let started = Instant::now();
+    while child.try_wait().expect("poll tt").is_none() {
+        if started.elapsed() > Duration::from_secs(20) {
+            let _ = child.kill();
+            panic!("tt simulate did not stop after {signal}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    child.wait_with_output().expect("wait for tt")
+}
+
+#[test]
+fn an_interrupted_run_writes_what_it_computed() {
+    let path = temp_path("sigint", "run.csv");
+    let output = interrupted("-INT", &path);
+    assert_eq!(output.status.code(), Some(130), "{}", stderr(&output));
+    assert!(stdout(&output).contains("stop: interrupted at t = "), "{}", stdout(&output));
+    let rows = finite_rows(&path);
+    assert!(rows.len() > 10);
+    let last: f64 = rows.last().unwrap()[0].parse().unwrap();
+    assert!(stdout(&output).contains(&format!("final (t = {last:.6} s)")));
+
+    let path = temp_path("sigterm", "run.json");
+    let output = interrupted("-TERM", &path);
+    assert_eq!(output.status.code(), Some(143), "{}", stderr(&output));
+    let document: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap())
+        .expect("the JSON document parses");
+    assert_eq!(document["outcome"]["stop"], "interrupted");
+    assert!(document["samples"]["t"].as_array().unwrap().len() > 10);
+}
