@@ -19,7 +19,7 @@ use rand::rngs::StdRng;
 use rand::Rng;
 use support::rng;
 use tt_model::simulate::{
-    simulate, EulerForm, Method, Options, Outcome, StopReason, VectorEquations,
+    simulate, EulerForm, InputError, Method, Options, Outcome, StopReason, VectorEquations,
 };
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDiskGliding, GlidingHst, SpinningEgg, TippeTop, VectorForm,
@@ -169,31 +169,43 @@ impl Kind {
             Kind::LiftOff => "lift-off",
             Kind::LiftOffAtStart => "lift-off at t = 0",
             Kind::InvalidModel => "invalid model",
-            Kind::InvalidModelAtStart => "invalid model at t = 0",
+            Kind::InvalidModelAtStart => "refused: g_n not defined at the start",
             Kind::LeftDomain => "left the domain",
-            Kind::LeftDomainAtStart => "outside the domain at t = 0",
+            Kind::LeftDomainAtStart => "refused: outside the domain",
         }
     }
 }
 
 /// Runs with DOP853, and again with Radau5 if DOP853 finds the run stiff (as
 /// a user of `tt simulate --method radau5` would); whether Radau5 was needed.
-fn run_with_fallback(run: impl Fn(Method) -> Outcome) -> (Outcome, bool) {
-    let outcome = run(Method::Dop853);
+/// An initial state outside the domain, or where g_n is not defined, is
+/// refused: the kind of refusal.
+fn run_with_fallback(
+    run: impl Fn(Method) -> Result<Outcome, InputError>,
+) -> Result<(Outcome, bool), Kind> {
+    let refused = |error: InputError| match error {
+        InputError::OutsideDomain { .. } => Kind::LeftDomainAtStart,
+        InputError::UndefinedAtStart { .. } => Kind::InvalidModelAtStart,
+        other => panic!("the options are valid and the state finite: {other}"),
+    };
+    let outcome = run(Method::Dop853).map_err(refused)?;
     if matches!(outcome.stop, StopReason::Stiff { .. }) {
-        (run(Method::Radau5), true)
+        Ok((run(Method::Radau5).map_err(refused)?, true))
     } else {
-        (outcome, false)
+        Ok((outcome, false))
     }
 }
 
 /// Checks one run of a body of weight `weight` (m g) whose contact vector is
 /// at most `contact_length` long; how it ended.
 fn check(what: &str, outcome: &Outcome, weight: f64, contact_length: f64) -> Kind {
-    for sample in outcome.samples.iter().chain([&outcome.last]) {
+    let undefined_at_end = matches!(outcome.stop, StopReason::InvalidModel { .. });
+    for (i, sample) in outcome.samples.iter().enumerate() {
+        // g_n is not defined at the final state where its denominator vanished
+        let last = i + 1 == outcome.samples.len();
         assert!(
             sample.y.iter().all(|v| v.is_finite())
-                && sample.g_n.is_finite()
+                && (sample.g_n.is_finite() || (last && undefined_at_end))
                 && sample.energy.is_finite()
                 && sample.jellett.is_none_or(f64::is_finite),
             "{what}: a sample is not finite: {sample:?}"
@@ -205,9 +217,9 @@ fn check(what: &str, outcome: &Outcome, weight: f64, contact_length: f64) -> Kin
         (StopReason::LiftOff { .. }, false) => Kind::LiftOff,
         (StopReason::LiftOff { .. }, true) => Kind::LiftOffAtStart,
         (StopReason::InvalidModel { .. }, false) => Kind::InvalidModel,
-        (StopReason::InvalidModel { .. }, true) => Kind::InvalidModelAtStart,
+
         (StopReason::LeftDomain { .. }, false) => Kind::LeftDomain,
-        (StopReason::LeftDomain { .. }, true) => Kind::LeftDomainAtStart,
+
         (other, _) => panic!("{what}: the run ended with {}: {other}", other.kind()),
     };
     if let StopReason::LiftOff { t, .. } = outcome.stop {
@@ -258,9 +270,12 @@ fn case(body: usize, seed: u64) -> (Kind, bool) {
         0 => {
             let top = tippe_top(&mut r);
             let y0 = top.euler_to_vector(&spatial_state(&mut r));
-            let (outcome, radau) = run_with_fallback(|method| {
-                simulate(&VectorEquations::new(top), &y0, &options(method)).expect("valid options")
-            });
+            let (outcome, radau) = match run_with_fallback(|method| {
+                simulate(&VectorEquations::new(top), &y0, &options(method))
+            }) {
+                Ok(run) => run,
+                Err(refused) => return (refused, false),
+            };
             let what = format!("tippe top {top:?} from {y0:?}");
             let kind = check(&what, &outcome, top.m * top.g, top.R * (1.0 + top.alpha));
             (kind, radau)
@@ -268,27 +283,36 @@ fn case(body: usize, seed: u64) -> (Kind, bool) {
         1 => {
             let top = gliding_top(&mut r);
             let y0 = top.euler_to_vector(&spatial_state(&mut r));
-            let (outcome, radau) = run_with_fallback(|method| {
-                simulate(&VectorEquations::new(top), &y0, &options(method)).expect("valid options")
-            });
+            let (outcome, radau) = match run_with_fallback(|method| {
+                simulate(&VectorEquations::new(top), &y0, &options(method))
+            }) {
+                Ok(run) => run,
+                Err(refused) => return (refused, false),
+            };
             let what = format!("gliding top {top:?} from {y0:?}");
             (check(&what, &outcome, top.m * top.g, top.l), radau)
         }
         3 => {
             let egg = egg(&mut r);
             let y0 = egg.euler_to_vector(&spatial_state(&mut r));
-            let (outcome, radau) = run_with_fallback(|method| {
-                simulate(&VectorEquations::new(egg), &y0, &options(method)).expect("valid options")
-            });
+            let (outcome, radau) = match run_with_fallback(|method| {
+                simulate(&VectorEquations::new(egg), &y0, &options(method))
+            }) {
+                Ok(run) => run,
+                Err(refused) => return (refused, false),
+            };
             let what = format!("egg {egg:?} from {y0:?}");
             (check(&what, &outcome, egg.m * egg.g, egg.b + egg.h), radau)
         }
         4 => {
             let disk = disk(&mut r);
             let y0 = disk.euler_to_vector(&spatial_state(&mut r));
-            let (outcome, radau) = run_with_fallback(|method| {
-                simulate(&VectorEquations::new(disk), &y0, &options(method)).expect("valid options")
-            });
+            let (outcome, radau) = match run_with_fallback(|method| {
+                simulate(&VectorEquations::new(disk), &y0, &options(method))
+            }) {
+                Ok(run) => run,
+                Err(refused) => return (refused, false),
+            };
             let what = format!("disk {disk:?} from {y0:?}");
             (check(&what, &outcome, disk.m * disk.g, disk.R), radau)
         }
@@ -299,9 +323,12 @@ fn case(body: usize, seed: u64) -> (Kind, bool) {
                 r.random_range(-40.0..40.0),
                 r.random_range(-1.0..1.0),
             ];
-            let (outcome, radau) = run_with_fallback(|method| {
-                simulate(&EulerForm::new(c), &y0, &options(method)).expect("valid options")
-            });
+            let (outcome, radau) = match run_with_fallback(|method| {
+                simulate(&EulerForm::new(c), &y0, &options(method))
+            }) {
+                Ok(run) => run,
+                Err(refused) => return (refused, false),
+            };
             let what = format!("cylinder {c:?} from {y0:?}");
             (
                 check(&what, &outcome, c.m * c.g, c.R * (1.0 + c.alpha)),
