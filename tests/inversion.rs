@@ -244,7 +244,16 @@ fn radau5_agrees_with_dop853_on_a_stiff_run() {
         dt: 0.01,
         ..Options::default()
     };
-    let explicit = run(top, &y0, &short);
+    // The reference: DOP853 converged (rtol 1e-13).
+    let explicit = run(
+        top,
+        &y0,
+        &Options {
+            rtol: 1e-13,
+            atol: 1e-15,
+            ..short
+        },
+    );
     let implicit = run(
         top,
         &y0,
@@ -272,15 +281,15 @@ fn radau5_agrees_with_dop853_on_a_stiff_run() {
                 .fold(1e-3, f64::max)
         })
         .collect();
+    // Within 100 rtol of the reference (1.4e-11 measured; 1e-5 whatever the
+    // tolerance before the workarounds of tt_model::simulate::run).
+    let mut largest: f64 = 0.0;
     for (a, b) in explicit.samples.iter().zip(&implicit.samples) {
         for (i, scale) in scale.iter().enumerate() {
-            // Radau5 of differential-equations 0.7.0 stays near 1e-5 here
-            // whatever the tolerance (40 steps at rtol 1e-10, 51 at 1e-14,
-            // while DOP853 is converged to 1e-12): its error estimate is
-            // optimistic on this problem (docs/integration.md).
             let difference = (a.y[i] - b.y[i]).abs() / scale;
+            largest = largest.max(difference);
             assert!(
-                difference < 5e-5,
+                difference < 1e-10,
                 "t = {}, coordinate {i}: {} vs {} ({difference:e})",
                 a.t,
                 a.y[i],
@@ -288,4 +297,5 @@ fn radau5_agrees_with_dop853_on_a_stiff_run() {
             );
         }
     }
+    eprintln!("largest difference {largest:e}, {:?}", implicit.stats);
 }

@@ -9,9 +9,16 @@ pub enum Method {
     /// its dense output of order 7: the default, for non-stiff runs.
     #[default]
     Dop853,
-    /// Radau IIA of order 5 (implicit, L-stable), for stiff runs (large
-    /// friction): uses [`crate::simulate::Dynamics::jacobian`] when the model
-    /// has one, finite differences otherwise.
+    /// Radau IIA of order 5 (implicit, L-stable; Hairer and Wanner's
+    /// RADAU5 as `differential-equations` 0.7.0 implements it, with the
+    /// settings that work around its defects, see `docs/integration.md`),
+    /// for stiff runs (large friction): uses
+    /// [`crate::simulate::Dynamics::jacobian`] when the model has one, finite
+    /// differences otherwise. Its global error at the samples is within 2 to
+    /// 35 rtol of a converged reference over the default top's first second
+    /// (rtol 1e-6 to 1e-12, atol = rtol / 100), like DOP853's, at 5 to 10
+    /// times DOP853's steps; its dense output is the collocation polynomial
+    /// (order 3).
     Radau5,
 }
 

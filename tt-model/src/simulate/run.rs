@@ -95,14 +95,35 @@ fn run<M: Dynamics + ?Sized, Y: Buffer>(
             solve_ode(&mut method, &system, 0.0, options.t_end, &y0, &mut recorder)
         }
         Method::Radau5 => {
-            // newton_tol 0 selects Hairer's default, max(10 eps / rtol',
-            // min(0.03, sqrt(rtol'))), which follows the tolerance; the
-            // library's own default (3e-3) stops Newton too early for tight
-            // tolerances (errors near 1e-5 at rtol 1e-12).
+            // Three settings work around two defects of Radau5 in
+            // differential-equations 0.7.0 (docs/integration.md):
+            //
+            // - Tolerances per coordinate. `initialize` applies Hairer's
+            //   transformation rtol' = 0.1 rtol^(2/3), atol' = rtol' atol/rtol
+            //   once per coordinate, and a scalar `Tolerance` indexes to the
+            //   same value for every coordinate: with 8 coordinates it is
+            //   applied 8 times and converges to about 1e-3 whatever the
+            //   tolerance asked for (rtol 1e-12 became 4.5e-4). A vector of
+            //   equal tolerances is transformed once per entry, as intended.
+            // - At most 2 Newton iterations. After a step that kept its size
+            //   and its LU factors (Newton contraction theta < 1e-3 and
+            //   h_new / h in (1, 1.2)), the library changes h on the next
+            //   accepted step or rejection without factoring I - h J again,
+            //   so Newton and the error estimate use the matrices of the old
+            //   h; the step size then collapses (StepSizeUnderflow at rtol
+            //   1e-14, or at atol = rtol / 100). The library estimates theta
+            //   only at Newton iterations 2..max_newton_iter - 1, so with 2
+            //   theta keeps its initial 1e-3, that branch is never taken, and
+            //   every step evaluates the Jacobian and factors afresh. The cost
+            //   is more Newton rejections (2 to 3.5 times slower than a fixed
+            //   library would be), not accuracy.
+            // - newton_tol 0 selects Hairer's FNEWT, max(10 eps / rtol',
+            //   min(0.03, sqrt(rtol'))).
             let mut method = ImplicitRungeKutta::<Ordinary, _, f64, Y, 5, 3, 3>::radau5()
-                .rtol(options.rtol)
-                .atol(options.atol)
+                .rtol(vec![options.rtol; y0.as_ref().len()])
+                .atol(vec![options.atol; y0.as_ref().len()])
                 .newton_tol(0.0)
+                .max_newton_iter(2)
                 .max_steps(options.max_steps);
             solve_ode(&mut method, &system, 0.0, options.t_end, &y0, &mut recorder)
         }
@@ -524,11 +545,11 @@ mod tests {
             let outcome = simulate(&Decays, &[1.0; 16], &options).unwrap();
 
             assert_eq!(outcome.stop, StopReason::Completed);
-            // Radau5 of differential-equations 0.7.0 takes 5 steps here
-            // (error 3e-6 at rtol 1e-10): its error control is looser than
-            // DOP853's (docs/integration.md).
+            // Both within rtol (1e-10): 2e-12 measured for DOP853 (5
+            // steps) and 3e-12 for Radau5 (30 steps; 3e-6 in 5 steps before
+            // its tolerances were passed per coordinate, see `run`).
             assert!(
-                (outcome.last.y[15] - (-1f64).exp()).abs() < 1e-5,
+                (outcome.last.y[15] - (-1f64).exp()).abs() < 1e-10,
                 "{method}: {:?} {:?}",
                 outcome.last.y[15],
                 outcome.stats
