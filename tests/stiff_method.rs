@@ -146,9 +146,11 @@ fn check(mu: f64, t_end: f64, reference: &Outcome, until: f64, bound: impl Fn(f6
     }
 }
 
-/// The default top over its first second (2 to 33 rtol measured). Over 12 s
-/// the agreement at the samples is no better than 1e4 to 1e5 rtol for DOP853
-/// and Radau5 alike: the rise amplifies the local errors.
+/// The default top over its first second (2 to 33 rtol measured; DOP853: 3
+/// to 4). Over the whole 12 s the samples during the rise (3 to 6 s) are off
+/// by 6e3 to 2e4 rtol for DOP853 and 3e4 to 3e5 rtol for Radau5 (theta,
+/// omega3 and the gliding velocity relative to their largest values): the
+/// rise amplifies the local errors.
 #[test]
 fn radau5_agrees_with_converged_dop853_on_the_default_top() {
     let reference = reference(paper_top(0.3), 1.0);

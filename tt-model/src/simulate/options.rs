@@ -14,11 +14,11 @@ pub enum Method {
     /// settings that work around its defects, see `docs/integration.md`),
     /// for stiff runs (large friction): uses
     /// [`crate::simulate::Dynamics::jacobian`] when the model has one, finite
-    /// differences otherwise. Its global error at the samples is within 2 to
-    /// 35 rtol of a converged reference over the default top's first second
-    /// (rtol 1e-6 to 1e-12, atol = rtol / 100), like DOP853's, at 5 to 10
-    /// times DOP853's steps; its dense output is the collocation polynomial
-    /// (order 3).
+    /// differences otherwise. Over the default top's first second (rtol
+    /// 1e-6 to 1e-12, atol = rtol / 100) its samples are within 2 to 33 rtol
+    /// of a converged reference (DOP853: 3 to 4 rtol), in 3 to 7 times
+    /// DOP853's steps; its global error goes as rtol^(5/6), and its dense
+    /// output is the collocation polynomial (order 3).
     Radau5,
 }
 
