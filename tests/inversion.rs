@@ -3,7 +3,8 @@
 //! forms, the validity event for large friction, and Radau5 against DOP853.
 
 use tt_model::simulate::{
-    simulate, Dynamics, EulerForm, Method, Options, Outcome, StopReason, VectorEquations,
+    simulate, Dynamics, EulerForm, InputError, Method, Options, Outcome, StopReason,
+    VectorEquations,
 };
 use tt_model::{EulerState, TippeTop, VectorForm};
 
@@ -179,34 +180,25 @@ fn the_default_top_keeps_its_invariants_for_a_second() {
 }
 
 #[test]
-fn large_friction_stops_with_the_validity_message() {
+fn large_friction_at_a_state_where_the_model_is_undefined_is_refused() {
     // mu = 50 s/m with the contact point gliding at 0.1 m/s: the denominator
     // of g_n has the sign opposite to the frictionless one, so the model is
-    // not defined at this state.
+    // not defined at this state, and the run does not start.
     let top = paper_top(50.0);
     let y0 = [0.5, 0.0, 0.0, 155.0, 0.1, 0.0];
     let form = EulerForm::new(top);
-    assert!(form.normal_force_denominator(&y0) > 0.0);
+    let denominator = form.normal_force_denominator(&y0);
+    assert!(denominator > 0.0);
     assert_eq!(form.valid_denominator_sign(&y0), Some(-1.0));
-    let outcome = run(top, &y0, &Options::default());
-    let StopReason::InvalidModel { t, state } = &outcome.stop else {
-        panic!("{:?}", outcome.stop)
-    };
-    assert_eq!(*t, 0.0);
-    assert_eq!(state, &y0);
-    let message = outcome.stop.to_string();
+    let error = simulate(&form, &y0, &Options::default()).unwrap_err();
+    assert_eq!(error, InputError::UndefinedAtStart { denominator });
+    let message = error.to_string();
     assert!(
         message.starts_with(
-            "the model is not defined past t = 0.000000000 s: the denominator of g_n vanishes \
-             (the friction mu is too large for this state)"
-        ),
+            "the equations are not defined at the initial state: the denominator of g_n is"
+        ) && message.ends_with("(the friction mu is too large for this state)"),
         "{message}"
     );
-    // No NaN anywhere in what was kept.
-    for sample in &outcome.samples {
-        assert!(sample.y.iter().all(|v| v.is_finite()));
-        assert!(sample.g_n.is_finite() && sample.energy.is_finite());
-    }
 }
 
 #[test]

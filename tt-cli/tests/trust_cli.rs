@@ -26,7 +26,9 @@ fn finite_rows(path: &Path) -> Vec<Vec<String>> {
             let fields: Vec<String> = line.split(',').map(String::from).collect();
             assert_eq!(fields.len(), width, "{line}");
             for field in fields.iter().filter(|f| !f.is_empty()) {
-                let value: f64 = field.parse().unwrap_or_else(|_| panic!("{field:?} in {line}"));
+                let value: f64 = field
+                    .parse()
+                    .unwrap_or_else(|_| panic!("{field:?} in {line}"));
                 assert!(value.is_finite(), "{line}");
             }
             fields
@@ -46,7 +48,13 @@ fn a_run_whose_monitors_fail_exits_with_4_unless_ignored() {
     // An atol far above the angular momentum's scale (|L| ~ 5e-4): the solver
     // controls no digit of L, and the Jellett integral drifts.
     let path = temp_path("untrusted", "run.json");
-    let output = tt(&["simulate", "--atol", "1e-4", "--output", path.to_str().unwrap()]);
+    let output = tt(&[
+        "simulate",
+        "--atol",
+        "1e-4",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
     assert_eq!(output.status.code(), Some(4), "{}", stderr(&output));
     assert!(
         stdout(&output).contains("warning: the Jellett integral drifted"),
@@ -56,7 +64,10 @@ fn a_run_whose_monitors_fail_exits_with_4_unless_ignored() {
     assert!(stderr(&output).contains("warning:"));
     let document: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     assert_eq!(document["outcome"]["trusted"], Value::Bool(false));
-    assert!(!document["outcome"]["warnings"].as_array().unwrap().is_empty());
+    assert!(!document["outcome"]["warnings"]
+        .as_array()
+        .unwrap()
+        .is_empty());
     let output = tt(&["simulate", "--atol", "1e-4", "--ignore-monitors"]);
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
     assert!(stdout(&output).contains("warning: the Jellett integral drifted"));
@@ -81,10 +92,18 @@ fn tolerances_double_precision_cannot_serve_are_refused() {
         &tt(&["simulate", "--t-end", "1", "--dt", "2"]),
         "longer than the run",
     );
-    assert_usage_error(&tt(&["simulate", "--t-end", "-1"]), "must be a finite number > 0");
-    assert_usage_error(&tt(&["simulate", "--dt", "-0.5"]), "must be a finite number > 0");
+    assert_usage_error(
+        &tt(&["simulate", "--t-end", "-1"]),
+        "must be a finite number > 0",
+    );
+    assert_usage_error(
+        &tt(&["simulate", "--dt", "-0.5"]),
+        "must be a finite number > 0",
+    );
     // the tightest tolerance allowed runs
-    let output = tt(&["simulate", "--rtol", "1e-14", "--atol", "1e-16", "--t-end", "0.01"]);
+    let output = tt(&[
+        "simulate", "--rtol", "1e-14", "--atol", "1e-16", "--t-end", "0.01",
+    ]);
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
 }
 
@@ -99,7 +118,12 @@ fn a_rejected_trial_step_does_not_stop_a_run() {
         ["--param", "R=1e-10"],
     ] {
         let output = tt(&["simulate", flag[0], flag[1], "--t-end", "0.01"]);
-        assert_eq!(output.status.code(), Some(0), "{flag:?}: {}", stderr(&output));
+        assert_eq!(
+            output.status.code(),
+            Some(0),
+            "{flag:?}: {}",
+            stderr(&output)
+        );
         assert!(
             stdout(&output).contains("stop: the run reached its end time"),
             "{flag:?}: {}",
@@ -107,6 +131,29 @@ fn a_rejected_trial_step_does_not_stop_a_run() {
         );
         assert!(stdout(&output).contains("final (t = 0.010000 s)"));
     }
+}
+
+#[test]
+fn rates_too_large_for_the_solvers_own_first_step_still_start_a_run() {
+    // g = 1e150: the weighted norm of the initial rates overflows, and
+    // differential-equations' estimate of the first step comes out as 0
+    // ("Initial step size (0.0) cannot be zero"); ours steps at once.
+    let output = tt(&[
+        "simulate",
+        "--param",
+        "g=1e150",
+        "--t-end",
+        "0.01",
+        "--max-steps",
+        "10000",
+    ]);
+    let summary = stdout(&output);
+    assert!(!summary.contains("solver"), "{summary}");
+    let accepted: usize = summary
+        .split_once(" accepted")
+        .and_then(|(before, _)| before.rsplit_once('(')?.1.parse().ok())
+        .unwrap_or_else(|| panic!("the summary gives the accepted steps: {summary}"));
+    assert!(accepted >= 1, "{summary}");
 }
 
 #[test]
@@ -191,7 +238,13 @@ fn initial_states_outside_the_domain_are_refused_and_leaving_it_stops_the_run() 
 #[test]
 fn json_keeps_the_documented_field_order() {
     let path = temp_path("order", "run.json");
-    let output = tt(&["simulate", "--t-end", "0.02", "--output", path.to_str().unwrap()]);
+    let output = tt(&[
+        "simulate",
+        "--t-end",
+        "0.02",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
     let text = std::fs::read_to_string(&path).unwrap();
     let at = |key: &str| {
@@ -213,7 +266,11 @@ fn json_keeps_the_documented_field_order() {
     // parameters in the body's order, columns in the CSV's
     assert!(at("m") < at("g") && at("g") < at("alpha") && at("alpha") < at("I1"));
     let samples = &text[at("samples")..];
-    let within = |key: &str| samples.find(&format!("\"{key}\":[")).unwrap_or_else(|| panic!("{key}"));
+    let within = |key: &str| {
+        samples
+            .find(&format!("\"{key}\":["))
+            .unwrap_or_else(|| panic!("{key}"))
+    };
     assert!(within("t") < within("theta") && within("g_n") < within("energy"));
 }
 
@@ -241,7 +298,13 @@ fn outputs_that_cannot_be_written_are_refused_before_the_run() {
 /// samples, and returns the finished process's output.
 fn interrupted(signal: &str, path: &Path) -> std::process::Output {
     let child = Command::new(env!("CARGO_BIN_EXE_tt"))
-        .args(["simulate", "--t-end", "1e5", "--output", path.to_str().unwrap()])
+        .args([
+            "simulate",
+            "--t-end",
+            "1e5",
+            "--output",
+            path.to_str().unwrap(),
+        ])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -286,7 +349,11 @@ fn an_interrupted_run_writes_what_it_computed() {
     let path = temp_path("sigint", "run.csv");
     let output = interrupted("-INT", &path);
     assert_eq!(output.status.code(), Some(130), "{}", stderr(&output));
-    assert!(stdout(&output).contains("stop: interrupted at t = "), "{}", stdout(&output));
+    assert!(
+        stdout(&output).contains("stop: interrupted at t = "),
+        "{}",
+        stdout(&output)
+    );
     let rows = finite_rows(&path);
     assert!(rows.len() > 10);
     let last: f64 = rows.last().unwrap()[0].parse().unwrap();

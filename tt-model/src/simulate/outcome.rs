@@ -190,52 +190,68 @@ impl fmt::Display for ShownState<'_> {
 
 impl fmt::Display for StopReason {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let time = self.time().map(ShownTime);
+        let t = time.as_ref().map_or(String::new(), ToString::to_string);
         match self {
             StopReason::Completed => write!(f, "the run reached its end time"),
-            StopReason::LiftOff { t, state } => write!(
+            StopReason::LiftOff { state, .. } => write!(
                 f,
-                "the body leaves the plane at t = {t:.9} s (g_n reaches 0), state {}",
+                "the body leaves the plane at t = {t} s (g_n reaches 0), state {}",
                 ShownState(state)
             ),
-            StopReason::InvalidModel { t, state } => write!(
+            StopReason::InvalidModel { state, .. } => write!(
                 f,
-                "the model is not defined past t = {t:.9} s: the denominator of g_n vanishes \
+                "the model is not defined past t = {t} s: the denominator of g_n vanishes \
                  (the friction mu is too large for this state), state {}",
                 ShownState(state)
             ),
             StopReason::LeftDomain {
-                t,
                 state,
                 condition,
                 failure,
+                ..
             } => write!(
                 f,
-                "{failure} at t = {t:.9} s: the description holds only while {condition}; state {}",
+                "{failure} at t = {t} s: the description holds only while {condition}; state {}",
                 ShownState(state)
             ),
-            StopReason::NonFinite { quantity, t } => {
-                write!(f, "{quantity} is not finite after t = {t:.9} s")
+            StopReason::NonFinite { quantity, .. } => {
+                write!(f, "{quantity} is not finite after t = {t} s")
             }
-            StopReason::StepSizeUnderflow { t, state } => write!(
+            StopReason::StepSizeUnderflow { state, .. } => write!(
                 f,
-                "the step size became too small at t = {t:.9} s (state {}); \
+                "the step size became too small at t = {t} s (state {}); \
                  relax the tolerances or try --method radau5",
                 ShownState(state)
             ),
-            StopReason::Stiff { t } => write!(
+            StopReason::Stiff { .. } => write!(
                 f,
-                "the problem became stiff at t = {t:.9} s; use --method radau5"
+                "the problem became stiff at t = {t} s; use --method radau5"
             ),
-            StopReason::MaxSteps { t } => {
-                write!(
-                    f,
-                    "the run used up its maximum number of steps at t = {t:.9} s"
-                )
+            StopReason::MaxSteps { .. } => write!(
+                f,
+                "the run used up its maximum number of steps at t = {t} s"
+            ),
+            StopReason::Interrupted { .. } => write!(f, "interrupted at t = {t} s"),
+            StopReason::SolverError { message, .. } => {
+                write!(f, "the solver failed after t = {t} s: {message}")
             }
-            StopReason::Interrupted { t } => write!(f, "interrupted at t = {t:.9} s"),
-            StopReason::SolverError { t, message } => {
-                write!(f, "the solver failed after t = {t:.9} s: {message}")
-            }
+        }
+    }
+}
+
+/// A time in a message: nine decimals (`1.500000000`), or six significant
+/// digits with an exponent where nine decimals would show a time after the
+/// start as `0.000000000`.
+struct ShownTime(f64);
+
+impl fmt::Display for ShownTime {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let t = self.0;
+        if t != 0.0 && t.abs() < 1e-6 {
+            write!(f, "{t:.6e}")
+        } else {
+            write!(f, "{t:.9}")
         }
     }
 }
@@ -315,6 +331,11 @@ mod tests {
             .starts_with("the model is not defined past t = 0.250000000 s: the denominator"));
         assert_eq!(invalid.kind(), "invalid_model");
         assert_eq!(invalid.time(), Some(0.25));
+        let early = StopReason::MaxSteps { t: 2.5e-9 };
+        assert_eq!(
+            early.to_string(),
+            "the run used up its maximum number of steps at t = 2.500000e-9 s"
+        );
         assert!(StopReason::Completed.completed());
         assert_eq!(StopReason::Completed.time(), None);
     }

@@ -232,6 +232,7 @@ fn failure<M: Dynamics + ?Sized, Y: Buffer>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::simulate::Sample;
 
     /// The harmonic oscillator x'' = -x, with "energy" (x^2 + v^2) / 2 and
     /// "g_n" = 1 + x / 2 (never 0) as the monitors.
