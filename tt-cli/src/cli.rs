@@ -158,8 +158,9 @@ pub struct SimulateArgs {
     /// The absolute tolerance (below the largest coordinate of the initial state).
     #[arg(long, default_value_t = 1e-12, value_parser = parse_positive, allow_negative_numbers = true)]
     pub atol: f64,
-    /// The output sampling interval (s), at most --t-end; the final state is
-    /// always the last sample, also where --t-end is not a multiple of --dt.
+    /// The output sampling interval (s); the final state is always the last
+    /// sample, also where --t-end is not a multiple of --dt (or is below it:
+    /// the samples are then the initial and the final state).
     #[arg(long, default_value_t = 0.01, value_parser = parse_positive, allow_negative_numbers = true)]
     pub dt: f64,
     /// The integration method.

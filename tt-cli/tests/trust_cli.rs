@@ -89,10 +89,6 @@ fn tolerances_double_precision_cannot_serve_are_refused() {
         "not smaller than the initial state's scale",
     );
     assert_usage_error(
-        &tt(&["simulate", "--t-end", "1", "--dt", "2"]),
-        "longer than the run",
-    );
-    assert_usage_error(
         &tt(&["simulate", "--t-end", "-1"]),
         "must be a finite number > 0",
     );
@@ -209,6 +205,21 @@ fn the_first_row_is_the_state_given_and_the_last_the_final_state() {
     assert_eq!(rows[0][1], "0.1");
     assert_eq!(rows[0][4], "155");
     assert!(stdout(&output).contains("final (t = 0.025000 s)"));
+}
+
+#[test]
+fn a_sampling_interval_longer_than_the_run_gives_the_first_and_final_states() {
+    let path = temp_path("sparse", "run.csv");
+    let output = tt(&[
+        "simulate",
+        "--t-end",
+        "0.002",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let times: Vec<String> = finite_rows(&path).into_iter().map(|r| r[0].clone()).collect();
+    assert_eq!(times, ["0", "2e-3"]); // the shorter form
 }
 
 #[test]

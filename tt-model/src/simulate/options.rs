@@ -82,9 +82,10 @@ pub const MIN_RTOL: f64 = 10.0 * f64::EPSILON;
 
 impl Options {
     /// Checks the options: every number finite and positive, `rtol` in
-    /// `[MIN_RTOL, 1)`, `dt <= t_end` and not too many samples. (The
-    /// absolute tolerance is checked against the initial state by
-    /// [`crate::simulate::simulate`].)
+    /// `[MIN_RTOL, 1)` and not too many samples. (The absolute tolerance is
+    /// checked against the initial state by [`crate::simulate::simulate`].)
+    /// A `dt` longer than the run is allowed: the samples are the initial
+    /// and the final state.
     ///
     /// ```
     /// use tt_model::simulate::{InputError, Options};
@@ -92,7 +93,8 @@ impl Options {
     /// let tight = Options { rtol: 1e-16, ..Options::default() };
     /// assert!(matches!(tight.validate(), Err(InputError::RtolTooSmall { .. })));
     /// let sparse = Options { t_end: 1.0, dt: 2.0, ..Options::default() };
-    /// assert!(matches!(sparse.validate(), Err(InputError::DtLongerThanRun { .. })));
+    /// assert!(sparse.validate().is_ok());
+    /// assert_eq!(sparse.sample_count(), 1); // and the final state
     /// ```
     pub fn validate(&self) -> Result<(), InputError> {
         let positive = [
@@ -111,12 +113,6 @@ impl Options {
         }
         if self.rtol >= 1.0 {
             return Err(InputError::RtolTooLarge { rtol: self.rtol });
-        }
-        if self.dt > self.t_end {
-            return Err(InputError::DtLongerThanRun {
-                dt: self.dt,
-                t_end: self.t_end,
-            });
         }
         if self.t_end / self.dt > MAX_SAMPLES {
             return Err(InputError::TooManySamples {
@@ -171,13 +167,6 @@ pub enum InputError {
     RtolTooLarge {
         /// The relative tolerance.
         rtol: f64,
-    },
-    /// `dt` is longer than the run.
-    DtLongerThanRun {
-        /// The sampling interval.
-        dt: f64,
-        /// The end time.
-        t_end: f64,
     },
     /// `atol` is not smaller than the scale of the initial state (its
     /// largest coordinate): the solver would control no digit of it.
@@ -246,11 +235,6 @@ impl fmt::Display for InputError {
                     "rtol = {rtol:e} must be below 1 (1e-6 to 1e-12 is usual)"
                 )
             }
-            InputError::DtLongerThanRun { dt, t_end } => write!(
-                f,
-                "the sampling interval dt = {dt} s is longer than the run (t_end = {t_end} s); \
-                 use dt <= t_end"
-            ),
             InputError::AtolTooLarge { atol, scale } => write!(
                 f,
                 "atol = {atol:e} is not smaller than the initial state's scale \
