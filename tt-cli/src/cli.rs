@@ -42,12 +42,19 @@ pub enum Command {
     /// side (theta = 1.4) spun about the vertical at 80 rad/s; the disks are
     /// 4 cm in radius and 100 g, tilted by 1 rad and rolling at omega3 = 20
     /// rad/s. Prints a summary; --output writes the samples (every --dt
-    /// seconds) as CSV or JSON, --plot an SVG. Exits with 0 if the run reached
-    /// --t-end, 3 if it stopped early (the body left the plane, left the
-    /// domain of its description -- a disk landing flat, a gliding top whose
-    /// centre of mass reaches the plane --, the model stopped being defined,
-    /// the solver failed: the samples up to then are still written), 2 for a
-    /// bad argument, 1 for an I/O error.
+    /// seconds, and the final state) as CSV or JSON as they are made, --plot
+    /// an SVG; both files are created before the run and appear under their
+    /// names only when complete. Exits with 0 if the run reached --t-end and
+    /// its monitors agree with the tolerance, 4 if they do not (the Jellett
+    /// integral drifted, the energy rose, |e3| left 1: the result cannot be
+    /// trusted; 0 with --ignore-monitors), 3 if it stopped early (the body
+    /// left the plane, left the domain of its description -- a disk landing
+    /// flat, a gliding top whose centre of mass reaches the plane --, the
+    /// model stopped being defined, the solver failed: the samples up to then
+    /// are still written), 2 for a bad argument (also an initial state outside
+    /// the body's domain), 1 if an output cannot be written, 130 / 143 after
+    /// SIGINT / SIGTERM (the run stops at its next step and what it computed
+    /// is written).
     Simulate(SimulateArgs),
     /// Draw the minimal surface F(D, lambda) of the tippe top (the paper's Fig. 3) as SVG.
     ///

@@ -218,7 +218,10 @@ fn a_sampling_interval_longer_than_the_run_gives_the_first_and_final_states() {
         path.to_str().unwrap(),
     ]);
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
-    let times: Vec<String> = finite_rows(&path).into_iter().map(|r| r[0].clone()).collect();
+    let times: Vec<String> = finite_rows(&path)
+        .into_iter()
+        .map(|r| r[0].clone())
+        .collect();
     assert_eq!(times, ["0", "2e-3"]); // the shorter form
 }
 

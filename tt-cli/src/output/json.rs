@@ -132,7 +132,7 @@ impl JsonWriter {
             .raw("options", &options)
             .end();
         // the head without its closing brace, then the samples
-        out.write_all(head[..head.len() - 1].as_bytes())?;
+        out.write_all(&head.as_bytes()[..head.len() - 1])?;
         out.write_all(b",\"samples\":{")?;
         for (i, spill) in self.spills.into_iter().enumerate() {
             if i > 0 {
@@ -150,7 +150,7 @@ impl JsonWriter {
             .raw("summary", &summary(simulation))
             .end();
         out.write_all(b",")?;
-        out.write_all(tail[1..].as_bytes())?;
+        out.write_all(&tail.as_bytes()[1..])?;
         out.write_all(b"\n")?;
         out.flush()
     }

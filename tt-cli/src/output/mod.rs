@@ -1,5 +1,5 @@
 //! The outputs of `tt simulate`: the samples as CSV ([`csv`]) or JSON
-//! ([`json`]), written as they are made, and the summary ([`summary`]).
+//! ([`json`]), written as they are made, and the summary ([`mod@summary`]).
 //!
 //! Every number is written in its shortest round-trip form ([`number`]); a
 //! value that does not exist at a sample (the Jellett integral of a body

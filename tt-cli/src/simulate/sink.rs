@@ -41,6 +41,8 @@ pub struct Sink<'a> {
     pub plot: Vec<Sample>,
     stride: usize,
     seen: usize,
+    /// The index of the next sample kept for the plot.
+    next_kept: usize,
     progress: Progress,
     /// The initial Euler coordinates as given (slot in `Sample::euler`,
     /// value), written in the first row instead of their round trip through
@@ -64,6 +66,7 @@ impl<'a> Sink<'a> {
             plot: Vec::with_capacity(count.min(PLOT_POINTS) + 2),
             stride: count.div_ceil(PLOT_POINTS).max(1),
             seen: 0,
+            next_kept: 0,
             progress: Progress::new(count),
             initial_euler,
             interrupted,
@@ -87,8 +90,9 @@ impl<'a> Sink<'a> {
                 }
             }
         }
-        if self.seen % self.stride == 0 {
+        if self.seen == self.next_kept {
             self.plot.push(sample.clone());
+            self.next_kept += self.stride;
         }
         self.seen += 1;
         self.progress.update();

@@ -111,7 +111,7 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
         let mut euler = self.body.vector_to_euler(y);
         let norm = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5]).sqrt();
         let sin_theta = (y[3] * y[3] + y[4] * y[4]).sqrt() / norm;
-        if !(sin_theta >= AXIS_VERTICAL_SIN_THETA) {
+        if sin_theta.is_nan() || sin_theta < AXIS_VERTICAL_SIN_THETA {
             euler[2] = f64::NAN;
         }
         euler
