@@ -44,6 +44,7 @@ pub mod mechanics;
 pub mod model;
 pub mod poly;
 pub mod rational;
+pub mod reduction;
 pub mod sample;
 pub mod shape;
 pub mod solve;
