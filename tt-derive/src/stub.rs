@@ -214,6 +214,7 @@ pub fn items(input: &DeriveInput) -> TokenStream {
             const RATES: &'static [&'static str] = &[];
             const OUTPUTS: &'static [&'static str] = &[];
             fn from_parameters(values: &[f64]) -> ::core::result::Result<Self, ::tt_model::ParameterError> { #never }
+            fn from_parameters_unchecked(values: &[f64]) -> ::core::result::Result<Self, ::tt_model::ParameterError> { #never }
             fn parameters(&self) -> ::std::vec::Vec<f64> { #never }
             fn prepare(&self) -> #prepared { #never }
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) { #never }

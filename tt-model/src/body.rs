@@ -26,8 +26,14 @@ pub trait ContactBody: Sized {
     const OUTPUTS: &'static [&'static str];
 
     /// Builds the body from parameter values given in the order of
-    /// [`ContactBody::PARAMETERS`].
+    /// [`ContactBody::PARAMETERS`], checking the body's rules.
     fn from_parameters(values: &[f64]) -> Result<Self, ParameterError>;
+
+    /// Builds the body from parameter values without checking the rules
+    /// (only their number): for formal limits that leave the physical range,
+    /// such as the tippe top's `alpha = -l / R` in [`crate::limit`]. Its
+    /// equations hold as algebra, not necessarily for a physical body.
+    fn from_parameters_unchecked(values: &[f64]) -> Result<Self, ParameterError>;
 
     /// The parameter values in the order of [`ContactBody::PARAMETERS`].
     fn parameters(&self) -> Vec<f64>;

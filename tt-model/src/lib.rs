@@ -21,6 +21,7 @@ extern crate self as tt_model;
 pub mod analysis;
 mod bodies;
 mod body;
+pub mod limit;
 pub mod simulate;
 mod state;
 

@@ -7,6 +7,8 @@
 use std::collections::BTreeMap;
 use std::fmt;
 
+use num_traits::Signed;
+
 use crate::aux::{Aux, AuxKind};
 use crate::expr::Expr;
 use crate::mechanics::{Derivation, DerivedQuantity};
@@ -257,14 +259,22 @@ impl Report {
 
 impl fmt::Display for Report {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let verdict = if self.holds() { "holds" } else { "does NOT hold" };
+        let verdict = if self.holds() {
+            "holds"
+        } else {
+            "does NOT hold"
+        };
         write!(f, "the reduction {verdict}")?;
         match self.order() {
             Some(k) => writeln!(f, "; the error is of order {k}")?,
             None => writeln!(f, " exactly")?,
         }
         for c in &self.comparisons {
-            let what = if c.shared { "" } else { " (dropped: must vanish)" };
+            let what = if c.shared {
+                ""
+            } else {
+                " (dropped: must vanish)"
+            };
             let order = c
                 .order
                 .map_or("exact".to_string(), |k| format!("O(small^{k})"));
@@ -318,9 +328,23 @@ fn shown(f: &RationalFn) -> String {
     }
 }
 
+/// The positive square root of `p` where it is `m^2` or `m^2 sin(theta)^2`
+/// for a monomial `m` of parameters (positive) with a positive coefficient:
+/// sin(theta) >= 0 for theta in [0, pi]. (The normal form writes sin^2 as
+/// 1 - cos^2, so the second is recognised by its value at cos = 0.)
+fn positive_sqrt(p: &Poly) -> Option<Poly> {
+    if let Some(root) = monomial_sqrt(p) {
+        return Some(root);
+    }
+    let at_cos_zero = RationalFn::substitute(p, &|v| {
+        (*v == Var::Cos).then(|| RationalFn::poly(Poly::zero()))
+    });
+    let root = &monomial_sqrt(&at_cos_zero.num)? * &Poly::var(Var::Sin);
+    (&root * &root == *p).then_some(root)
+}
+
 /// The square root of `p` where it is a monomial with a positive perfect
-/// square coefficient and even exponents of parameters (positive) and of
-/// sin(theta) (>= 0 for theta in [0, pi]), so that the positive root is known.
+/// square coefficient and even exponents of parameters (positive).
 fn monomial_sqrt(p: &Poly) -> Option<Poly> {
     let mut terms = p.terms();
     let (m, c) = terms.next()?;
@@ -334,7 +358,7 @@ fn monomial_sqrt(p: &Poly) -> Option<Poly> {
     }
     let mut root = Poly::constant(crate::poly::Coeff::new(rn, rd));
     for (v, e) in m.factors() {
-        let allowed = matches!(v, Var::Param(_) | Var::Reciprocal(_) | Var::Sin);
+        let allowed = matches!(v, Var::Param(_) | Var::Reciprocal(_));
         if !allowed || e % 2 != 0 {
             return None;
         }
@@ -353,16 +377,15 @@ struct Replacement {
     zero: Vec<Coord>,
     /// Auxiliary index to its value, where its argument became a perfect square.
     aux: BTreeMap<u16, RationalFn>,
+    /// Auxiliary index to why it cannot be eliminated.
+    blocked: BTreeMap<u16, String>,
 }
 
 impl Replacement {
     fn value(&self, v: &Var) -> Option<RationalFn> {
         match v {
             Var::Param(p) => self.params.get(&**p).cloned().map(RationalFn::poly),
-            Var::Reciprocal(p) => self
-                .params
-                .get(&**p)
-                .map(|value| RationalFn::new(Poly::one(), value.clone())),
+            Var::Reciprocal(p) => self.params.get(&**p).map(|value| reciprocal(value)),
             Var::State(c) if self.zero.contains(c) => Some(RationalFn::poly(Poly::zero())),
             Var::Aux(k) => self.aux.get(k).cloned(),
             _ => None,
@@ -371,10 +394,72 @@ impl Replacement {
 
     fn apply(&self, f: &RationalFn) -> RationalFn {
         let map = |v: &Var| self.value(v);
-        let num = RationalFn::substitute(&f.num, &map);
-        let den = RationalFn::substitute(&f.den, &map);
+        let num = substitute(&f.num, &map);
+        let den = substitute(&f.den, &map);
         RationalFn::new(&num.num * &den.den, &num.den * &den.num)
     }
+}
+
+/// `1 / value`, a polynomial where `value` is a one-term polynomial of
+/// parameters (their reciprocals are variables of the normal form).
+fn reciprocal(value: &Poly) -> RationalFn {
+    match value.parameter_reciprocal() {
+        Some(r) => RationalFn::poly(r),
+        None => RationalFn::new(Poly::one(), value.clone()),
+    }
+}
+
+/// `p` with the variables `map` gives replaced: as a polynomial where every
+/// replacement is one (fast), else term by term over the product of the
+/// distinct denominators.
+fn substitute(p: &Poly, map: &dyn Fn(&Var) -> Option<RationalFn>) -> RationalFn {
+    let polynomial = p
+        .vars()
+        .iter()
+        .all(|v| map(v).is_none_or(|r| r.den == Poly::one()));
+    if polynomial {
+        return RationalFn::substitute(p, map);
+    }
+    // each variable's replacement num / den; a term's denominator is a
+    // product of powers of the distinct dens: collect the largest power of
+    // each, and write every term over that common denominator
+    let vars: Vec<Var> = p.vars().into_iter().collect();
+    let values: Vec<(Var, RationalFn)> = vars
+        .iter()
+        .map(|v| {
+            (
+                v.clone(),
+                map(v).unwrap_or_else(|| RationalFn::poly(Poly::var(v.clone()))),
+            )
+        })
+        .collect();
+    let mut power: BTreeMap<usize, u32> = BTreeMap::new();
+    for (m, _) in p.terms() {
+        for (i, (v, _)) in values.iter().enumerate() {
+            let e = m.degree_in(v);
+            let slot = power.entry(i).or_default();
+            *slot = (*slot).max(e);
+        }
+    }
+    let mut den = Poly::one();
+    for (&i, &e) in &power {
+        if values[i].1.den != Poly::one() {
+            den = &den * &values[i].1.den.pow(e);
+        }
+    }
+    let mut num = Poly::zero();
+    for (m, c) in p.terms() {
+        let mut term = Poly::constant(c.clone());
+        for (i, (v, value)) in values.iter().enumerate() {
+            let e = m.degree_in(v);
+            term = &term * &value.num.pow(e);
+            if value.den != Poly::one() {
+                term = &term * &value.den.pow(power[&i] - e);
+            }
+        }
+        num = &num + &term;
+    }
+    RationalFn::new(num, den)
 }
 
 /// A state coordinate by name.
@@ -427,15 +512,17 @@ fn replacement(
     let mut zero = Vec::new();
     for (name, expr) in &statement.values {
         if from_params.contains(name) {
-            let value = scope.scalar(expr, name).map_err(|e| ReductionError::UnknownName {
-                name: expr.to_string(),
-                expected: format!(
-                    "the value of {name} may use the second body's parameters ({}) and the \
+            let value = scope
+                .scalar(expr, name)
+                .map_err(|e| ReductionError::UnknownName {
+                    name: expr.to_string(),
+                    expected: format!(
+                        "the value of {name} may use the second body's parameters ({}) and the \
                      small parameter: {}",
-                    to_params.join(", "),
-                    e.message
-                ),
-            })?;
+                        to_params.join(", "),
+                        e.message
+                    ),
+                })?;
             params.insert(name.clone(), value);
         } else if let Some(c) = coord(name).filter(|c| from.coords.contains(c)) {
             if expr.to_string() != "0" {
@@ -482,78 +569,115 @@ fn replacement(
         params,
         zero,
         aux: BTreeMap::new(),
+        blocked: BTreeMap::new(),
     };
-    auxiliaries(&mut replacement, &from.model.aux, statement)?;
-    if !to.model.aux.is_empty() {
-        return Err(ReductionError::Unsupported(
-            "the second body's description has square roots or quotients (or Coulomb \
-             friction): the exact comparison covers second bodies without them; compare \
-             numerically"
-                .into(),
-        ));
-    }
+    auxiliaries(&mut replacement, &from.model.aux, statement);
     Ok(replacement)
 }
 
 /// Eliminates the first body's auxiliaries (square roots, quotients) whose
-/// argument becomes a perfect square (or a monomial) after the statement; any
-/// other is unsupported.
-fn auxiliaries(
-    replacement: &mut Replacement,
-    aux: &[Aux],
-    statement: &Statement,
-) -> Result<(), ReductionError> {
+/// argument becomes a perfect square (or a monomial) after the statement;
+/// the others are recorded as blocked, an error only for an output that uses
+/// them.
+fn auxiliaries(replacement: &mut Replacement, aux: &[Aux], statement: &Statement) {
     let mut k = 0;
     while k < aux.len() {
         let base = replacement.apply(&RationalFn::poly(aux[k].base.clone()));
         let polynomial = (base.den == Poly::one()).then_some(&base.num);
+        let untouched = base.num == aux[k].base && base.den == Poly::one();
+        let block = |replacement: &mut Replacement, k: usize| {
+            replacement
+                .blocked
+                .insert(k as u16, unsupported(&aux[k], statement));
+        };
+        if untouched
+            && statement
+                .small
+                .as_ref()
+                .is_none_or(|s| !aux[k].base.contains(&Var::param(s)))
+        {
+            // the statement does not reach it: it stays as it is, and the
+            // zero tests reduce it with its relation
+            replacement.blocked.insert(
+                k as u16,
+                format!(
+                    "the first body's {} is left by the statement, and the exact comparison \
+                     compares only bodies without square roots or quotients left; compare \
+                     numerically",
+                    aux[k].meaning
+                ),
+            );
+            k += 1;
+            continue;
+        }
         match aux[k].kind {
             AuxKind::Sqrt => {
-                let Some(root) = polynomial.and_then(monomial_sqrt) else {
-                    return Err(unsupported(&aux[k], statement));
+                let Some(root) = polynomial.and_then(positive_sqrt) else {
+                    block(replacement, k);
+                    if aux.get(k + 1).is_some_and(|a| a.kind == AuxKind::InvSqrt) {
+                        block(replacement, k + 1);
+                        k += 1;
+                    }
+                    k += 1;
+                    continue;
                 };
                 replacement
                     .aux
                     .insert(k as u16, RationalFn::poly(root.clone()));
                 if aux.get(k + 1).is_some_and(|a| a.kind == AuxKind::InvSqrt) {
-                    replacement
-                        .aux
-                        .insert(k as u16 + 1, RationalFn::new(Poly::one(), root));
+                    replacement.aux.insert(k as u16 + 1, reciprocal(&root));
                     k += 1;
                 }
             }
-            AuxKind::InvSqrt => {
-                let Some(root) = polynomial.and_then(monomial_sqrt) else {
-                    return Err(unsupported(&aux[k], statement));
-                };
-                replacement
-                    .aux
-                    .insert(k as u16, RationalFn::new(Poly::one(), root));
-            }
+            AuxKind::InvSqrt => match polynomial.and_then(positive_sqrt) {
+                Some(root) => {
+                    replacement.aux.insert(k as u16, reciprocal(&root));
+                }
+                None => block(replacement, k),
+            },
             AuxKind::Inverse => {
                 if base.num.is_zero() {
-                    return Err(unsupported(&aux[k], statement));
+                    block(replacement, k);
+                } else if base.den == Poly::one() {
+                    replacement.aux.insert(k as u16, reciprocal(&base.num));
+                } else {
+                    replacement
+                        .aux
+                        .insert(k as u16, RationalFn::new(base.den, base.num));
                 }
-                replacement
-                    .aux
-                    .insert(k as u16, RationalFn::new(base.den, base.num));
             }
         }
         k += 1;
     }
-    Ok(())
 }
 
-fn unsupported(aux: &Aux, statement: &Statement) -> ReductionError {
-    let small = statement
-        .small
-        .as_ref()
-        .map_or(String::new(), |s| format!(" or in {s} -> 0"));
-    ReductionError::Unsupported(format!(
-        "the first body's {} (of {}) does not become a perfect square after the \
-         statement{small}: the exact comparison cannot take its root; compare numerically",
+/// Why auxiliary `aux` cannot be eliminated.
+fn unsupported(aux: &Aux, statement: &Statement) -> String {
+    let small = match &statement.small {
+        Some(s) if aux.base.contains(&Var::param(s)) => {
+            format!(", and its argument depends on the small parameter {s}")
+        }
+        _ => String::new(),
+    };
+    format!(
+        "the first body's {} ({}) is not a perfect square after the statement{small}: \
+         the exact comparison cannot take its root; compare numerically \
+         (tt_model::limit::verify_numerically)",
         aux.meaning, aux.base
-    ))
+    )
+}
+
+/// The auxiliaries `f` uses.
+fn aux_used(f: &RationalFn) -> Vec<u16> {
+    f.num
+        .vars()
+        .into_iter()
+        .chain(f.den.vars())
+        .filter_map(|v| match v {
+            Var::Aux(k) => Some(k),
+            _ => None,
+        })
+        .collect()
 }
 
 /// Compares one output: `mine` of the first body (after the replacement)
@@ -567,6 +691,22 @@ fn compare_one(
 ) -> Result<Comparison, ReductionError> {
     let zero = RationalFn::poly(Poly::zero());
     let expected = theirs.unwrap_or(&zero);
+    if let Some(k) = aux_used(mine)
+        .into_iter()
+        .find(|k| replacement.blocked.contains_key(k))
+    {
+        return Err(ReductionError::Unsupported(format!(
+            "{name}: {}",
+            replacement.blocked[&k]
+        )));
+    }
+    if !aux_used(expected).is_empty() {
+        return Err(ReductionError::Unsupported(format!(
+            "{name}: the second body's {name} has square roots or quotients (or Coulomb \
+             friction); the exact comparison covers second bodies without them; compare \
+             numerically (tt_model::limit::verify_numerically)"
+        )));
+    }
     let replaced = replacement.apply(mine);
     let (limit, order) = match small {
         None => (replaced.clone(), None),
@@ -614,8 +754,17 @@ pub fn compare(
     let replacement = replacement(statement, from, to)?;
     let small = statement.small.as_deref();
     let mut comparisons = Vec::new();
-    let mine = from.solution.rational();
-    let theirs = to.solution.rational();
+    // over one common denominator (the product of the blocks'
+    // determinants): cheap, where the explicit rational functions of bodies
+    // with many blocks are not
+    let over = |d: &Derivation| {
+        let (nums, den) = d.solution.over_common_denominator();
+        nums.into_iter()
+            .map(|n| RationalFn::new(n, den.clone()))
+            .collect::<Vec<_>>()
+    };
+    let mine = over(from);
+    let theirs = over(to);
     for (u, f) in from.solution.unknowns.iter().zip(&mine) {
         let expected = to
             .solution
@@ -634,7 +783,12 @@ pub fn compare(
     for u in &to.solution.unknowns {
         if !from.solution.unknowns.contains(u) {
             return Err(ReductionError::DifferentCoordinates {
-                from: from.solution.unknowns.iter().map(|v| v.to_string()).collect(),
+                from: from
+                    .solution
+                    .unknowns
+                    .iter()
+                    .map(|v| v.to_string())
+                    .collect(),
                 to: to.solution.unknowns.iter().map(|v| v.to_string()).collect(),
             });
         }
@@ -680,7 +834,14 @@ mod tests {
         assert_eq!(s.values.len(), 3);
         assert_eq!(s.small, None);
         assert_eq!(s.values[2].1.to_string(), "-alpha*R");
-        for bad in ["R -> 0, l -> 0", "= 1", "alpha", "x y = 1", "a = 1, a = 2", "a = (1"] {
+        for bad in [
+            "R -> 0, l -> 0",
+            "= 1",
+            "alpha",
+            "x y = 1",
+            "a = 1, a = 2",
+            "a = (1",
+        ] {
             assert!(Statement::parse(bad).is_err(), "{bad}");
         }
         assert_eq!(Statement::parse("").unwrap().values.len(), 0);
@@ -691,11 +852,15 @@ mod tests {
         let r = Poly::param("R");
         let s = Poly::var(Var::Sin);
         let square = &(&(&r * &r) * &(&s * &s)) * &Poly::constant(crate::poly::int(4));
-        assert_eq!(monomial_sqrt(&square), Some(&(&r * &s) * &Poly::constant(crate::poly::int(2))));
-        assert_eq!(monomial_sqrt(&r), None);
-        assert_eq!(monomial_sqrt(&(-&(&r * &r))), None);
+        assert_eq!(
+            positive_sqrt(&square),
+            Some(&(&r * &s) * &Poly::constant(crate::poly::int(2)))
+        );
+        assert_eq!(positive_sqrt(&(&r * &r)), Some(r.clone()));
+        assert_eq!(positive_sqrt(&r), None);
+        assert_eq!(positive_sqrt(&(-&(&r * &r))), None);
         let c = Poly::var(Var::Cos);
-        assert_eq!(monomial_sqrt(&(&c * &c)), None); // cos(theta) has no sign
+        assert_eq!(positive_sqrt(&(&c * &c)), None); // cos(theta) has no sign
     }
 
     #[test]

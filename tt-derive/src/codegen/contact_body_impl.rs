@@ -14,7 +14,7 @@ pub(crate) fn contact_body_impl(ctx: &BodyContext<'_>) -> TokenStream {
     let fields = ctx.fields;
     let field_names: Vec<String> = fields.iter().map(|f| f.to_string()).collect();
     let n_params = fields.len();
-    let indices = 0..n_params;
+    let indices: Vec<usize> = (0..n_params).collect();
     let state_names = d.state_names();
     let dim = state_names.len();
     let rate_names: Vec<String> = std::iter::once("theta_dot".to_string())
@@ -61,6 +61,16 @@ pub(crate) fn contact_body_impl(ctx: &BodyContext<'_>) -> TokenStream {
                 let body = Self { #( #fields: values[#indices] ),* };
                 body.validate()?;
                 ::core::result::Result::Ok(body)
+            }
+
+            fn from_parameters_unchecked(values: &[f64]) -> ::core::result::Result<Self, ::tt_model::ParameterError> {
+                if values.len() != #n_params {
+                    return ::core::result::Result::Err(::tt_model::ParameterError::WrongCount {
+                        expected: #n_params,
+                        got: values.len(),
+                    });
+                }
+                ::core::result::Result::Ok(Self { #( #fields: values[#indices] ),* })
             }
 
             fn parameters(&self) -> ::std::vec::Vec<f64> {

@@ -36,6 +36,9 @@ impl ContactBody for Toy {
             }),
         }
     }
+    fn from_parameters_unchecked(values: &[f64]) -> Result<Self, ParameterError> {
+        Self::from_parameters(values)
+    }
     fn parameters(&self) -> Vec<f64> {
         vec![self.a, self.b]
     }
@@ -91,6 +94,9 @@ impl ContactBody for Other {
                 got: values.len(),
             }),
         }
+    }
+    fn from_parameters_unchecked(values: &[f64]) -> Result<Self, ParameterError> {
+        Self::from_parameters(values)
     }
     fn parameters(&self) -> Vec<f64> {
         vec![self.k]
