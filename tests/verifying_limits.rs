@@ -257,3 +257,61 @@ fn statements_that_cannot_be_checked_are_errors_that_say_why() {
         "{numeric}"
     );
 }
+
+#[test]
+#[ignore]
+fn show_reports() {
+    println!(
+        "{}",
+        limit::verify::<TippeTop, GlidingHst>("alpha = -l / R, R -> 0").unwrap()
+    );
+    println!(
+        "{}",
+        limit::verify::<TippeTop, GlidingHst>("alpha = l / R, R -> 0").unwrap()
+    );
+    println!(
+        "{}",
+        limit::verify_numerically::<TippeTop, GlidingHst>(
+            "alpha = -l / R, R -> 0",
+            &gliding_top(),
+            &NumericOptions::default()
+        )
+        .unwrap()
+    );
+    for s in [
+        "beta = -l / R, R -> 0",
+        "R -> 0",
+        "alpha = -l / R^2, R -> 0",
+        "alpha = -k / R, R -> 0",
+    ] {
+        println!(
+            "{s}: {}",
+            limit::verify::<TippeTop, GlidingHst>(s).unwrap_err()
+        );
+    }
+    println!(
+        "{}",
+        limit::verify::<TippeTop, EccentricCylinder>("I1 = I, I3 = I").unwrap_err()
+    );
+    println!(
+        "{}",
+        limit::verify::<SpinningEgg, EulerDiskGliding>("a = R, h = 0, b -> 0").unwrap_err()
+    );
+    let disk = EulerDiskGliding {
+        m: 0.1,
+        g: 9.81,
+        R: 0.04,
+        I1: 4e-5,
+        I3: 8e-5,
+        mu: 0.3,
+    };
+    println!(
+        "{}",
+        limit::verify_numerically::<SpinningEgg, EulerDiskGliding>(
+            "a = R, h = 0, b -> 0",
+            &disk,
+            &NumericOptions::default()
+        )
+        .unwrap()
+    );
+}

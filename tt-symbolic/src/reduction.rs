@@ -229,6 +229,8 @@ pub struct Comparison {
 /// What [`compare`] found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Report {
+    /// The small parameter, if the statement has one.
+    pub small: Option<String>,
     /// Every output compared, in order: the unknowns, the energy, the Jellett
     /// integral, the declared quantities.
     pub comparisons: Vec<Comparison>,
@@ -259,15 +261,26 @@ impl Report {
 
 impl fmt::Display for Report {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let verdict = if self.holds() {
-            "holds"
-        } else {
-            "does NOT hold"
+        let small = self.small.as_deref().unwrap_or("the small parameter");
+        let power = |k: i64| {
+            if k == 1 {
+                format!("O({small})")
+            } else {
+                format!("O({small}^{k})")
+            }
         };
-        write!(f, "the reduction {verdict}")?;
-        match self.order() {
-            Some(k) => writeln!(f, "; the error is of order {k}")?,
-            None => writeln!(f, " exactly")?,
+        if !self.holds() {
+            let n = self.failures().count();
+            let all = self.comparisons.len();
+            writeln!(
+                f,
+                "the reduction does NOT hold: {n} of {all} outputs differ"
+            )?;
+        } else {
+            match self.order() {
+                Some(k) => writeln!(f, "the reduction holds; the error is {}", power(k))?,
+                None => writeln!(f, "the reduction holds exactly")?,
+            }
         }
         for c in &self.comparisons {
             let what = if c.shared {
@@ -275,15 +288,13 @@ impl fmt::Display for Report {
             } else {
                 " (dropped: must vanish)"
             };
-            let order = c
-                .order
-                .map_or("exact".to_string(), |k| format!("O(small^{k})"));
-            let mark = if c.holds { "ok  " } else { "FAIL" };
-            write!(f, "  {mark} {}{what}: {order}", c.name)?;
-            if let Some(d) = &c.difference {
-                write!(f, "; limit - expected = {d}")?;
+            if c.holds {
+                let order = c.order.map_or("exact".to_string(), power);
+                writeln!(f, "  ok   {}{what}: {order}", c.name)?;
+            } else {
+                let d = c.difference.as_deref().unwrap_or("?");
+                writeln!(f, "  FAIL {}{what}: limit - expected = {d}", c.name)?;
             }
-            writeln!(f)?;
         }
         Ok(())
     }
@@ -504,7 +515,7 @@ fn replacement(
     }
     let scope = Scope {
         params: &scope_params,
-        body: "the second body",
+        body: &to.model.name,
         extra: &[],
         roots: None,
     };
@@ -821,7 +832,10 @@ pub fn compare(
             )?);
         }
     }
-    Ok(Report { comparisons })
+    Ok(Report {
+        small: statement.small.clone(),
+        comparisons,
+    })
 }
 
 #[cfg(test)]
