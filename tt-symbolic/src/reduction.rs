@@ -878,6 +878,26 @@ mod tests {
     }
 
     #[test]
+    fn an_output_the_second_body_lacks_must_vanish() {
+        // the bodies of this crate keep their planar motions invariant (their
+        // dropped rates vanish), so the check is exercised here directly
+        let replacement = Replacement {
+            params: BTreeMap::new(),
+            zero: vec![Coord::PhiDot],
+            aux: BTreeMap::new(),
+            blocked: BTreeMap::new(),
+        };
+        let rate = RationalFn::poly(&Poly::var(Var::State(Coord::NuX)) * &Poly::param("mu"));
+        let c = compare_one("nu_y_dot", &rate, None, &replacement, None).unwrap();
+        assert!(!c.shared && !c.holds, "{c:?}");
+        assert_eq!(c.difference.as_deref(), Some("nu_x*mu"));
+        // one that vanishes on the reduced set holds
+        let vanishing = RationalFn::poly(Poly::var(Var::State(Coord::PhiDot)));
+        let c = compare_one("phi_ddot", &vanishing, None, &replacement, None).unwrap();
+        assert!(c.holds, "{c:?}");
+    }
+
+    #[test]
     fn laurent_orders() {
         // alpha R + R^2 with alpha = -l / R: -l + R^2
         let p = &(&Poly::param("l") * &Poly::var(Var::Reciprocal("R".into()))) + &Poly::param("R");
