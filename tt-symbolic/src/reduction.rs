@@ -396,7 +396,7 @@ impl Replacement {
     fn value(&self, v: &Var) -> Option<RationalFn> {
         match v {
             Var::Param(p) => self.params.get(&**p).cloned().map(RationalFn::poly),
-            Var::Reciprocal(p) => self.params.get(&**p).map(|value| reciprocal(value)),
+            Var::Reciprocal(p) => self.params.get(&**p).map(reciprocal),
             Var::State(c) if self.zero.contains(c) => Some(RationalFn::poly(Poly::zero())),
             Var::Aux(k) => self.aux.get(k).cloned(),
             _ => None,
