@@ -32,6 +32,12 @@ pub enum Command {
     /// otherwise whenever tt has answered all the input it has read.
     /// Exits with 2 if any line was bad, 0 otherwise.
     Eval(EvalArgs),
+    /// List the built-in bodies, one line each.
+    Bodies,
+    /// Describe a built-in body: its parameters with defaults and units, its
+    /// state and outputs, what the engine proves conserved, and the
+    /// description it was derived from.
+    Describe(DescribeArgs),
     /// Integrate a body's equations of motion from an initial state.
     ///
     /// The defaults are the paper's tippe top (m = 0.02 kg, R = 0.02 m,
@@ -93,6 +99,14 @@ pub enum Command {
     Potential(PotentialArgs),
 }
 
+/// The arguments of `tt describe`.
+#[derive(Debug, Clone, Args)]
+pub struct DescribeArgs {
+    /// The body.
+    #[arg(long, value_enum)]
+    pub body: BodyName,
+}
+
 /// The arguments of `tt surface`.
 #[derive(Debug, Clone, Args)]
 pub struct SurfaceArgs {
@@ -150,20 +164,22 @@ pub struct SimulateArgs {
     /// The body.
     #[arg(long, value_enum, default_value = "tippe-top")]
     pub body: BodyName,
-    /// A parameter, KEY=VALUE (repeatable; the keys of `tt eval`'s "params").
+    /// A parameter, KEY=VALUE (repeatable; `tt describe --body NAME` lists
+    /// each body's parameters with their defaults and units).
     #[arg(long = "param", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub params: Vec<(String, f64)>,
-    /// An initial coordinate, KEY=VALUE (repeatable; the keys of `tt eval`'s "state").
+    /// An initial coordinate, KEY=VALUE (repeatable; `tt describe --body NAME`
+    /// lists the state and its defaults).
     #[arg(long = "init", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub init: Vec<(String, f64)>,
     /// The end time (s).
     #[arg(long, default_value_t = 12.0, value_parser = parse_positive, allow_negative_numbers = true)]
     pub t_end: f64,
     /// The relative tolerance (at least 2.2e-15, ten machine epsilons; below 1).
-    #[arg(long, default_value_t = 1e-10, value_parser = parse_positive, allow_negative_numbers = true)]
+    #[arg(long, default_value = "1e-10", value_parser = parse_positive, allow_negative_numbers = true)]
     pub rtol: f64,
     /// The absolute tolerance (below the largest coordinate of the initial state).
-    #[arg(long, default_value_t = 1e-12, value_parser = parse_positive, allow_negative_numbers = true)]
+    #[arg(long, default_value = "1e-12", value_parser = parse_positive, allow_negative_numbers = true)]
     pub atol: f64,
     /// The output sampling interval (s); the final state is always the last
     /// sample, also where --t-end is not a multiple of --dt (or is below it:

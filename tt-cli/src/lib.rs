@@ -2,7 +2,7 @@
 //! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
 //! integration command ([`simulate`], with its [`output`] files and [`plot`]),
 //! the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
-//! sharing [`figures`]), the table of known bodies ([`bodies`]), the check of
+//! sharing [`figures`]), the table of known bodies ([`bodies`]) and their descriptions ([`describe`]), the check of
 //! `tt eval`'s answer format ([`transcript`]) and the files written whole or
 //! not at all ([`atomic_file`]). The binary only parses the
 //! arguments and calls [`run`].
@@ -10,6 +10,7 @@
 pub mod atomic_file;
 pub mod bodies;
 pub mod cli;
+pub mod describe;
 pub mod eval;
 pub mod figures;
 pub mod output;
@@ -28,6 +29,8 @@ use cli::{Cli, Command, EvalArgs};
 pub fn run(cli: Cli) -> ExitCode {
     match cli.command {
         Command::Eval(args) => run_eval(&args),
+        Command::Bodies => print(&describe::bodies()),
+        Command::Describe(args) => print(&describe::describe(args.body)),
         Command::Simulate(args) => simulate::run_simulate(&args),
         Command::Surface(args) => {
             figures::run_figure("surface", || surface::surface_command(&args))
@@ -51,4 +54,10 @@ fn run_eval(args: &EvalArgs) -> ExitCode {
             ExitCode::from(1)
         }
     }
+}
+
+/// Prints `text` on stdout (a closed stdout is not an error): exit status 0.
+fn print(text: &str) -> ExitCode {
+    let _ = io::stdout().lock().write_all(text.as_bytes());
+    ExitCode::SUCCESS
 }

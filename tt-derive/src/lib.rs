@@ -13,10 +13,10 @@
 //! pub struct TippeTop { pub m: f64, pub g: f64, pub R: f64, pub alpha: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
 //! ```
 //!
-//! The macro reads the description ([`mod@parse`]), converts its expressions
-//! for the symbolic engine `tt-symbolic` ([`convert`]), which checks it and
-//! derives and solves the Newton-Euler equations, and emits plain `f64` Rust
-//! ([`codegen`]). Every mistake is a compile error at the offending token. The
+//! The macro reads the description (its module `parse`), converts its
+//! expressions for the symbolic engine `tt-symbolic` (`convert`), which checks
+//! it and derives and solves the Newton-Euler equations, and emits plain `f64`
+//! Rust (`codegen`). Every mistake is a compile error at the offending token. The
 //! syntax is documented in `docs/description.md` of the workspace.
 #![warn(missing_docs)]
 

@@ -5,7 +5,7 @@
 //! when complete; SIGINT and SIGTERM stop the run at its next step and what
 //! was computed is written ([`signals`]).
 
-mod defaults;
+pub(crate) mod defaults;
 mod progress;
 pub mod signals;
 pub mod sink;

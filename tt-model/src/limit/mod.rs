@@ -63,6 +63,30 @@ pub(crate) fn derive<B: ContactBody>() -> Result<Derived, ReductionError> {
     })
 }
 
+/// The quantities the engine proves conserved for `B`, derived from its
+/// description: the Jellett integral where the body has it (named
+/// `jellett`), and the declared quantities marked conserved.
+///
+/// ```
+/// use tt_model::{limit, RollingTippeTop, TippeTop};
+/// assert_eq!(limit::conserved_quantities::<TippeTop>()?, ["jellett"]);
+/// assert!(limit::conserved_quantities::<RollingTippeTop>()?.len() >= 2);
+/// # Ok::<(), tt_model::limit::ReductionError>(())
+/// ```
+pub fn conserved_quantities<B: ContactBody>() -> Result<Vec<String>, ReductionError> {
+    let derived = derive::<B>()?;
+    let mut names = Vec::new();
+    if derived.derivation.jellett.is_some() {
+        names.push("jellett".to_string());
+    }
+    for q in derived.quantities.iter().filter(|q| q.conserved) {
+        if !names.contains(&q.name) {
+            names.push(q.name.clone());
+        }
+    }
+    Ok(names)
+}
+
 /// Proves (or refutes) that `From`, after `statement`, is `To`: derives both
 /// bodies, applies the statement, and compares every solved unknown, g_n,
 /// the energy, the Jellett integral and the declared quantities they share,

@@ -1,0 +1,137 @@
+//! `tt bodies` and `tt describe --body NAME`: what the built-in bodies are,
+//! their parameters with units and defaults, their state and outputs, what
+//! the engine proves conserved, and the description they were derived from.
+
+use clap::ValueEnum;
+use tt_model::ContactBody;
+
+use crate::bodies::BodyName;
+use crate::output::number::shortest;
+use crate::simulate::defaults::{default_initial, default_parameter, values};
+
+/// The SI unit of a parameter of the built-in bodies, by its name.
+fn unit(name: &str) -> &'static str {
+    match name {
+        "m" => "kg",
+        "g" => "m/s^2",
+        "R" | "l" | "a" | "b" | "h" => "m",
+        "alpha" => "1 (the centre of mass is alpha R from the centre)",
+        "I1" | "I3" | "I" => "kg m^2",
+        "mu" => "s/m (viscous: the friction force is -mu g_n v_A)",
+        _ => "",
+    }
+}
+
+/// The one-line description of `body` (its `--body` help).
+fn summary(body: BodyName) -> String {
+    body.to_possible_value()
+        .and_then(|v| v.get_help().map(|h| h.to_string()))
+        .unwrap_or_default()
+}
+
+/// `tt bodies`: one line per built-in body.
+pub fn bodies() -> String {
+    let mut text = String::new();
+    for body in BodyName::ALL {
+        text.push_str(&format!("{:20} {}\n", body.name(), summary(body)));
+    }
+    text.push_str("(tt describe --body NAME for the parameters, state and outputs of one)\n");
+    text
+}
+
+/// `tt describe --body NAME`.
+pub fn describe(body: BodyName) -> String {
+    match body {
+        BodyName::TippeTop => describe_body::<tt_model::TippeTop>(body),
+        BodyName::GlidingHst => describe_body::<tt_model::GlidingHst>(body),
+        BodyName::EccentricCylinder => describe_body::<tt_model::EccentricCylinder>(body),
+        BodyName::RollingTippeTop => describe_body::<tt_model::RollingTippeTop>(body),
+        BodyName::SpinningEgg => describe_body::<tt_model::SpinningEgg>(body),
+        BodyName::EulerDisk => describe_body::<tt_model::EulerDisk>(body),
+        BodyName::EulerDiskGliding => describe_body::<tt_model::EulerDiskGliding>(body),
+    }
+}
+
+/// The description of the body `B` named `body`.
+fn describe_body<B: ContactBody>(body: BodyName) -> String {
+    let mut lines = vec![format!("{}: {}", body.name(), summary(body))];
+    lines.push(String::new());
+    lines.push("parameters (--param KEY=VALUE; the default, the unit):".into());
+    let defaults = values(B::PARAMETERS, &[], "param", body, &|name, given| {
+        default_parameter(body, name, given)
+    })
+    .unwrap_or_default();
+    let width = B::PARAMETERS.iter().map(|p| p.len()).max().unwrap_or(1);
+    for name in B::PARAMETERS {
+        let default = defaults
+            .iter()
+            .find(|(n, _)| n == name)
+            .and_then(|(_, v)| shortest(*v))
+            .unwrap_or_else(|| "-".into());
+        lines.push(format!("  {name:width$}  {default:12}  {}", unit(name)));
+    }
+    lines.push(String::new());
+    let initial = values(B::STATE, &[], "init", body, &|name, given| {
+        Some(default_initial(body, name, given))
+    })
+    .unwrap_or_default();
+    let state: Vec<String> = initial
+        .iter()
+        .map(|(n, v)| format!("{n} = {}", shortest(*v).unwrap_or_default()))
+        .collect();
+    lines.push(format!(
+        "state (--init KEY=VALUE; rad, rad/s, m/s), default: {}",
+        state.join(", ")
+    ));
+    lines.push(format!(
+        "outputs (tt eval, the CSV/JSON of tt simulate): {}",
+        B::OUTPUTS.join(", ")
+    ));
+    lines.push(match tt_model::limit::conserved_quantities::<B>() {
+        Ok(names) if names.is_empty() => "proven conserved: none".into(),
+        Ok(names) => format!(
+            "proven conserved (by the engine, exactly): {}",
+            names.join(", ")
+        ),
+        Err(e) => format!("proven conserved: not derived ({e})"),
+    });
+    lines.push(String::new());
+    lines.push("description (#[body(...)], as the engine read it):".into());
+    for entry in B::description().split("; ") {
+        lines.push(format!("  {entry}"));
+    }
+    let mut text = lines.join("\n");
+    text.push('\n');
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_body_is_listed_and_described() {
+        let list = bodies();
+        for body in BodyName::ALL {
+            assert!(list.contains(body.name()), "{list}");
+            let text = describe(body);
+            assert!(text.starts_with(body.name()), "{text}");
+            assert!(text.contains("parameters"), "{text}");
+            assert!(!text.contains("not derived"), "{text}");
+        }
+    }
+
+    #[test]
+    fn the_tippe_top_shows_its_defaults_units_and_invariants() {
+        let text = describe(BodyName::TippeTop);
+        assert!(text.contains("  mu     0.3 "), "{text}");
+        assert!(text.contains("kg m^2"), "{text}");
+        assert!(text.contains("theta = 0.1"), "{text}");
+        assert!(text.contains("omega3 = 155"), "{text}");
+        assert!(
+            text.contains("proven conserved (by the engine, exactly): jellett"),
+            "{text}"
+        );
+        assert!(text.contains("\n  contact = R*(alpha*e3 - ez)\n"), "{text}");
+    }
+}
