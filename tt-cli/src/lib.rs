@@ -17,6 +17,7 @@ pub mod output;
 pub mod plot;
 pub mod potential;
 pub mod simulate;
+pub mod simulation;
 pub mod surface;
 pub mod transcript;
 

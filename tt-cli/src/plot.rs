@@ -4,7 +4,7 @@
 use plotters::prelude::*;
 use tt_model::simulate::Sample;
 
-use crate::simulate::Simulation;
+use crate::simulation::Simulation;
 
 /// The size of the picture (pixels).
 const SIZE: (u32, u32) = (900, 1200);

@@ -13,7 +13,7 @@ use tt_model::simulate::{Sample, StopReason};
 
 use crate::output::number::shortest;
 use crate::output::{columns, Column, Layout};
-use crate::simulate::Simulation;
+use crate::simulation::Simulation;
 
 /// A JSON object written with its keys in the order they are given.
 ///

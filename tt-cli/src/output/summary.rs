@@ -1,6 +1,6 @@
 //! The human-readable summary printed by `tt simulate`.
 
-use crate::simulate::Simulation;
+use crate::simulation::Simulation;
 
 /// The summary: what was run, the final state, the monitors, the work, why
 /// the run stopped, and a `warning:` line for each monitor showing that the

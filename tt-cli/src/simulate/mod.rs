@@ -16,8 +16,8 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use tt_model::simulate::{
-    simulate_streaming, Dynamics, EulerForm, Method, MonitorWarning, Options, Outcome, Sample,
-    StopReason, VectorEquations,
+    simulate_streaming, Dynamics, EulerForm, Method, Options, Outcome, Sample, StopReason,
+    VectorEquations,
 };
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
@@ -31,6 +31,7 @@ use crate::output::csv::CsvWriter;
 use crate::output::json::JsonWriter;
 use crate::output::{self, Format, Layout};
 use crate::plot;
+pub use crate::simulation::Simulation;
 use defaults::{default_initial, default_parameter, values};
 use sink::{DataWriter, Sink};
 
@@ -40,30 +41,6 @@ pub const EXIT_STOPPED_EARLY: u8 = 3;
 /// Exit status when the run reached `--t-end` but its monitors show that the
 /// result cannot be trusted (unless `--ignore-monitors`).
 pub const EXIT_UNTRUSTED: u8 = 4;
-
-/// A run that was made: what it was made from and its outcome.
-#[derive(Debug, Clone)]
-pub struct Simulation {
-    /// The body's name.
-    pub body: &'static str,
-    /// The parameters, in the body's order.
-    pub parameters: Vec<(&'static str, f64)>,
-    /// The initial state, in the body's order.
-    pub initial: Vec<(&'static str, f64)>,
-    /// The options.
-    pub options: Options,
-    /// The outcome (its `samples` are empty: they were written as they came).
-    pub outcome: Outcome,
-    /// The samples kept for the plot: every one for runs of up to
-    /// [`sink::PLOT_POINTS`] samples, evenly thinned beyond, and the final state.
-    pub plot_samples: Vec<Sample>,
-    /// What the monitors say against the tolerance (empty if the run can be trusted).
-    pub warnings: Vec<MonitorWarning>,
-    /// What the paper's analysis says of this run (for the tippe top: whether it can invert).
-    pub notes: Vec<String>,
-    /// The outputs that could not be written (the run itself is complete).
-    pub output_errors: Vec<String>,
-}
 
 /// Why `tt simulate` could not do its job.
 #[derive(Debug, Clone, PartialEq)]
