@@ -31,6 +31,8 @@ use tt_model::analysis::TippeTopAnalysis;
 use tt_model::{ContactBody, ParameterError, TippeTop};
 
 use crate::atomic_file::AtomicFile;
+use crate::bodies::BodyName;
+use crate::simulate::defaults::{default_parameter, values};
 
 /// Why a figure could not be made.
 #[derive(Debug, Clone, PartialEq)]
@@ -114,31 +116,25 @@ pub fn run_figure(name: &str, command: impl FnOnce() -> Result<Written, FigureEr
 /// assert!(tt::figures::tippe_top(&[("mu".into(), -0.1)]).is_err());
 /// ```
 pub fn tippe_top(params: &[(String, f64)]) -> Result<TippeTop, FigureError> {
-    let names = TippeTop::PARAMETERS;
-    if let Some((key, _)) = params.iter().find(|(k, _)| !names.contains(&k.as_str())) {
-        return Err(FigureError::Usage(format!(
-            "unknown param key {key:?} for tippe-top; expected one of {}",
-            names.join(", ")
-        )));
-    }
+    // the defaults of tt simulate, the paper's top
+    let body = BodyName::TippeTop;
+    let values = values(
+        TippeTop::PARAMETERS,
+        params,
+        "param",
+        body,
+        &|name, given| default_parameter(body, name, given),
+    )
+    .map_err(|e| FigureError::Usage(e.to_string()))?;
+    let numbers: Vec<f64> = values.iter().map(|(_, v)| *v).collect();
+    let top = TippeTop::from_parameters_unchecked(&numbers)
+        .map_err(|e| FigureError::Usage(format!("bad parameters: {e}")))?;
     let given = |name: &str| {
         params
             .iter()
             .rev()
             .find(|(k, _)| k == name)
             .map(|(_, v)| *v)
-    };
-    let paper = TippeTopAnalysis::paper_top();
-    let m = given("m").unwrap_or(paper.m);
-    let r = given("R").unwrap_or(paper.R);
-    let top = TippeTop {
-        m,
-        g: given("g").unwrap_or(paper.g),
-        R: r,
-        alpha: given("alpha").unwrap_or(paper.alpha),
-        I1: given("I1").unwrap_or(235.0 / 625.0 * m * r * r),
-        I3: given("I3").unwrap_or(0.4 * m * r * r),
-        mu: given("mu").unwrap_or(paper.mu),
     };
     top.validate().map_err(|e| {
         // The moments of inertia are the defaults that follow other

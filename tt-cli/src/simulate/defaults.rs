@@ -1,6 +1,8 @@
 //! The defaults of `tt simulate`: each body's parameters and initial state,
 //! and the merging of the `--param` / `--init` values with them.
 
+use tt_model::analysis::{TippeTopAnalysis, PAPER_I1_FRACTION, PAPER_I3_FRACTION};
+
 use crate::bodies::BodyName;
 use crate::simulate::SimulateError;
 
@@ -13,6 +15,8 @@ pub(crate) fn default_parameter(
     given: &dyn Fn(&str) -> f64,
 ) -> Option<f64> {
     let m = || given("m");
+    // the paper's top (tt_model's one copy of its values)
+    let paper = TippeTopAnalysis::paper_top();
     Some(match (body, name) {
         // a uniform prolate spheroid, 2 by 3 cm, of 50 g
         (BodyName::SpinningEgg, "m") => 0.05,
@@ -26,21 +30,25 @@ pub(crate) fn default_parameter(
         (BodyName::EulerDisk | BodyName::EulerDiskGliding, "R") => 0.04,
         (BodyName::EulerDisk | BodyName::EulerDiskGliding, "I1") => 0.25 * m() * given("R").powi(2),
         (BodyName::EulerDisk | BodyName::EulerDiskGliding, "I3") => 0.5 * m() * given("R").powi(2),
-        (_, "m") => 0.02,
-        (_, "g") => 9.81,
-        (_, "mu") => 0.3,
-        (BodyName::TippeTop | BodyName::RollingTippeTop | BodyName::EccentricCylinder, "R") => 0.02,
+        (_, "m") => paper.m,
+        (_, "g") => paper.g,
+        (_, "mu") => paper.mu,
+        (BodyName::TippeTop | BodyName::RollingTippeTop | BodyName::EccentricCylinder, "R") => {
+            paper.R
+        }
         (BodyName::TippeTop | BodyName::RollingTippeTop | BodyName::EccentricCylinder, "alpha") => {
-            0.3
+            paper.alpha
         }
         (BodyName::TippeTop | BodyName::RollingTippeTop, "I1") => {
-            235.0 / 625.0 * m() * given("R").powi(2)
+            PAPER_I1_FRACTION * m() * given("R") * given("R")
         }
-        (BodyName::TippeTop | BodyName::RollingTippeTop, "I3") => 0.4 * m() * given("R").powi(2),
-        (BodyName::GlidingHst, "l") => 0.02,
-        (BodyName::GlidingHst, "I1") => 235.0 / 625.0 * m() * given("l").powi(2),
-        (BodyName::GlidingHst, "I3") => 0.4 * m() * given("l").powi(2),
-        (BodyName::EccentricCylinder, "I") => 0.4 * m() * given("R").powi(2),
+        (BodyName::TippeTop | BodyName::RollingTippeTop, "I3") => {
+            PAPER_I3_FRACTION * m() * given("R") * given("R")
+        }
+        (BodyName::GlidingHst, "l") => paper.R,
+        (BodyName::GlidingHst, "I1") => PAPER_I1_FRACTION * m() * given("l") * given("l"),
+        (BodyName::GlidingHst, "I3") => PAPER_I3_FRACTION * m() * given("l") * given("l"),
+        (BodyName::EccentricCylinder, "I") => PAPER_I3_FRACTION * m() * given("R") * given("R"),
         _ => return None,
     })
 }

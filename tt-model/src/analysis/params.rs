@@ -27,6 +27,12 @@ pub struct TippeTopAnalysis {
     pub(super) I3: f64,
 }
 
+/// The paper's I1 as a fraction of m R^2 (235/625).
+pub const PAPER_I1_FRACTION: f64 = 235.0 / 625.0;
+
+/// The paper's I3 as a fraction of m R^2 (2/5, a uniform sphere).
+pub const PAPER_I3_FRACTION: f64 = 0.4;
+
 impl TippeTopAnalysis {
     /// Checks the parameters of `top` (finite `m, g, R, I1, I3 > 0`,
     /// `0 <= alpha < 1`; `mu` is not used) and makes the analysis.
@@ -65,7 +71,8 @@ impl TippeTopAnalysis {
 
     /// The tippe top of the paper's figures: m = 0.02 kg, R = 0.02 m,
     /// alpha = 0.3, I1 = 235/625 m R^2, I3 = 2/5 m R^2, g = 9.81 m/s^2
-    /// (and mu = 0.3, which the analysis does not use).
+    /// (and mu = 0.3, which the analysis does not use): the one place the
+    /// paper's values are written (`tt simulate`'s defaults come from here).
     pub fn paper_top() -> TippeTop {
         let (m, R) = (0.02, 0.02);
         TippeTop {
@@ -73,8 +80,8 @@ impl TippeTopAnalysis {
             g: 9.81,
             R,
             alpha: 0.3,
-            I1: 235.0 / 625.0 * m * R * R,
-            I3: 0.4 * m * R * R,
+            I1: PAPER_I1_FRACTION * m * R * R,
+            I3: PAPER_I3_FRACTION * m * R * R,
             mu: 0.3,
         }
     }
