@@ -291,3 +291,44 @@ fn radau5_agrees_with_dop853_on_a_stiff_run() {
     }
     eprintln!("largest difference {largest:e}, {:?}", implicit.stats);
 }
+
+/// The Routh function D of a simulated inversion moves from D_0 (spinning
+/// upright) to D_1 (spinning inverted), the ends the analysis predicts from the
+/// run's Jellett integral: the run drawn in the paper's (D, lambda) picture.
+#[test]
+fn a_simulated_inversion_moves_d_from_d0_to_d1() {
+    let top = paper_top(0.3);
+    let form = VectorEquations::new(top);
+    let routh = form
+        .quantity_names()
+        .iter()
+        .position(|n| *n == "routh")
+        .expect("the tippe top declares its Routh function");
+    let outcome = simulate(
+        &form,
+        &top.euler_to_vector(&PAPER_START),
+        &Options::default(),
+    )
+    .expect("valid inputs");
+    let analysis = tt_model::analysis::TippeTopAnalysis::new(&top).unwrap();
+    let lambda = outcome.first.jellett.unwrap();
+    // lambda = L_0 R (1 - alpha) for the upright spinning top with the same lambda
+    let ends = analysis
+        .inversion(lambda / (top.R * (1.0 - top.alpha)))
+        .unwrap();
+    let d_start = outcome.first.quantities[routh];
+    let d_end = outcome.last.quantities[routh];
+    // theta(0) = 0.1: D(0) is D_0 up to O(theta^2)
+    assert!(
+        ((d_start - ends.d0) / ends.d0).abs() < 2e-2,
+        "{d_start} vs {}",
+        ends.d0
+    );
+    // theta(12 s) = pi - 1.5e-3: D is D_1 up to O((pi - theta)^2)
+    assert!(
+        ((d_end - ends.d1) / ends.d1).abs() < 1e-4,
+        "{d_end} vs {}",
+        ends.d1
+    );
+    assert!(d_start > 0.0 && d_end < 0.0);
+}

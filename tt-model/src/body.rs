@@ -22,7 +22,9 @@ pub trait ContactBody: Sized {
     /// The names of the components of `dy/dt`, in the order of [`ContactBody::STATE`].
     const RATES: &'static [&'static str];
     /// The quantities [`ContactBody::outputs`] writes: the highest derivatives,
-    /// `g_n`, `energy` and the body's further functions (such as `jellett`).
+    /// `g_n`, `energy` and the body's further functions: `jellett` where the
+    /// engine proves it conserved, then the declared quantities (the tippe
+    /// top's `rolling_energy` and `routh`).
     const OUTPUTS: &'static [&'static str];
 
     /// Builds the body from parameter values given in the order of

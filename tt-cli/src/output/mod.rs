@@ -48,6 +48,9 @@ pub struct Layout {
     pub state: Vec<String>,
     /// Whether the state carries `e3` (an `axis_norm` column).
     pub axis: bool,
+    /// The body's declared quantities (the tippe top's `rolling_energy` and
+    /// `routh`), after `jellett`.
+    pub quantities: Vec<String>,
 }
 
 /// Where a column's values come from.
@@ -58,6 +61,7 @@ enum Source {
     NormalForce,
     Energy,
     Jellett,
+    Quantity(usize),
     Denominator,
     State(usize),
     AxisNorm,
@@ -81,6 +85,7 @@ impl Column {
             Source::NormalForce => Some(sample.g_n),
             Source::Energy => Some(sample.energy),
             Source::Jellett => sample.jellett,
+            Source::Quantity(i) => sample.quantities.get(i).copied(),
             Source::Denominator => Some(sample.g_n_denominator),
             Source::State(i) => sample.y.get(i).copied(),
             Source::AxisNorm => sample.axis_norm,
@@ -93,8 +98,8 @@ impl Column {
 const EULER: [&str; 6] = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
 
 /// The columns, in order: `t`, the Euler state, `g_n`, `energy`, `jellett`,
-/// `g_n_denominator`, then the integrated state where it is not the Euler
-/// state, and `axis_norm` where the state carries e3.
+/// the declared quantities, `g_n_denominator`, then the integrated state
+/// where it is not the Euler state, and `axis_norm` where the state carries e3.
 ///
 /// ```
 /// use tt::output::{columns, Layout};
@@ -116,6 +121,13 @@ pub fn columns(layout: &Layout) -> Vec<Column> {
     columns.push(column("g_n", Source::NormalForce));
     columns.push(column("energy", Source::Energy));
     columns.push(column("jellett", Source::Jellett));
+    columns.extend(
+        layout
+            .quantities
+            .iter()
+            .enumerate()
+            .map(|(i, name)| column(name, Source::Quantity(i))),
+    );
     columns.push(column("g_n_denominator", Source::Denominator));
     columns.extend(
         layout

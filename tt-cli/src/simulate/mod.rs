@@ -366,6 +366,11 @@ fn run_form<D: Dynamics>(
             names.iter().map(|n| n.to_string()).collect()
         },
         axis: model.axis_norm(y0).is_some(),
+        quantities: model
+            .quantity_names()
+            .iter()
+            .map(|n| n.to_string())
+            .collect(),
     };
     let data = context.outputs.data_writer(&layout)?;
     let mut sink = Sink::new(options, data, initial_euler, context.interrupted);

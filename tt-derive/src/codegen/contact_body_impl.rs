@@ -25,6 +25,21 @@ pub(crate) fn contact_body_impl(ctx: &BodyContext<'_>) -> TokenStream {
     if d.jellett.is_some() {
         output_names.push("jellett".into());
     }
+    // the declared quantities (the tippe top's Routh function and rolling
+    // energy), after the unknowns, the energy and the Jellett integral
+    let quantity_names: Vec<String> = ctx
+        .description
+        .quantities
+        .iter()
+        .map(|q| q.name.clone())
+        .filter(|name| !output_names.contains(name))
+        .collect();
+    let quantity_slots = output_names.len()..output_names.len() + quantity_names.len();
+    let quantity_idents: Vec<proc_macro2::Ident> = quantity_names
+        .iter()
+        .map(|n| quote::format_ident!("{}", n))
+        .collect();
+    output_names.extend(quantity_names);
     let output_count = output_names.len();
     let unknown_idents = ctx.unknown_idents();
     let output_slots = 0..unknown_idents.len();
@@ -95,6 +110,7 @@ pub(crate) fn contact_body_impl(ctx: &BodyContext<'_>) -> TokenStream {
                 #( out[#output_slots] = r.#unknown_idents; )*
                 out[#energy_slot] = self.energy(&state);
                 #jellett_out
+                #( out[#quantity_slots] = self.#quantity_idents(&state); )*
             }
 
             #[inline]

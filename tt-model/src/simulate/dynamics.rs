@@ -68,11 +68,40 @@ pub trait Dynamics {
         let _ = (y, out);
     }
 
+    /// The names of the model's declared quantities ([`Dynamics::quantities`]),
+    /// such as the tippe top's `rolling_energy` and `routh`; by default none.
+    fn quantity_names(&self) -> &[&'static str] {
+        &[]
+    }
+
+    /// Writes the declared quantities at `y`, in the order of
+    /// [`Dynamics::quantity_names`] (NaN where one is not defined, such as at
+    /// the poles of the Euler angles for the vector form).
+    fn quantities(&self, y: &[f64], out: &mut [f64]) {
+        let _ = (y, out);
+    }
+
     /// The names of the state coordinates, for messages (`"theta"`, ...);
     /// by default none, and messages say `y[i]`.
     fn state_names(&self) -> &[&str] {
         &[]
     }
+}
+
+/// The indices in `B::OUTPUTS` of `B`'s declared quantities (those after
+/// `energy` and `jellett`), and their names.
+pub(crate) fn declared_quantities<B: crate::ContactBody>() -> (Vec<usize>, Vec<&'static str>) {
+    let after = B::OUTPUTS
+        .iter()
+        .position(|name| *name == "energy")
+        .map_or(B::OUTPUTS.len(), |i| i + 1);
+    B::OUTPUTS
+        .iter()
+        .enumerate()
+        .skip(after)
+        .filter(|(_, name)| **name != "jellett")
+        .map(|(i, name)| (i, *name))
+        .unzip()
 }
 
 /// The name of state coordinate `i` of `model` (`y[i]` if the model does

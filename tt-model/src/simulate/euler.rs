@@ -39,6 +39,8 @@ pub struct EulerForm<B: ContactBody> {
     /// For each coordinate of [`ContactBody::STATE`], its slot in
     /// [`Dynamics::euler_state`] (if it is one of the six Euler coordinates).
     slots: Vec<Option<usize>>,
+    /// The declared quantities: their indices in [`ContactBody::OUTPUTS`], and names.
+    quantities: (Vec<usize>, Vec<&'static str>),
 }
 
 impl<B: ContactBody> EulerForm<B> {
@@ -55,6 +57,7 @@ impl<B: ContactBody> EulerForm<B> {
             prepared,
             jellett,
             slots,
+            quantities: crate::simulate::dynamics::declared_quantities::<B>(),
         }
     }
 
@@ -140,6 +143,21 @@ impl<B: ContactBody> Dynamics for EulerForm<B> {
 
     fn state_names(&self) -> &[&str] {
         B::STATE
+    }
+
+    fn quantity_names(&self) -> &[&'static str] {
+        &self.quantities.1
+    }
+
+    fn quantities(&self, y: &[f64], out: &mut [f64]) {
+        if self.quantities.0.is_empty() {
+            return;
+        }
+        self.with_outputs(y, |outputs| {
+            for (o, &i) in out.iter_mut().zip(&self.quantities.0) {
+                *o = outputs[i];
+            }
+        });
     }
 
     fn domain_conditions(&self) -> &'static [crate::DomainCondition] {

@@ -211,6 +211,7 @@ mod tests {
             energy,
             jellett: Some(jellett),
             axis_norm: Some(1.0),
+            quantities: Vec::new(),
         }
     }
 

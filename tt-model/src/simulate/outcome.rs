@@ -27,6 +27,9 @@ pub struct Sample {
     pub jellett: Option<f64>,
     /// `|e3|`, if the model's state carries `e3`.
     pub axis_norm: Option<f64>,
+    /// The model's declared quantities
+    /// ([`crate::simulate::Dynamics::quantity_names`]; NaN where not defined).
+    pub quantities: Vec<f64>,
 }
 
 impl Sample {

@@ -470,6 +470,11 @@ fn sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64]) -> Sample {
         energy: model.energy(y),
         jellett: model.jellett(y),
         axis_norm: model.axis_norm(y),
+        quantities: {
+            let mut q = vec![0.0; model.quantity_names().len()];
+            model.quantities(y, &mut q);
+            q
+        },
     }
 }
 

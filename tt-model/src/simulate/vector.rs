@@ -37,6 +37,8 @@ pub struct VectorEquations<B: VectorForm> {
     prepared: B::VectorPrepared,
     /// Whether the body conserves the Jellett integral.
     conserves_jellett: bool,
+    /// The declared quantities: their indices in `B::OUTPUTS`, and names.
+    quantities: (Vec<usize>, Vec<&'static str>),
 }
 
 impl<B: VectorForm> VectorEquations<B> {
@@ -48,6 +50,7 @@ impl<B: VectorForm> VectorEquations<B> {
             body,
             prepared,
             conserves_jellett,
+            quantities: crate::simulate::dynamics::declared_quantities::<B>(),
         }
     }
 
@@ -123,6 +126,34 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
 
     fn state_names(&self) -> &[&str] {
         &VECTOR_NAMES
+    }
+
+    fn quantity_names(&self) -> &[&'static str] {
+        &self.quantities.1
+    }
+
+    /// The declared quantities of the Euler form at the Euler state of `y`
+    /// (NaN where that is not defined: on the symmetry axis).
+    fn quantities(&self, y: &[f64], out: &mut [f64]) {
+        if self.quantities.0.is_empty() {
+            return;
+        }
+        const EULER: [&str; 6] = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
+        let euler = self.euler_state(y);
+        let state: Vec<f64> = B::STATE
+            .iter()
+            .map(|name| {
+                EULER
+                    .iter()
+                    .position(|e| e == name)
+                    .map_or(f64::NAN, |i| euler[i])
+            })
+            .collect();
+        let mut outputs = vec![0.0; B::OUTPUTS.len()];
+        self.body.outputs(&state, &mut outputs);
+        for (o, &i) in out.iter_mut().zip(&self.quantities.0) {
+            *o = outputs[i];
+        }
     }
 
     fn domain_conditions(&self) -> &'static [crate::DomainCondition] {
