@@ -68,6 +68,14 @@ pub trait Dynamics {
         let _ = (y, out);
     }
 
+    /// Why the model's parameters make no physical body (a broken rule of
+    /// the body's description, such as `m > 0` or `I3 <= 2 I1`); `None` (the
+    /// default) where they are valid. [`crate::simulate::simulate`] refuses
+    /// to run a model that gives a reason.
+    fn parameter_error(&self) -> Option<String> {
+        None
+    }
+
     /// The names of the model's declared quantities ([`Dynamics::quantities`]),
     /// such as the tippe top's `rolling_energy` and `routh`; by default none.
     fn quantity_names(&self) -> &[&'static str] {

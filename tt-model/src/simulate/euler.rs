@@ -145,6 +145,14 @@ impl<B: ContactBody> Dynamics for EulerForm<B> {
         B::STATE
     }
 
+    /// The body's rules ([`ContactBody::from_parameters`]): a struct literal
+    /// skips them, `simulate` does not.
+    fn parameter_error(&self) -> Option<String> {
+        B::from_parameters(&self.body.parameters())
+            .err()
+            .map(|e| e.to_string())
+    }
+
     fn quantity_names(&self) -> &[&'static str] {
         &self.quantities.1
     }

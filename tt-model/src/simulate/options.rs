@@ -197,6 +197,11 @@ pub enum InputError {
         /// The length of the initial state.
         got: usize,
     },
+    /// The model's parameters break a rule of its body (`m > 0`, `I3 <= 2 I1`, ...).
+    InvalidParameters {
+        /// Which rule, and the value.
+        message: String,
+    },
     /// The model's dimension is beyond what [`crate::simulate::simulate`]
     /// supports (16).
     UnsupportedDimension {
@@ -256,6 +261,9 @@ impl fmt::Display for InputError {
                 f,
                 "the initial state has {got} coordinates, the model has {expected}"
             ),
+            InputError::InvalidParameters { message } => {
+                write!(f, "bad parameters: {message}")
+            }
             InputError::UnsupportedDimension { dim } => write!(
                 f,
                 "models of dimension {dim} are not supported (at most 16)"

@@ -21,11 +21,20 @@ use crate::simulate::{Dynamics, InputError, Method, Observer, Options};
 /// solver. Every sample computed before the stop is kept in
 /// [`Outcome::samples`], and the final state is the last of them.
 ///
-/// Errors only for inputs that cannot start a run (bad options, an initial
-/// state of the wrong length, not finite, outside the model's domain or
-/// where its equations are not defined, an `atol` not below the state's
-/// scale); everything that happens during the run is in [`Outcome::stop`].
-/// Never panics.
+/// Errors only for inputs that cannot start a run (bad options, parameters
+/// that break the body's rules, an initial state of the wrong length, not
+/// finite, outside the model's domain or where its equations are not
+/// defined, an `atol` not below the state's scale); everything that happens
+/// during the run is in [`Outcome::stop`]. Never panics.
+///
+/// ```
+/// use tt_model::simulate::{simulate, EulerForm, InputError, Options};
+/// use tt_model::TippeTop;
+/// // a struct literal skips the body's rules; simulate does not
+/// let top = TippeTop { m: -1.0, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
+/// let error = simulate(&EulerForm::new(top), &[0.1, 0.0, 0.0, 155.0, 0.0, 0.0], &Options::default());
+/// assert!(matches!(error, Err(InputError::InvalidParameters { .. })));
+/// ```
 ///
 /// ```
 /// use tt_model::simulate::{simulate, EulerForm, Options};
@@ -60,6 +69,9 @@ pub fn simulate_streaming<M: Dynamics + ?Sized>(
     observer: &mut dyn Observer,
 ) -> Result<Outcome, InputError> {
     options.validate()?;
+    if let Some(message) = model.parameter_error() {
+        return Err(InputError::InvalidParameters { message });
+    }
     let dim = model.dim();
     if y0.len() != dim {
         return Err(InputError::WrongDimension {

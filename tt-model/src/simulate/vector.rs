@@ -128,6 +128,13 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
         &VECTOR_NAMES
     }
 
+    /// The body's rules ([`crate::ContactBody::from_parameters`]).
+    fn parameter_error(&self) -> Option<String> {
+        B::from_parameters(&self.body.parameters())
+            .err()
+            .map(|e| e.to_string())
+    }
+
     fn quantity_names(&self) -> &[&'static str] {
         &self.quantities.1
     }
