@@ -2,28 +2,14 @@
 //! inversion in the vector form, the invariant monitors along runs of both
 //! forms, the validity event for large friction, and Radau5 against DOP853.
 
+mod support;
+
+use support::{paper_top, PAPER_START};
 use tt_model::simulate::{
     simulate, Dynamics, EulerForm, InputError, Method, Options, Outcome, StopReason,
     VectorEquations,
 };
 use tt_model::{EulerState, TippeTop, VectorForm};
-
-/// The paper's tippe top with friction `mu`.
-fn paper_top(mu: f64) -> TippeTop {
-    let (m, r) = (0.02, 0.02);
-    TippeTop {
-        m,
-        g: 9.81,
-        R: r,
-        alpha: 0.3,
-        I1: 235.0 / 625.0 * m * r * r,
-        I3: 0.4 * m * r * r,
-        mu,
-    }
-}
-
-/// The paper's initial state: theta = 0.1 rad, omega3 = 155 rad/s.
-const PAPER_START: [f64; 6] = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
 
 fn run(top: TippeTop, y0: &[f64], options: &Options) -> Outcome {
     simulate(&EulerForm::new(top), y0, options).expect("valid inputs")

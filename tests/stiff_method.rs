@@ -14,27 +14,13 @@
 //! and stopped with a false vanishing denominator at mu = 1e5; see
 //! `tt_model::simulate::run` and docs/integration.md for the workarounds.
 
+mod support;
+
+use support::{paper_top, PAPER_START};
 use tt_model::simulate::{
     simulate, Dynamics, Method, Options, Outcome, StopReason, VectorEquations,
 };
 use tt_model::{TippeTop, VectorForm};
-
-/// The paper's tippe top with friction `mu`.
-fn paper_top(mu: f64) -> TippeTop {
-    let (m, r) = (0.02, 0.02);
-    TippeTop {
-        m,
-        g: 9.81,
-        R: r,
-        alpha: 0.3,
-        I1: 235.0 / 625.0 * m * r * r,
-        I3: 0.4 * m * r * r,
-        mu,
-    }
-}
-
-/// The paper's initial state: theta = 0.1 rad, omega3 = 155 rad/s.
-const PAPER_START: [f64; 6] = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
 
 /// The tolerances under test.
 const TOLERANCES: [f64; 4] = [1e-6, 1e-8, 1e-10, 1e-12];

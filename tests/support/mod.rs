@@ -9,6 +9,24 @@ use tt_model::{
     TippeTop,
 };
 
+/// The paper's tippe top (m = 0.02 kg, R = 0.02 m, alpha = 0.3,
+/// I1 = 235/625 m R^2, I3 = 2/5 m R^2) with friction `mu`.
+pub fn paper_top(mu: f64) -> TippeTop {
+    let (m, r) = (0.02, 0.02);
+    TippeTop {
+        m,
+        g: 9.81,
+        R: r,
+        alpha: 0.3,
+        I1: 235.0 / 625.0 * m * r * r,
+        I3: 0.4 * m * r * r,
+        mu,
+    }
+}
+
+/// The paper's initial state: theta = 0.1 rad, omega3 = 155 rad/s.
+pub const PAPER_START: [f64; 6] = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
+
 /// The number of random cases each property is checked on.
 pub const CASES: usize = 1000;
 

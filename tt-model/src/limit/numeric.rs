@@ -312,58 +312,66 @@ pub fn verify_numerically<From: ContactBody, To: ContactBody>(
             })
             .collect()
     };
-    let mut expected = vec![0.0; To::OUTPUTS.len()];
-    let mut got = vec![0.0; From::OUTPUTS.len()];
+    // every output of both bodies at every state, evaluated once
+    let evaluate = |outputs: usize, f: &dyn Fn(&[f64], &mut [f64]), y: &[f64]| {
+        let mut out = vec![0.0; outputs];
+        f(y, &mut out);
+        out
+    };
+    let expected: Vec<Vec<f64>> = states
+        .iter()
+        .map(|y| evaluate(To::OUTPUTS.len(), &|y, out| to.outputs(y, out), y))
+        .collect();
+    let got: Vec<Vec<Vec<f64>>> = bodies
+        .iter()
+        .map(|body| {
+            states
+                .iter()
+                .map(|y| {
+                    evaluate(
+                        From::OUTPUTS.len(),
+                        &|y, out| body.outputs(y, out),
+                        &from_state(y),
+                    )
+                })
+                .collect()
+        })
+        .collect();
     let mut comparisons = Vec::new();
     let zero_rates: Vec<String> = zero.iter().map(|z| rate_name(z)).collect();
     // the largest size of the second body's rates: the scale of an output
     // that the second body has as 0 (the gliding top's omega3_dot) or drops
-    let mut rates_scale = 0.0f64;
-    for y in &states {
-        to.outputs(y, &mut expected);
-        for (j, name) in To::OUTPUTS.iter().enumerate() {
-            if To::RATES.contains(name) || name.ends_with("_dot") {
-                rates_scale = rates_scale.max(expected[j].abs());
-            }
-        }
-    }
+    let largest = |j: usize| expected.iter().fold(0.0f64, |s, e| s.max(e[j].abs()));
+    let rates_scale = To::OUTPUTS
+        .iter()
+        .enumerate()
+        .filter(|(_, name)| To::RATES.contains(name) || name.ends_with("_dot"))
+        .fold(0.0f64, |s, (j, _)| s.max(largest(j)));
     for (k, name) in From::OUTPUTS.iter().enumerate() {
         let theirs = To::OUTPUTS.iter().position(|n| n == name);
         if theirs.is_none() && !zero_rates.contains(&name.to_string()) {
             continue;
         }
         // the output's scale: its largest size in the second body
-        let mut scale = 0.0f64;
-        if let Some(j) = theirs {
-            for y in &states {
-                to.outputs(y, &mut expected);
-                scale = scale.max(expected[j].abs());
-            }
-        }
-        if scale == 0.0 {
-            scale = rates_scale;
-        }
-        let mut errors = Vec::new();
-        for body in &bodies {
-            let mut worst = 0.0f64;
-            for y in &states {
-                body.outputs(&from_state(y), &mut got);
-                let target = match theirs {
-                    Some(j) => {
-                        to.outputs(y, &mut expected);
-                        expected[j]
+        let scale = match theirs.map(largest) {
+            Some(s) if s > 0.0 => s,
+            _ if rates_scale > 0.0 => rates_scale,
+            _ => 1.0,
+        };
+        let errors: Vec<f64> = got
+            .iter()
+            .map(|body| {
+                body.iter().zip(&expected).fold(0.0f64, |worst, (g, e)| {
+                    let target = theirs.map_or(0.0, |j| e[j]);
+                    let error = (g[k] - target).abs() / scale;
+                    if error.is_nan() {
+                        f64::INFINITY
+                    } else {
+                        worst.max(error)
                     }
-                    None => 0.0,
-                };
-                let error = (got[k] - target).abs() / if scale > 0.0 { scale } else { 1.0 };
-                worst = if error.is_nan() {
-                    f64::INFINITY
-                } else {
-                    worst.max(error)
-                };
-            }
-            errors.push(worst);
-        }
+                })
+            })
+            .collect();
         let order = statement
             .small
             .as_ref()

@@ -96,6 +96,14 @@ pub trait Dynamics {
     }
 }
 
+/// The rule of `body`'s description that its parameters break, if any (a
+/// struct literal skips [`crate::ContactBody::from_parameters`]' check).
+pub(crate) fn broken_rule<B: crate::ContactBody>(body: &B) -> Option<String> {
+    B::from_parameters(&body.parameters())
+        .err()
+        .map(|e| e.to_string())
+}
+
 /// The indices in `B::OUTPUTS` of `B`'s declared quantities (those after
 /// `energy` and `jellett`), and their names.
 pub(crate) fn declared_quantities<B: crate::ContactBody>() -> (Vec<usize>, Vec<&'static str>) {

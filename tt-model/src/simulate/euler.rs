@@ -148,9 +148,7 @@ impl<B: ContactBody> Dynamics for EulerForm<B> {
     /// The body's rules ([`ContactBody::from_parameters`]): a struct literal
     /// skips them, `simulate` does not.
     fn parameter_error(&self) -> Option<String> {
-        B::from_parameters(&self.body.parameters())
-            .err()
-            .map(|e| e.to_string())
+        crate::simulate::dynamics::broken_rule(&self.body)
     }
 
     fn quantity_names(&self) -> &[&'static str] {

@@ -130,9 +130,7 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
 
     /// The body's rules ([`crate::ContactBody::from_parameters`]).
     fn parameter_error(&self) -> Option<String> {
-        B::from_parameters(&self.body.parameters())
-            .err()
-            .map(|e| e.to_string())
+        crate::simulate::dynamics::broken_rule(&self.body)
     }
 
     fn quantity_names(&self) -> &[&'static str] {
