@@ -198,9 +198,18 @@ pub struct SimulateArgs {
     /// Write the samples to PATH: CSV if it ends in .csv, JSON if in .json.
     #[arg(long, value_name = "PATH")]
     pub output: Option<PathBuf>,
-    /// Write an SVG plot of theta, energy, g_n and omega3 against t to PATH (.svg).
+    /// Write a plot of the run against t to PATH: SVG if it ends in .svg, PNG if in .png.
     #[arg(long, value_name = "PATH")]
     pub plot: Option<PathBuf>,
+    /// The panels of the plot, top to bottom (default: theta, energy, jellett
+    /// where the body has it, g_n, omega3 where the body is not planar). Any of
+    /// theta, theta_dot, energy, jellett, g_n, omega3, phi_dot, nu and the
+    /// body's declared quantities (the tippe top's rolling_energy and routh).
+    #[arg(long, value_name = "NAMES", value_delimiter = ',', requires = "plot")]
+    pub panels: Option<Vec<String>>,
+    /// Draw the plot's angles in degrees instead of radians.
+    #[arg(long, requires = "plot")]
+    pub degrees: bool,
     /// Exit with 0 even if the monitors show that the result cannot be
     /// trusted (the warnings are still printed).
     #[arg(long)]

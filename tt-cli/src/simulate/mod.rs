@@ -31,6 +31,8 @@ use crate::output::csv::CsvWriter;
 use crate::output::json::JsonWriter;
 use crate::output::{self, Format, Layout};
 use crate::plot;
+use crate::plot::backend::{image_format, ImageFormat};
+use crate::plot::panels::{Offer, Panel};
 pub use crate::simulation::Simulation;
 use defaults::{default_initial, default_parameter, values};
 use sink::{DataWriter, Sink};
@@ -155,24 +157,43 @@ fn print_summary(simulation: &Simulation) -> Result<(), SimulateError> {
 /// The output files, created before the run.
 struct Outputs {
     data: Option<(Format, AtomicFile)>,
-    plot: Option<AtomicFile>,
+    plot: Option<PlotOutput>,
+}
+
+/// The plot file and what it shows.
+struct PlotOutput {
+    format: ImageFormat,
+    file: AtomicFile,
+    /// `--panels`, if given.
+    requested: Option<Vec<String>>,
+    /// The panels chosen for the body (before the run).
+    panels: Vec<Panel>,
+    degrees: bool,
+}
+
+impl Outputs {
+    /// Chooses the plot's panels for a body offering `offer`: a usage error
+    /// for a panel it does not have.
+    fn choose_panels(&mut self, offer: &Offer) -> Result<(), SimulateError> {
+        if let Some(plot) = &mut self.plot {
+            plot.panels = offer
+                .choose(plot.requested.as_deref())
+                .map_err(SimulateError::Usage)?;
+        }
+        Ok(())
+    }
 }
 
 impl Outputs {
     /// Checks the paths of `--output` and `--plot` and creates their files.
     fn create(args: &SimulateArgs) -> Result<Outputs, SimulateError> {
         let format = args.output.as_deref().map(output_format).transpose()?;
-        if let Some(path) = &args.plot {
-            if !path
-                .extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
-            {
-                return Err(SimulateError::Usage(format!(
-                    "--plot {}: the plot is an SVG file; use a path ending in .svg",
-                    path.display()
-                )));
-            }
-        }
+        let plot_format = args
+            .plot
+            .as_deref()
+            .map(|path| image_format("--plot", path))
+            .transpose()
+            .map_err(SimulateError::Usage)?;
         let create = |flag: &str, path: &Path| {
             AtomicFile::create(path).map_err(|e| {
                 SimulateError::Io(format!("{flag} {}: cannot be written: {e}", path.display()))
@@ -182,11 +203,16 @@ impl Outputs {
             (Some(path), Some(format)) => Some((format, create("--output", path)?)),
             _ => None,
         };
-        let plot = args
-            .plot
-            .as_deref()
-            .map(|path| create("--plot", path))
-            .transpose()?;
+        let plot = match (&args.plot, plot_format) {
+            (Some(path), Some(format)) => Some(PlotOutput {
+                format,
+                file: create("--plot", path)?,
+                requested: args.panels.clone(),
+                panels: Vec::new(),
+                degrees: args.degrees,
+            }),
+            _ => None,
+        };
         Ok(Outputs { data, plot })
     }
 
@@ -230,6 +256,8 @@ pub fn simulate_interruptible(
     let mut context = Context {
         outputs: &mut outputs,
         interrupted,
+        body: args.body,
+        planar: false,
         data: None,
     };
     let mut simulation = match args.body {
@@ -267,7 +295,7 @@ pub fn simulate_interruptible(
 fn finish_outputs(
     simulation: &mut Simulation,
     data: Option<(DataWriter, Option<io::Error>)>,
-    plot: Option<AtomicFile>,
+    plot: Option<PlotOutput>,
 ) {
     if let Some((writer, error)) = data {
         let (path, result) = match writer {
@@ -294,10 +322,17 @@ fn finish_outputs(
             ));
         }
     }
-    if let Some(mut file) = plot {
+    if let Some(PlotOutput {
+        format,
+        mut file,
+        panels,
+        degrees,
+        ..
+    }) = plot
+    {
         let path = file.path().to_path_buf();
-        let result = plot::render_svg(simulation).and_then(|svg| {
-            file.write_all(svg.as_bytes())
+        let result = plot::render(simulation, &panels, degrees, format).and_then(|bytes| {
+            file.write_all(&bytes)
                 .and_then(|()| file.commit())
                 .map_err(|e| e.to_string())
         });
@@ -313,6 +348,10 @@ fn finish_outputs(
 struct Context<'a> {
     outputs: &'a mut Outputs,
     interrupted: &'a dyn Fn() -> bool,
+    /// The body (for the plot's panels).
+    body: BodyName,
+    /// Whether the body is planar (no phi_dot, omega3, nu_y).
+    planar: bool,
     /// The data writer after the run, with its first error.
     data: Option<(DataWriter, Option<io::Error>)>,
 }
@@ -372,6 +411,12 @@ fn run_form<D: Dynamics>(
             .map(|n| n.to_string())
             .collect(),
     };
+    context.outputs.choose_panels(&Offer {
+        body: context.body.name().to_string(),
+        planar: context.planar,
+        jellett: model.jellett(y0).is_some(),
+        quantities: layout.quantities.clone(),
+    })?;
     let data = context.outputs.data_writer(&layout)?;
     let mut sink = Sink::new(options, data, initial_euler, context.interrupted);
     let outcome = simulate_streaming(model, y0, options, &mut sink)
@@ -407,6 +452,7 @@ fn simulate_body<B: ContactBody>(
     let body = B::from_parameters(&numbers)
         .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
     let y0: Vec<f64> = initial.iter().map(|(_, v)| *v).collect();
+    context.planar = !B::STATE.contains(&"omega3");
     let options = Options {
         t_end: args.t_end,
         rtol: args.rtol,
