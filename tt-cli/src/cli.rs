@@ -110,21 +110,24 @@ pub struct DescribeArgs {
 /// The arguments of `tt surface`.
 #[derive(Debug, Clone, Args)]
 pub struct SurfaceArgs {
-    /// Write the SVG to PATH (.svg).
+    /// Write the figure to PATH: SVG if it ends in .svg, PNG if in .png.
     #[arg(long, value_name = "PATH", default_value = "surface.svg")]
     pub output: PathBuf,
     /// A tippe top parameter, KEY=VALUE (repeatable; m, g, R, alpha, I1, I3, mu).
     #[arg(long = "param", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub params: Vec<(String, f64)>,
-    /// The Jellett integral of the marked inversion, the lambda axis reaching 1.25 times it (kg m^3/s; default 10 lambda_thres).
+    /// The Jellett integral of the marked inversion, the lambda axis reaching 1.25 times it (kg m^3/s; default 10 lambda_thres, or the run's with --trajectory).
     #[arg(long, value_parser = parse_positive, allow_negative_numbers = true)]
     pub lambda: Option<f64>,
+    /// Draw the path (D(t), lambda(t)) of a tippe top's run (the CSV of `tt simulate --output`, made with the same --param).
+    #[arg(long, value_name = "RUN.csv")]
+    pub trajectory: Option<PathBuf>,
 }
 
 /// The arguments of `tt potential`.
 #[derive(Debug, Clone, Args)]
 pub struct PotentialArgs {
-    /// Write the SVG to PATH (.svg).
+    /// Write the figure to PATH: SVG if it ends in .svg, PNG if in .png.
     #[arg(long, value_name = "PATH", default_value = "potential.svg")]
     pub output: PathBuf,
     /// A tippe top parameter, KEY=VALUE (repeatable; m, g, R, alpha, I1, I3, mu).
@@ -136,6 +139,12 @@ pub struct PotentialArgs {
     /// The number of curves, D evenly spaced from D_0 to D_1 (2 to 40).
     #[arg(long, default_value_t = 9, value_parser = clap::value_parser!(u32).range(2..=40))]
     pub curves: u32,
+    /// Mark theta(t) of a tippe top's run (the CSV of `tt simulate --output`, made with the same --param) against the moving minimum of V.
+    #[arg(long, value_name = "RUN.csv")]
+    pub trajectory: Option<PathBuf>,
+    /// Draw theta in degrees instead of radians.
+    #[arg(long)]
+    pub degrees: bool,
 }
 
 /// The integration method of `tt simulate`.

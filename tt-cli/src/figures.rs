@@ -26,6 +26,7 @@ use std::io::{self, Write};
 use std::path::Path;
 use std::process::ExitCode;
 
+use plotters::prelude::{ColorMap, ViridisRGB};
 use plotters::style::RGBColor;
 use tt_model::analysis::TippeTopAnalysis;
 use tt_model::{ContactBody, ParameterError, TippeTop};
@@ -253,31 +254,18 @@ pub fn check_svg_path(path: &Path) -> Result<(), FigureError> {
     }
 }
 
-/// The colour of `t` in `[0, 1]` (clamped) on a viridis-like map: five of
-/// viridis' colours, interpolated linearly (plotters' colour maps need a
-/// feature the workspace does not enable).
+/// The colour of `t` in `[0, 1]` (clamped; NaN is 0) on plotters' viridis map.
 ///
 /// ```
+/// use plotters::prelude::{ColorMap, ViridisRGB};
 /// use tt::figures::colour;
-/// assert_eq!(colour(0.0), plotters::style::RGBColor(68, 1, 84));
+/// assert_eq!(colour(0.0), ViridisRGB.get_color(0.0));
 /// assert_eq!(colour(2.0), colour(1.0));
 /// assert_eq!(colour(f64::NAN), colour(0.0));
 /// ```
 pub fn colour(t: f64) -> RGBColor {
-    const STOPS: [(f64, f64, f64); 5] = [
-        (68.0, 1.0, 84.0),
-        (59.0, 82.0, 139.0),
-        (33.0, 145.0, 140.0),
-        (94.0, 201.0, 98.0),
-        (253.0, 231.0, 37.0),
-    ];
     let t = if t.is_nan() { 0.0 } else { t.clamp(0.0, 1.0) };
-    let x = t * (STOPS.len() - 1) as f64;
-    let k = (x.floor() as usize).min(STOPS.len() - 2);
-    let f = x - k as f64;
-    let (a, b) = (STOPS[k], STOPS[k + 1]);
-    let mix = |p: f64, q: f64| (p + (q - p) * f).round().clamp(0.0, 255.0) as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+    ViridisRGB.get_color(t as f32)
 }
 
 /// A number as the figures write it.
@@ -292,9 +280,9 @@ pub fn create_output(path: &Path) -> Result<AtomicFile, FigureError> {
 }
 
 /// Writes the figure and puts it under its final name.
-pub fn write_output(mut file: AtomicFile, svg: &str) -> Result<(), FigureError> {
+pub fn write_output(mut file: AtomicFile, bytes: &[u8]) -> Result<(), FigureError> {
     let path = file.path().to_path_buf();
-    file.write_all(svg.as_bytes())
+    file.write_all(bytes)
         .and_then(|()| file.commit())
         .map_err(cannot_write(&path))
 }

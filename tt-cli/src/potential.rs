@@ -4,14 +4,24 @@
 
 use std::f64::consts::PI;
 
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use tt_model::analysis::{InversionEnds, TippeTopAnalysis};
 
 use crate::cli::PotentialArgs;
 use crate::figures::{self, colour, drawing, number, FigureError, Written};
+use crate::plot::backend::{image_format, render, Figure, Scale};
+use crate::plot::caption;
+use crate::plot::chart::{self, chart, Margins};
+use crate::plot::legend::{legend, Mark};
+use crate::plot::ticks::{self, data_axis, significant, Axis, Quantity};
+use crate::plot::trajectory;
 
-/// The size of the picture (pixels).
-const SIZE: (u32, u32) = (1000, 720);
+/// The size of the picture (nominal pixels), the height of its caption and
+/// the width of the legend beside the plot.
+const SIZE: (u32, u32) = (1100, 720);
+const HEAD: u32 = 62;
+const LEGEND_WIDTH: u32 = 270;
 
 /// The samples of theta in (0, pi) of each curve.
 const SAMPLES: usize = 600;
@@ -116,9 +126,11 @@ fn clipped(points: &[(f64, f64)], top: f64) -> Vec<Vec<(f64, f64)>> {
 /// `tt potential`: checks the arguments (the rules of [`crate::figures`]),
 /// opens the output, computes and writes the figure; its summary line and
 /// notes. A top that cannot invert is refused: the figure is the potential
-/// along an inversion, from D_0 to D_1.
+/// along an inversion, from D_0 to D_1. With `--trajectory`, theta(t) of the
+/// run is marked at the minimum of V for the run's D(t), and `--lambda`
+/// defaults to the run's Jellett integral (which must then be the figure's).
 pub fn potential_command(args: &PotentialArgs) -> Result<Written, FigureError> {
-    figures::check_svg_path(&args.output)?;
+    let format = image_format("--output", &args.output).map_err(FigureError::Usage)?;
     let analysis = figures::analysis(&args.params)?;
     if let Some(reason) = figures::cannot_invert(&analysis) {
         return Err(FigureError::Usage(format!(
@@ -126,7 +138,27 @@ pub fn potential_command(args: &PotentialArgs) -> Result<Written, FigureError> {
              and there is none to draw (tt surface draws the minimal surface of any top)"
         )));
     }
-    let lambda = figures::jellett(&analysis, args.lambda)?;
+    let run = args
+        .trajectory
+        .as_deref()
+        .map(|path| trajectory::read(path, &analysis))
+        .transpose()
+        .map_err(FigureError::Usage)?;
+    let run_lambda = run.as_ref().and_then(|r| r.first()).map(|p| p.lambda);
+    let lambda = match (args.lambda, run_lambda) {
+        (None, Some(l)) if l > 0.0 => l,
+        (given, _) => figures::jellett(&analysis, given)?,
+    };
+    if let Some(l) = run_lambda {
+        if (l - lambda).abs() > 1e-6 * lambda.abs() {
+            return Err(FigureError::Usage(format!(
+                "the run's Jellett integral lambda = {} kg m^3/s is not the figure's --lambda = {} kg m^3/s: \
+                 V depends on lambda, so the run is drawn against its own (leave out --lambda)",
+                number(l),
+                number(lambda)
+            )));
+        }
+    }
     let notes: Vec<String> = figures::below_threshold(&analysis, lambda)
         .into_iter()
         .collect();
@@ -137,109 +169,149 @@ pub fn potential_command(args: &PotentialArgs) -> Result<Written, FigureError> {
     let (f_low, f_high) = data
         .minimum
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(_, v)| {
+        .map(|p| p.1)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
             (lo.min(v), hi.max(v))
         });
-    let span = (f_high - f_low)
-        .max(1e-12 * f_high.abs())
-        .max(f64::MIN_POSITIVE);
-    let y_range = (f_low - 0.1 * span, f_high + 0.6 * span);
-    let mut svg = String::new();
-    draw(&mut svg, &data, lambda, y_range)?;
-    figures::write_output(output, &svg)?;
-    let titled = if args.lambda.is_some() {
+    if !(f_low.is_finite() && f_high.is_finite()) {
+        return Err(FigureError::Usage(
+            "the potential is not finite at these parameters".into(),
+        ));
+    }
+    // the minimum of V at the run's D(t): where the run would be if it
+    // followed the minimum; the run's own theta(t) is marked at that height
+    let marks: Vec<(f64, f64, f64)> = run
+        .as_deref()
+        .unwrap_or(&[])
+        .iter()
+        .filter_map(|p| {
+            let f = analysis.minimal_surface(p.d, lambda)?;
+            Some((p.theta, f.value, f.theta))
+        })
+        .filter(|(_, v, _)| v.is_finite())
+        .collect();
+    let span = (f_high - f_low).max(f_high.abs() * 1e-6);
+    let y_range = (f_low - 0.08 * span, f_high + 0.6 * span);
+    let figure = PotentialFigure {
+        analysis: &analysis,
+        data: &data,
+        lambda,
+        y_range,
+        degrees: args.degrees,
+        marks: run.as_ref().map(|_| marks.as_slice()),
+    };
+    let bytes = render(&figure, format).map_err(drawing)?;
+    figures::write_output(output, &bytes)?;
+    let titled = if args.lambda.is_some() || run.is_some() {
         String::new()
     } else {
         " (10 lambda_thres)".into()
     };
+    let marked = match &run {
+        Some(run) => format!("; the run's theta(t) marked ({} rows)", run.len()),
+        None => String::new(),
+    };
     let summary = format!(
         "tt potential: wrote {}: {} curves of V(cos theta, D, lambda) at lambda = {}{titled} kg m^3/s, \
          D from D_0 = {} to D_1 = {} kg m^2/s; the minimum moves from theta = {:.4} to {:.4} rad, \
-         V in [{}, {}] J",
+         V in [{}, {}] J{marked}",
         args.output.display(),
         data.curves.len(),
         number(lambda),
         number(data.ends.d0),
         number(data.ends.d1),
-        data.minimum.first().map_or(f64::NAN, |p| p.0),
-        data.minimum.last().map_or(f64::NAN, |p| p.0),
+        data.minimum.first().map_or(0.0, |p| p.0),
+        data.minimum.last().map_or(0.0, |p| p.0),
         number(f_low),
         number(f_high),
     );
     Ok(Written { summary, notes })
 }
 
-/// Draws the curves, the path of the minimum and the legend into `svg`.
-fn draw(
-    svg: &mut String,
-    data: &PotentialCurves,
+/// The figure: the curves, the path of the minimum, the run's marks.
+struct PotentialFigure<'a> {
+    analysis: &'a TippeTopAnalysis,
+    data: &'a PotentialCurves,
     lambda: f64,
-    (y_low, y_high): (f64, f64),
-) -> Result<(), FigureError> {
-    let root = SVGBackend::with_string(svg, SIZE).into_drawing_area();
-    root.fill(&WHITE).map_err(drawing)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "V(cos theta, D, lambda) at lambda = {} kg m^3/s, D from D_0 to D_1",
-                number(lambda)
-            ),
-            ("sans-serif", 20),
-        )
-        .margin(12)
-        .x_label_area_size(50)
-        .y_label_area_size(95)
-        .build_cartesian_2d(0.0..PI, y_low..y_high)
-        .map_err(drawing)?;
-    chart
-        .configure_mesh()
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 15))
-        .x_desc("theta [rad]")
-        .y_desc("V(cos theta, D, lambda) [J]")
-        .x_label_formatter(&|v| format!("{v:.2}"))
-        .y_label_formatter(&|v| format!("{v:.3e}"))
-        .light_line_style(WHITE)
-        .draw()
-        .map_err(drawing)?;
-    let n = data.curves.len();
-    for (k, (d, samples)) in data.curves.iter().enumerate() {
-        let style = colour(k as f64 / (n - 1).max(1) as f64).stroke_width(2);
-        let mut first = true;
-        for run in clipped(samples, y_high) {
-            let series = chart
-                .draw_series(LineSeries::new(run, style))
-                .map_err(drawing)?;
-            if first {
-                series
-                    .label(format!("D = {} kg m^2/s", number(*d)))
-                    .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], style));
-                first = false;
-            }
-        }
+    y_range: (f64, f64),
+    degrees: bool,
+    /// The run: (theta(t), F(D(t)), theta_min(D(t))) for each row.
+    marks: Option<&'a [(f64, f64, f64)]>,
+}
+
+/// The colour of the run's marks.
+const RUN: RGBColor = RGBColor(230, 60, 40);
+
+impl Figure for PotentialFigure<'_> {
+    fn size(&self) -> (u32, u32) {
+        SIZE
     }
-    let path_style = BLACK.stroke_width(2);
-    chart
-        .draw_series(LineSeries::new(data.minimum.iter().copied(), path_style))
-        .map_err(drawing)?
-        .label("minimum of V (theta_min, F(D, lambda))")
-        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], path_style));
-    // the minimum of each curve, on the path
-    chart
-        .draw_series(
-            data.curve_minima
-                .iter()
-                .map(|&p| Circle::new(p, 4, BLACK.filled())),
-        )
-        .map_err(drawing)?;
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperMiddle)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(drawing)?;
-    root.present().map_err(drawing)
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, k: Scale) -> Result<(), String> {
+        let error = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+        let top = self.analysis.top();
+        let title = format!(
+            "Effective potential V(cos θ, D, λ) of the tippe top at λ = {} kg m³/s, D from D₀ to D₁",
+            significant(self.lambda, 4)
+        );
+        let params = caption::assignments(&[
+            ("m", top.m),
+            ("g", top.g),
+            ("R", top.R),
+            ("alpha", top.alpha),
+            ("I1", top.I1),
+            ("I3", top.I3),
+        ]);
+        let (head, rest) = root.split_vertically(k.px(HEAD));
+        head.draw_text(&k.text(&title), &k.font(17.0).color(&BLACK), (k.at(20), k.at(10)))
+            .map_err(error)?;
+        head.draw_text(&k.text(&params), &k.font(14.0).color(&BLACK), (k.at(20), k.at(34)))
+            .map_err(error)?;
+        let (plot_area, legend_band) = rest.split_horizontally(k.px(SIZE.0 - LEGEND_WIDTH));
+        let x = ticks::angle(0.0, PI, 6, "θ", self.degrees);
+        let y = data_axis(
+            &[self.y_range.0, self.y_range.1],
+            6,
+            Quantity { symbol: "V", unit: "J" },
+        );
+        let y = Axis { low: self.y_range.0, high: self.y_range.1, ..y };
+        let margins = Margins { top: 8, right: 15, bottom: 60, left: 95 };
+        let c = chart(&plot_area, &x, &y, k, margins, true)?;
+        let plotting = c.plotting_area();
+        let n = self.data.curves.len();
+        let mut entries = Vec::new();
+        for (i, (d, samples)) in self.data.curves.iter().enumerate() {
+            let style = colour(i as f64 / (n - 1).max(1) as f64).stroke_width(k.px(2));
+            for run in clipped(samples, self.y_range.1) {
+                let points: Vec<(f64, f64)> = run.iter().map(|&(t, v)| (x.map(t), y.map(v))).collect();
+                k.polyline(plotting, &points, style)?;
+            }
+            entries.push((
+                format!("D = {} kg m²/s", significant(*d, 4)),
+                Mark::Line(colour(i as f64 / (n - 1).max(1) as f64).stroke_width(k.px(2))),
+            ));
+        }
+        let path: Vec<(f64, f64)> = self.data.minimum.iter().map(|&(t, v)| (x.map(t), y.map(v))).collect();
+        k.polyline(plotting, &path, BLACK.stroke_width(k.px(2)))?;
+        for &(t, v) in &self.data.curve_minima {
+            plotting
+                .draw(&Circle::new((x.map(t), y.map(v)), k.px(4), BLACK.filled()))
+                .map_err(error)?;
+        }
+        entries.push(("minimum of V: (θ_min, F(D, λ))".into(), Mark::Line(BLACK.stroke_width(k.px(2)))));
+        if let Some(marks) = self.marks {
+            for &(theta, v, _) in marks {
+                plotting
+                    .draw(&Circle::new((x.map(theta), y.map(v)), k.px(2), RUN.mix(0.6).filled()))
+                    .map_err(error)?;
+            }
+            entries.push(("the run: θ(t) at F(D(t), λ)".into(), Mark::Dot(RUN)));
+        }
+        chart::frame(&plot_area, &c, &x, &y, k)?;
+        let (_, legend_area) = legend_band.split_vertically(k.px(8));
+        legend(&legend_area, &entries, 1, 0, k)?;
+        Ok(())
+    }
 }
 
 #[cfg(test)]

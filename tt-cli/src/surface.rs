@@ -3,15 +3,25 @@
 //! `(D, lambda)`, with the spinning lines `theta = 0` and `theta = pi`, an
 //! inversion at constant `lambda` from `D_0` to `D_1`, and `lambda_thres`.
 
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use tt_model::analysis::{InversionEnds, TippeTopAnalysis};
 
 use crate::cli::SurfaceArgs;
 use crate::figures::{self, colour, drawing, number, FigureError, Written};
+use crate::plot::backend::{image_format, render, Figure, Scale};
+use crate::plot::caption;
+use crate::plot::chart::{self, chart, Margins};
+use crate::plot::legend::{legend, Mark};
+use crate::plot::ticks::{linear, log_axis, significant, Axis, Quantity};
+use crate::plot::trajectory::{self, Point};
 
-/// The size of the picture (pixels) and the width of its colour bar.
-const SIZE: (u32, u32) = (1100, 760);
+/// The size of the picture (nominal pixels), the width of its colour bar,
+/// the heights of its caption and its legend.
+const SIZE: (u32, u32) = (1000, 820);
 const BAR_WIDTH: u32 = 150;
+const HEAD: u32 = 80;
+const LEGEND: u32 = 70;
 
 /// The heat map's cells along D and along lambda.
 pub const CELLS: (usize, usize) = (120, 80);
@@ -55,10 +65,33 @@ pub fn surface_grid(analysis: &TippeTopAnalysis, lambda_max: f64) -> Option<Surf
 /// `tt surface`: checks the arguments (the rules of [`crate::figures`]), opens
 /// the output, computes and writes the figure; its summary line and notes.
 /// The inversion at `--lambda` is marked only for a top that can invert.
+/// With `--trajectory`, the run's path `(D(t), lambda(t))` is drawn too, and
+/// `--lambda` defaults to the run's Jellett integral.
 pub fn surface_command(args: &SurfaceArgs) -> Result<Written, FigureError> {
-    figures::check_svg_path(&args.output)?;
+    let format = image_format("--output", &args.output).map_err(FigureError::Usage)?;
     let analysis = figures::analysis(&args.params)?;
-    let lambda = figures::jellett(&analysis, args.lambda)?;
+    let run = args
+        .trajectory
+        .as_deref()
+        .map(|path| trajectory::read(path, &analysis))
+        .transpose()
+        .map_err(FigureError::Usage)?;
+    let run_lambda = run.as_ref().and_then(|r| r.first()).map(|p| p.lambda);
+    let lambda = match (args.lambda, run_lambda) {
+        (None, Some(l)) if l > 0.0 => l,
+        (given, _) => figures::jellett(&analysis, given)?,
+    };
+    if let Some(run) = &run {
+        let top = run.iter().map(|p| p.lambda).fold(0.0, f64::max);
+        if top > LAMBDA_TOP * lambda || top <= 0.0 {
+            return Err(FigureError::Usage(format!(
+                "the run's Jellett integral (up to {} kg m^3/s) is outside the figure's lambda axis \
+                 (0 to {} kg m^3/s, 1.25 times --lambda); leave out --lambda to take the run's",
+                number(top),
+                number(LAMBDA_TOP * lambda)
+            )));
+        }
+    }
     let not_finite = || FigureError::Usage("the surface is not finite at these parameters".into());
     let mut notes = Vec::new();
     let inversion = match figures::cannot_invert(&analysis) {
@@ -88,16 +121,20 @@ pub fn surface_command(args: &SurfaceArgs) -> Result<Written, FigureError> {
     if !(f_low.is_finite() && f_high.is_finite() && f_low > 0.0) {
         return Err(not_finite());
     }
-    let mut svg = String::new();
-    draw(
-        &mut svg,
-        &analysis,
-        &grid,
-        (f_low, f_high),
+    let lines = analysis
+        .spinning_lines(grid.lambda_range.1)
+        .ok_or_else(not_finite)?;
+    let figure = SurfaceFigure {
+        analysis: &analysis,
+        grid: &grid,
+        f_range: (f_low, f_high),
         lambda,
-        inversion.as_ref(),
-    )?;
-    figures::write_output(output, &svg)?;
+        inversion: inversion.as_ref(),
+        lines: (lines.upright, lines.inverted),
+        run: run.as_deref(),
+    };
+    let bytes = render(&figure, format).map_err(drawing)?;
+    figures::write_output(output, &bytes)?;
     let marked = match inversion {
         Some(ends) => format!(
             "inversion at lambda = {}: D_0 = {}, D_1 = {}",
@@ -107,9 +144,13 @@ pub fn surface_command(args: &SurfaceArgs) -> Result<Written, FigureError> {
         ),
         None => "no inversion marked (this top cannot invert)".to_string(),
     };
+    let path = match &run {
+        Some(run) => format!("; the run's path ({} rows)", run.len()),
+        None => String::new(),
+    };
     let summary = format!(
         "tt surface: wrote {}: F(D, lambda) on {} x {} cells, D in [{}, {}] kg m^2/s, \
-         lambda in [0, {}] kg m^3/s, F in [{}, {}] J; {marked}",
+         lambda in [0, {}] kg m^3/s, F in [{}, {}] J; {marked}{path}",
         args.output.display(),
         CELLS.0,
         CELLS.1,
@@ -122,151 +163,181 @@ pub fn surface_command(args: &SurfaceArgs) -> Result<Written, FigureError> {
     Ok(Written { summary, notes })
 }
 
-/// Draws the heat map, its lines and its colour bar (log scale: F grows like
-/// lambda^2, and the structure at small lambda would vanish on a linear one)
-/// into `svg`; the inversion at `lambda` where one is given.
-fn draw(
-    svg: &mut String,
-    analysis: &TippeTopAnalysis,
-    grid: &SurfaceGrid,
-    (f_low, f_high): (f64, f64),
+/// The figure: the heat map, its lines, its colour bar, its legend and caption.
+struct SurfaceFigure<'a> {
+    analysis: &'a TippeTopAnalysis,
+    grid: &'a SurfaceGrid,
+    f_range: (f64, f64),
     lambda: f64,
-    inversion: Option<&InversionEnds>,
-) -> Result<(), FigureError> {
-    let (log_low, log_high) = (f_low.log10(), f_high.log10().max(f_low.log10() + 1e-9));
-    let shade = |f: f64| colour((f.log10() - log_low) / (log_high - log_low));
-    let root = SVGBackend::with_string(svg, SIZE).into_drawing_area();
-    root.fill(&WHITE).map_err(drawing)?;
-    let (main, bar) = root.split_horizontally(SIZE.0 - BAR_WIDTH);
-    let (d_low, d_high) = grid.d_range;
-    let lambda_max = grid.lambda_range.1;
-    let mut chart = ChartBuilder::on(&main)
-        .caption(
-            "Minimal surface F(D, lambda) = min over z of V(z, D, lambda)",
-            ("sans-serif", 20),
-        )
-        .margin(12)
-        .x_label_area_size(50)
-        .y_label_area_size(95)
-        .build_cartesian_2d(d_low..d_high, 0.0..lambda_max)
-        .map_err(drawing)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 15))
-        .x_desc("D [kg m^2/s]")
-        .y_desc("lambda [kg m^3/s]")
-        .x_label_formatter(&|v| format!("{v:.2e}"))
-        .y_label_formatter(&|v| format!("{v:.2e}"))
-        .draw()
-        .map_err(drawing)?;
-    let (nx, ny) = CELLS;
-    let (dx, dy) = ((d_high - d_low) / nx as f64, lambda_max / ny as f64);
-    chart
-        .draw_series((0..ny).flat_map(|j| {
-            (0..nx).map(move |i| {
-                let (x, y) = (d_low + dx * i as f64, dy * j as f64);
-                Rectangle::new(
-                    [(x, y), (x + dx, y + dy)],
-                    shade(grid.values[j * nx + i]).filled(),
-                )
-            })
-        }))
-        .map_err(drawing)?;
-    let top = analysis
-        .spinning_lines(lambda_max)
-        .ok_or_else(|| FigureError::Usage("no spinning lines".into()))?;
-    let upright = RED.stroke_width(3);
-    chart
-        .draw_series(LineSeries::new(
-            [(0.0, 0.0), (top.upright, lambda_max)],
-            upright,
-        ))
-        .map_err(drawing)?
-        .label("spinning line theta = 0 (upright)")
-        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], upright));
-    let inverted = MAGENTA.stroke_width(3);
-    chart
-        .draw_series(LineSeries::new(
-            [(0.0, 0.0), (top.inverted, lambda_max)],
-            inverted,
-        ))
-        .map_err(drawing)?
-        .label("spinning line theta = pi (inverted)")
-        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], inverted));
-    if let Some(&ends) = inversion {
-        let path_style = BLACK.stroke_width(2);
-        chart
-            .draw_series(LineSeries::new(
-                [(ends.d0, lambda), (ends.d1, lambda)],
-                path_style,
-            ))
-            .map_err(drawing)?
-            .label(format!(
-                "inversion at lambda = {}: D_0 = {} to D_1 = {}",
-                number(lambda),
-                number(ends.d0),
-                number(ends.d1)
-            ))
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], path_style));
-        chart
-            .draw_series(
-                [(ends.d0, lambda), (ends.d1, lambda)]
-                    .into_iter()
-                    .map(|p| Circle::new(p, 5, BLACK.filled())),
-            )
-            .map_err(drawing)?;
-    }
-    if let Ok(threshold) = analysis.lambda_threshold() {
-        if threshold < lambda_max {
-            let style = WHITE.stroke_width(1);
-            chart
-                .draw_series(LineSeries::new(
-                    [(d_low, threshold), (d_high, threshold)],
-                    style,
-                ))
-                .map_err(drawing)?
-                .label(format!("lambda_thres = {}", number(threshold)))
-                .legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 20, y)], BLACK.stroke_width(1))
-                });
+    inversion: Option<&'a InversionEnds>,
+    /// The spinning lines' D at the top of the lambda axis (upright, inverted).
+    lines: (f64, f64),
+    run: Option<&'a [Point]>,
+}
+
+/// The colours of the figure's lines.
+const UPRIGHT: RGBColor = RGBColor(230, 60, 40);
+const INVERTED: RGBColor = RGBColor(250, 250, 250);
+const PATH: RGBColor = RGBColor(255, 140, 0);
+
+impl SurfaceFigure<'_> {
+    fn legend(&self) -> Vec<(String, Mark)> {
+        let mut entries = vec![
+            (
+                "spinning line θ = 0 (upright)".to_string(),
+                Mark::Line(UPRIGHT.stroke_width(3)),
+            ),
+            (
+                "spinning line θ = π (inverted), drawn white".to_string(),
+                Mark::Line(BLACK.stroke_width(1)),
+            ),
+        ];
+        if let Some(ends) = self.inversion {
+            entries.push((
+                format!(
+                    "inversion at λ = {} kg m³/s: D₀ = {} → D₁ = {} kg m²/s",
+                    significant(self.lambda, 4),
+                    significant(ends.d0, 4),
+                    significant(ends.d1, 4)
+                ),
+                Mark::Line(BLACK.stroke_width(2)),
+            ));
         }
+        if let Ok(threshold) = self.analysis.lambda_threshold() {
+            if threshold < self.grid.lambda_range.1 {
+                entries.push((
+                    format!("λ_thres = {} kg m³/s (dashed)", significant(threshold, 4)),
+                    Mark::Line(BLACK.stroke_width(1)),
+                ));
+            }
+        }
+        if self.run.is_some() {
+            entries.push((
+                "the run's path (D(t), λ(t))".to_string(),
+                Mark::Line(PATH.stroke_width(2)),
+            ));
+        }
+        entries
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(drawing)?;
-    let mut scale = ChartBuilder::on(&bar)
-        .margin_top(45)
-        .margin_bottom(60)
-        .margin_right(10)
-        .y_label_area_size(85)
-        .build_cartesian_2d(0.0..1.0, log_low..log_high)
-        .map_err(drawing)?;
-    scale
-        .configure_mesh()
-        .disable_mesh()
-        .disable_x_axis()
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 15))
-        .y_desc("F [J] (log scale)")
-        .y_label_formatter(&|v| format!("{:.2e}", 10f64.powf(*v)))
-        .draw()
-        .map_err(drawing)?;
-    let bands = 100;
-    let step = (log_high - log_low) / bands as f64;
-    scale
-        .draw_series((0..bands).map(|k| {
-            let y = log_low + step * k as f64;
-            Rectangle::new(
-                [(0.0, y), (1.0, y + step)],
-                colour((k as f64 + 0.5) / bands as f64).filled(),
-            )
-        }))
-        .map_err(drawing)?;
-    root.present().map_err(drawing)
+}
+
+impl Figure for SurfaceFigure<'_> {
+    fn size(&self) -> (u32, u32) {
+        SIZE
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, k: Scale) -> Result<(), String> {
+        let error = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+        let (f_low, f_high) = self.f_range;
+        let (log_low, log_high) = (f_low.log10(), f_high.log10().max(f_low.log10() + 1e-9));
+        let shade = |f: f64| colour((f.log10() - log_low) / (log_high - log_low));
+        let title = "Minimal surface F(D, λ) = min_z V(z, D, λ) of the tippe top";
+        let params = caption::assignments(&self.analysis_params());
+        let (head, rest) = root.split_vertically(k.px(HEAD));
+        head.draw_text(&k.text(title), &k.font(17.0).color(&BLACK), (k.at(20), k.at(10)))
+            .map_err(error)?;
+        for (i, line) in caption::wrap(&params, 120).iter().enumerate() {
+            head.draw_text(&k.text(line), &k.font(14.0).color(&BLACK), (k.at(20), k.at(34 + 19 * i as i32)))
+                .map_err(error)?;
+        }
+        let (legend_band, rest) = rest.split_vertically(k.px(LEGEND));
+        legend(&legend_band, &self.legend(), 2, 110, k)?;
+        let (main, bar) = rest.split_horizontally(k.px(SIZE.0 - BAR_WIDTH));
+        let (d_low, d_high) = self.grid.d_range;
+        let lambda_max = self.grid.lambda_range.1;
+        let x = linear(d_low, d_high, 7, Quantity { symbol: "D", unit: "kg m²/s" });
+        let y = linear(0.0, lambda_max, 6, Quantity { symbol: "λ", unit: "kg m³/s" });
+        let margins = Margins { top: 8, right: 10, bottom: 60, left: 100 };
+        let heat = chart(&main, &x, &y, k, margins, true)?;
+        let plotting = heat.plotting_area();
+        let (nx, ny) = CELLS;
+        let (dx, dy) = ((d_high - d_low) / nx as f64, lambda_max / ny as f64);
+        for j in 0..ny {
+            for i in 0..nx {
+                let (x0, y0) = (d_low + dx * i as f64, dy * j as f64);
+                plotting
+                    .draw(&Rectangle::new(
+                        [(x0, y0), (x0 + dx, y0 + dy)],
+                        shade(self.grid.values[j * nx + i]).filled(),
+                    ))
+                    .map_err(error)?;
+            }
+        }
+        let (upright, inverted) = self.lines;
+        k.polyline(plotting, &[(0.0, 0.0), (upright, lambda_max)], UPRIGHT.stroke_width(k.px(3)))?;
+        k.polyline(plotting, &[(0.0, 0.0), (inverted, lambda_max)], INVERTED.stroke_width(k.px(3)))?;
+        if let Ok(threshold) = self.analysis.lambda_threshold() {
+            if threshold < lambda_max {
+                // dashed: a segment every 2 % of the D axis
+                let step = (d_high - d_low) / 50.0;
+                for s in 0..50 {
+                    let x0 = d_low + step * s as f64;
+                    plotting
+                        .draw(&PathElement::new(
+                            [(x0, threshold), (x0 + 0.5 * step, threshold)],
+                            WHITE.stroke_width(k.px(1)),
+                        ))
+                        .map_err(error)?;
+                }
+            }
+        }
+        if let Some(ends) = self.inversion {
+            let style = BLACK.stroke_width(k.px(2));
+            k.polyline(plotting, &[(ends.d0, self.lambda), (ends.d1, self.lambda)], style)?;
+            for p in [(ends.d0, self.lambda), (ends.d1, self.lambda)] {
+                plotting
+                    .draw(&Circle::new(p, k.px(5), BLACK.filled()))
+                    .map_err(error)?;
+            }
+        }
+        if let Some(run) = self.run {
+            let points: Vec<(f64, f64)> = run.iter().map(|p| (p.d, p.lambda)).collect();
+            k.polyline(plotting, &points, PATH.stroke_width(k.px(2)))?;
+            if let (Some(first), Some(last)) = (points.first(), points.last()) {
+                plotting
+                    .draw(&Circle::new(*first, k.px(5), PATH.filled()))
+                    .map_err(error)?;
+                plotting
+                    .draw(&Circle::new(*last, k.px(5), PATH.stroke_width(k.px(2))))
+                    .map_err(error)?;
+            }
+        }
+        // the colour bar, on a log scale
+        let scale = log_axis(log_low, log_high, Quantity { symbol: "F", unit: "J" });
+        let unit = linear(0.0, 1.0, 1, Quantity { symbol: "", unit: "" });
+        let unit = Axis { ticks: Vec::new(), label: String::new(), ..unit };
+        let bar_margins = Margins { top: 8, right: 60, bottom: 60, left: 70 };
+        let bar_chart = chart(&bar, &unit, &scale, k, bar_margins, false)?;
+        let bands = 200;
+        let step = (log_high - log_low) / bands as f64;
+        for b in 0..bands {
+            let y0 = log_low + step * b as f64;
+            bar_chart
+                .plotting_area()
+                .draw(&Rectangle::new(
+                    [(0.0, y0), (1.0, y0 + step)],
+                    colour((b as f64 + 0.5) / bands as f64).filled(),
+                ))
+                .map_err(error)?;
+        }
+        // the frame again, over the bands
+        chart::frame(&bar, &bar_chart, &unit, &scale, k)?;
+        chart::frame(&main, &heat, &x, &y, k)?;
+        Ok(())
+    }
+}
+
+impl SurfaceFigure<'_> {
+    /// The top's parameters (mu plays no part in the surface).
+    fn analysis_params(&self) -> Vec<(&'static str, f64)> {
+        let top = self.analysis.top();
+        vec![
+            ("m", top.m),
+            ("g", top.g),
+            ("R", top.R),
+            ("alpha", top.alpha),
+            ("I1", top.I1),
+            ("I3", top.I3),
+        ]
+    }
 }

@@ -13,7 +13,7 @@
 use std::path::Path;
 use std::sync::Once;
 
-use plotters::coord::Shift;
+use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
 use plotters::style::{FontDesc, FontFamily, FontStyle};
 
@@ -60,28 +60,84 @@ pub fn image_format(flag: &str, path: &Path) -> Result<ImageFormat, String> {
     }
 }
 
-/// Lengths in drawing units: `k.px(2)` is two nominal pixels.
+/// Lengths in drawing units (`k.px(2)` is two nominal pixels), and what the
+/// backend needs done its own way.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Scale(pub u32);
+pub struct Scale {
+    /// Drawing units per nominal pixel.
+    pub k: u32,
+    /// Drawing on a bitmap: wide lines are drawn segment by segment
+    /// (plotters fills a wide path as one polygon, which leaves holes where
+    /// a curve folds back), and combining dots, which its text drawing
+    /// places beside the letter, are spelled as derivatives.
+    pub bitmap: bool,
+}
 
 impl Scale {
     /// `pixels` nominal pixels in drawing units.
     pub fn px(self, pixels: u32) -> u32 {
-        pixels * self.0
+        pixels * self.k
     }
 
     /// `pixels` nominal pixels as a signed coordinate.
     pub fn at(self, pixels: i32) -> i32 {
-        pixels * self.0 as i32
+        pixels * self.k as i32
     }
 
     /// The figures' font at `size` nominal pixels.
     pub fn font(self, size: f64) -> FontDesc<'static> {
-        FontDesc::new(
-            FontFamily::Name(FONT),
-            size * self.0 as f64,
-            FontStyle::Normal,
-        )
+        FontDesc::new(FontFamily::Name(FONT), size * self.k as f64, FontStyle::Normal)
+    }
+
+    /// `text` as this backend draws it: "θ̇" is "dθ/dt" on a bitmap.
+    ///
+    /// ```
+    /// use tt::plot::backend::Scale;
+    /// let png = Scale { k: 4, bitmap: true };
+    /// assert_eq!(png.text("θ̇ [rad/s]"), "dθ/dt [rad/s]");
+    /// assert_eq!(Scale { k: 4, bitmap: false }.text("φ̇"), "φ̇");
+    /// ```
+    pub fn text(self, text: &str) -> String {
+        if !self.bitmap || !text.contains('\u{307}') {
+            return text.to_string();
+        }
+        let mut out = String::new();
+        let mut chars = text.chars().peekable();
+        while let Some(c) = chars.next() {
+            if chars.peek() == Some(&'\u{307}') {
+                chars.next();
+                out.push_str(&format!("d{c}/dt"));
+            } else {
+                out.push(c);
+            }
+        }
+        out
+    }
+
+    /// Draws the polyline `points` (drawing coordinates of `area`) in `style`.
+    pub fn polyline<DB: DrawingBackend, CT: CoordTranslate>(
+        self,
+        area: &DrawingArea<DB, CT>,
+        points: &[CT::From],
+        style: ShapeStyle,
+    ) -> Result<(), String>
+    where
+        CT::From: Clone,
+    {
+        let error = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+        if !self.bitmap || style.stroke_width <= 1 {
+            return area
+                .draw(&PathElement::new(points.to_vec(), style))
+                .map_err(error);
+        }
+        let radius = style.stroke_width / 2;
+        for pair in points.windows(2) {
+            area.draw(&PathElement::new(pair.to_vec(), style))
+                .map_err(error)?;
+            area.draw(&Circle::new(pair[1].clone(), radius, style.filled()))
+                .map_err(error)?;
+        }
+        Ok(())
     }
 }
 
@@ -125,7 +181,7 @@ pub fn render_svg<F: Figure>(figure: &F) -> Result<String, String> {
     {
         let root = SVGBackend::with_string(&mut svg, big).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        figure.draw(&root, Scale(SCALE))?;
+        figure.draw(&root, Scale { k: SCALE, bitmap: false })?;
         root.present().map_err(|e| e.to_string())?;
     }
     let drawn = format!("<svg width=\"{}\" height=\"{}\" ", big.0, big.1);
@@ -145,7 +201,7 @@ pub fn render_png<F: Figure>(figure: &F) -> Result<Vec<u8>, String> {
     let mut pixels = vec![255u8; big.0 as usize * big.1 as usize * 3];
     {
         let root = BitMapBackend::with_buffer(&mut pixels, big).into_drawing_area();
-        figure.draw(&root, Scale(SCALE))?;
+        figure.draw(&root, Scale { k: SCALE, bitmap: true })?;
         root.present().map_err(|e| e.to_string())?;
     }
     let factor = SCALE / PNG_ZOOM;

@@ -82,41 +82,60 @@ pub fn chart<'a, DB: DrawingBackend>(
     for (v, text) in x.ticks.iter().filter(|(v, _)| inside(x, *v)) {
         let (px, _) = at(chart.backend_coord(&(*v, y.low)));
         area.draw(&PathElement::new(
-            [(px, bottom), (px, bottom + mark)],
+            [(px, bottom), (px, bottom - mark)],
             black,
         ))
         .map_err(error)?;
-        area.draw(&PathElement::new([(px, top), (px, top - mark)], black))
+        area.draw(&PathElement::new([(px, top), (px, top + mark)], black))
             .map_err(error)?;
         if x_labels {
             let style = label.pos(Pos::new(HPos::Center, VPos::Top));
-            area.draw_text(text, &style, (px, bottom + mark + k.at(3)))
+            area.draw_text(&k.text(text), &style, (px, bottom + k.at(6)))
                 .map_err(error)?;
         }
     }
     for (v, text) in y.ticks.iter().filter(|(v, _)| inside(y, *v)) {
         let (_, py) = at(chart.backend_coord(&(x.low, *v)));
-        area.draw(&PathElement::new([(left, py), (left - mark, py)], black))
+        area.draw(&PathElement::new([(left, py), (left + mark, py)], black))
             .map_err(error)?;
-        area.draw(&PathElement::new([(right, py), (right + mark, py)], black))
+        area.draw(&PathElement::new([(right, py), (right - mark, py)], black))
             .map_err(error)?;
         let style = label.pos(Pos::new(HPos::Right, VPos::Center));
-        area.draw_text(text, &style, (left - mark - k.at(4), py))
+        area.draw_text(text, &style, (left - k.at(6), py))
             .map_err(error)?;
     }
-    area.draw(&Rectangle::new([(left, top), (right, bottom)], black))
-        .map_err(error)?;
+    frame(area, &chart, x, y, k)?;
     let desc = k.font(15.0).color(&BLACK);
     if x_labels {
         let style = desc.pos(Pos::new(HPos::Center, VPos::Bottom));
         let height = area.dim_in_pixel().1 as i32;
-        area.draw_text(&x.label, &style, ((left + right) / 2, height - k.at(4)))
+        area.draw_text(&k.text(&x.label), &style, ((left + right) / 2, height - k.at(4)))
             .map_err(error)?;
     }
     let style = desc
         .transform(FontTransform::Rotate270)
         .pos(Pos::new(HPos::Center, VPos::Top));
-    area.draw_text(&y.label, &style, (k.at(6), (top + bottom) / 2))
+    area.draw_text(&k.text(&y.label), &style, (k.at(6), (top + bottom) / 2))
         .map_err(error)?;
     Ok(chart)
+}
+
+/// Draws the frame around the plotting area of `chart` (again, over what was
+/// drawn in it).
+pub fn frame<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &Chart<'_, DB>,
+    x: &Axis,
+    y: &Axis,
+    k: Scale,
+) -> Result<(), String> {
+    let base = area.get_base_pixel();
+    let at = |px: (i32, i32)| (px.0 - base.0, px.1 - base.1);
+    let (left, bottom) = at(chart.backend_coord(&(x.low, y.low)));
+    let (right, top) = at(chart.backend_coord(&(x.high, y.high)));
+    area.draw(&Rectangle::new(
+        [(left, top), (right, bottom)],
+        BLACK.stroke_width(k.px(1)),
+    ))
+    .map_err(|e| e.to_string())
 }

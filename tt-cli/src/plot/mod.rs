@@ -7,7 +7,9 @@ pub mod backend;
 pub mod caption;
 pub mod chart;
 pub mod panels;
+pub mod legend;
 pub mod ticks;
+pub mod trajectory;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -42,10 +44,13 @@ impl<'a> RunPlot<'a> {
         let stop = simulation.outcome.stop.kind();
         let t_last = simulation.plot_samples.last().map_or(0.0, |s| s.t);
         let mut caption = vec![format!(
-            "{} ({}): {:?}, rtol = {}, atol = {}; {stop} at t = {} s",
+            "{} ({}): {}, rtol = {}, atol = {}; {stop} at t = {} s",
             caption::body_title(simulation.body),
             simulation.body,
-            simulation.options.method,
+            match simulation.options.method {
+                tt_model::simulate::Method::Dop853 => "DOP853",
+                tt_model::simulate::Method::Radau5 => "Radau5",
+            },
             ticks::significant(simulation.options.rtol, 3),
             ticks::significant(simulation.options.atol, 3),
             ticks::significant(t_last, 6),
@@ -101,7 +106,7 @@ impl<'a> RunPlot<'a> {
         }
         data_axis(
             &values,
-            5,
+            6,
             Quantity {
                 symbol: &panel.symbol,
                 unit: &panel.unit,
@@ -163,7 +168,7 @@ impl Figure for RunPlot<'_> {
                 bottom: if last { 57 } else { 10 },
                 left: 105,
             };
-            let mut chart = chart(&area, &x, &y, k, margins, last)?;
+            let chart = chart(&area, &x, &y, k, margins, last)?;
             for (j, (legend, source)) in panel.lines.iter().enumerate() {
                 let colour = LINE_COLOURS[j % LINE_COLOURS.len()];
                 let style = colour.stroke_width(k.px(2));
@@ -175,9 +180,7 @@ impl Figure for RunPlot<'_> {
                     .collect();
                 for run in points.split(|p| !p.1.is_finite()) {
                     if run.len() > 1 {
-                        chart
-                            .draw_series(std::iter::once(PathElement::new(run.to_vec(), style)))
-                            .map_err(|e| e.to_string())?;
+                        k.polyline(chart.plotting_area(), run, style)?;
                     }
                 }
                 if !legend.is_empty() {
@@ -190,7 +193,7 @@ impl Figure for RunPlot<'_> {
                     ))
                     .map_err(error)?;
                     area.draw_text(
-                        legend,
+                        &k.text(legend),
                         &k.font(13.0).color(&BLACK),
                         (x_text + k.at(27), k.at(-1)),
                     )
@@ -199,7 +202,7 @@ impl Figure for RunPlot<'_> {
             }
             if let Some(note) = &y.note {
                 // the value a deviation is taken from, above the plotting area
-                area.draw_text(note, &k.font(13.0).color(&BLACK), (k.at(110), k.at(-1)))
+                area.draw_text(&k.text(note), &k.font(13.0).color(&BLACK), (k.at(110), k.at(-1)))
                     .map_err(error)?;
             }
         }

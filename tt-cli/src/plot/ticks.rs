@@ -275,6 +275,49 @@ pub fn significant(value: f64, digits: usize) -> String {
     text.replacen('-', "−", 1)
 }
 
+/// A logarithmic axis over `[log_low, log_high]` (the values' base-10
+/// logarithms): ticks at the powers of ten ("10⁻³"), or at 1, 2 and 5 times
+/// them where the range spans less than two decades.
+///
+/// ```
+/// use tt::plot::ticks::{log_axis, Quantity};
+/// let axis = log_axis(-3.2, 0.1, Quantity { symbol: "F", unit: "J" });
+/// let labels: Vec<&str> = axis.ticks.iter().map(|(_, l)| l.as_str()).collect();
+/// assert_eq!(labels, ["10⁻³", "10⁻²", "10⁻¹", "1"]);
+/// ```
+pub fn log_axis(log_low: f64, log_high: f64, quantity: Quantity<'_>) -> Axis {
+    let (low, high) = if log_low.is_finite() && log_high.is_finite() && log_low < log_high {
+        (log_low, log_high)
+    } else {
+        (-1.0, 1.0)
+    };
+    let mantissas: &[f64] = if high - low >= 2.0 { &[1.0] } else { &[1.0, 2.0, 5.0] };
+    let mut ticks = Vec::new();
+    for n in (low.floor() as i32)..=(high.ceil() as i32) {
+        for &m in mantissas {
+            let v = n as f64 + f64::log10(m);
+            if v >= low - 1e-9 && v <= high + 1e-9 {
+                let label = match (m == 1.0, n) {
+                    (true, 0) => "1".to_string(),
+                    (true, _) => format!("10{}", superscript(n)),
+                    (false, 0) => format!("{m}"),
+                    (false, _) => format!("{m}×10{}", superscript(n)),
+                };
+                ticks.push((v, label));
+            }
+        }
+    }
+    Axis {
+        low,
+        high,
+        ticks,
+        label: axis_label(quantity.symbol, quantity.unit, 0),
+        offset: 0.0,
+        factor: 1.0,
+        note: None,
+    }
+}
+
 /// `value` exactly (the shortest decimal that reads back as it), with a true
 /// minus sign and a power of ten in superscript where it is small or large.
 ///
