@@ -247,7 +247,11 @@ impl Figure for PotentialFigure<'_> {
         SIZE
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, k: Scale) -> Result<(), String> {
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        k: Scale,
+    ) -> Result<(), String> {
         let error = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
         let top = self.analysis.top();
         let title = format!(
@@ -263,19 +267,39 @@ impl Figure for PotentialFigure<'_> {
             ("I3", top.I3),
         ]);
         let (head, rest) = root.split_vertically(k.px(HEAD));
-        head.draw_text(&k.text(&title), &k.font(17.0).color(&BLACK), (k.at(20), k.at(10)))
-            .map_err(error)?;
-        head.draw_text(&k.text(&params), &k.font(14.0).color(&BLACK), (k.at(20), k.at(34)))
-            .map_err(error)?;
+        head.draw_text(
+            &k.text(&title),
+            &k.font(17.0).color(&BLACK),
+            (k.at(20), k.at(10)),
+        )
+        .map_err(error)?;
+        head.draw_text(
+            &k.text(&params),
+            &k.font(14.0).color(&BLACK),
+            (k.at(20), k.at(34)),
+        )
+        .map_err(error)?;
         let (plot_area, legend_band) = rest.split_horizontally(k.px(SIZE.0 - LEGEND_WIDTH));
         let x = ticks::angle(0.0, PI, 6, "θ", self.degrees);
         let y = data_axis(
             &[self.y_range.0, self.y_range.1],
             6,
-            Quantity { symbol: "V", unit: "J" },
+            Quantity {
+                symbol: "V",
+                unit: "J",
+            },
         );
-        let y = Axis { low: self.y_range.0, high: self.y_range.1, ..y };
-        let margins = Margins { top: 8, right: 15, bottom: 60, left: 95 };
+        let y = Axis {
+            low: self.y_range.0,
+            high: self.y_range.1,
+            ..y
+        };
+        let margins = Margins {
+            top: 8,
+            right: 15,
+            bottom: 60,
+            left: 95,
+        };
         let c = chart(&plot_area, &x, &y, k, margins, true)?;
         let plotting = c.plotting_area();
         let n = self.data.curves.len();
@@ -283,7 +307,8 @@ impl Figure for PotentialFigure<'_> {
         for (i, (d, samples)) in self.data.curves.iter().enumerate() {
             let style = colour(i as f64 / (n - 1).max(1) as f64).stroke_width(k.px(2));
             for run in clipped(samples, self.y_range.1) {
-                let points: Vec<(f64, f64)> = run.iter().map(|&(t, v)| (x.map(t), y.map(v))).collect();
+                let points: Vec<(f64, f64)> =
+                    run.iter().map(|&(t, v)| (x.map(t), y.map(v))).collect();
                 k.polyline(plotting, &points, style)?;
             }
             entries.push((
@@ -291,18 +316,30 @@ impl Figure for PotentialFigure<'_> {
                 Mark::Line(colour(i as f64 / (n - 1).max(1) as f64).stroke_width(k.px(2))),
             ));
         }
-        let path: Vec<(f64, f64)> = self.data.minimum.iter().map(|&(t, v)| (x.map(t), y.map(v))).collect();
+        let path: Vec<(f64, f64)> = self
+            .data
+            .minimum
+            .iter()
+            .map(|&(t, v)| (x.map(t), y.map(v)))
+            .collect();
         k.polyline(plotting, &path, BLACK.stroke_width(k.px(2)))?;
         for &(t, v) in &self.data.curve_minima {
             plotting
                 .draw(&Circle::new((x.map(t), y.map(v)), k.px(4), BLACK.filled()))
                 .map_err(error)?;
         }
-        entries.push(("minimum of V: (θ_min, F(D, λ))".into(), Mark::Line(BLACK.stroke_width(k.px(2)))));
+        entries.push((
+            "minimum of V: (θ_min, F(D, λ))".into(),
+            Mark::Line(BLACK.stroke_width(k.px(2))),
+        ));
         if let Some(marks) = self.marks {
             for &(theta, v, _) in marks {
                 plotting
-                    .draw(&Circle::new((x.map(theta), y.map(v)), k.px(2), RUN.mix(0.6).filled()))
+                    .draw(&Circle::new(
+                        (x.map(theta), y.map(v)),
+                        k.px(2),
+                        RUN.mix(0.6).filled(),
+                    ))
                     .map_err(error)?;
             }
             entries.push(("the run: θ(t) at F(D(t), λ)".into(), Mark::Dot(RUN)));

@@ -181,40 +181,38 @@ const INVERTED: RGBColor = RGBColor(250, 250, 250);
 const PATH: RGBColor = RGBColor(255, 140, 0);
 
 impl SurfaceFigure<'_> {
-    fn legend(&self) -> Vec<(String, Mark)> {
+    fn legend(&self, k: Scale) -> Vec<(String, Mark)> {
         let mut entries = vec![
             (
                 "spinning line θ = 0 (upright)".to_string(),
-                Mark::Line(UPRIGHT.stroke_width(3)),
+                Mark::Line(UPRIGHT.stroke_width(k.px(3))),
             ),
             (
                 "spinning line θ = π (inverted), drawn white".to_string(),
-                Mark::Line(BLACK.stroke_width(1)),
+                Mark::Line(BLACK.stroke_width(k.px(1))),
             ),
         ];
-        if let Some(ends) = self.inversion {
+        if let Some(_) = self.inversion {
             entries.push((
                 format!(
-                    "inversion at λ = {} kg m³/s: D₀ = {} → D₁ = {} kg m²/s",
+                    "inversion at λ = {} kg m³/s, D₀ → D₁",
                     significant(self.lambda, 4),
-                    significant(ends.d0, 4),
-                    significant(ends.d1, 4)
                 ),
-                Mark::Line(BLACK.stroke_width(2)),
+                Mark::Line(BLACK.stroke_width(k.px(2))),
             ));
         }
         if let Ok(threshold) = self.analysis.lambda_threshold() {
             if threshold < self.grid.lambda_range.1 {
                 entries.push((
                     format!("λ_thres = {} kg m³/s (dashed)", significant(threshold, 4)),
-                    Mark::Line(BLACK.stroke_width(1)),
+                    Mark::Line(BLACK.stroke_width(k.px(1))),
                 ));
             }
         }
         if self.run.is_some() {
             entries.push((
                 "the run's path (D(t), λ(t))".to_string(),
-                Mark::Line(PATH.stroke_width(2)),
+                Mark::Line(PATH.stroke_width(k.px(2))),
             ));
         }
         entries
@@ -226,7 +224,11 @@ impl Figure for SurfaceFigure<'_> {
         SIZE
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, k: Scale) -> Result<(), String> {
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        k: Scale,
+    ) -> Result<(), String> {
         let error = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
         let (f_low, f_high) = self.f_range;
         let (log_low, log_high) = (f_low.log10(), f_high.log10().max(f_low.log10() + 1e-9));
@@ -234,20 +236,49 @@ impl Figure for SurfaceFigure<'_> {
         let title = "Minimal surface F(D, λ) = min_z V(z, D, λ) of the tippe top";
         let params = caption::assignments(&self.analysis_params());
         let (head, rest) = root.split_vertically(k.px(HEAD));
-        head.draw_text(&k.text(title), &k.font(17.0).color(&BLACK), (k.at(20), k.at(10)))
-            .map_err(error)?;
+        head.draw_text(
+            &k.text(title),
+            &k.font(17.0).color(&BLACK),
+            (k.at(20), k.at(10)),
+        )
+        .map_err(error)?;
         for (i, line) in caption::wrap(&params, 120).iter().enumerate() {
-            head.draw_text(&k.text(line), &k.font(14.0).color(&BLACK), (k.at(20), k.at(34 + 19 * i as i32)))
-                .map_err(error)?;
+            head.draw_text(
+                &k.text(line),
+                &k.font(14.0).color(&BLACK),
+                (k.at(20), k.at(34 + 19 * i as i32)),
+            )
+            .map_err(error)?;
         }
         let (legend_band, rest) = rest.split_vertically(k.px(LEGEND));
-        legend(&legend_band, &self.legend(), 2, 110, k)?;
+        legend(&legend_band, &self.legend(k), 2, 110, k)?;
         let (main, bar) = rest.split_horizontally(k.px(SIZE.0 - BAR_WIDTH));
         let (d_low, d_high) = self.grid.d_range;
         let lambda_max = self.grid.lambda_range.1;
-        let x = linear(d_low, d_high, 7, Quantity { symbol: "D", unit: "kg m²/s" });
-        let y = linear(0.0, lambda_max, 6, Quantity { symbol: "λ", unit: "kg m³/s" });
-        let margins = Margins { top: 8, right: 10, bottom: 60, left: 100 };
+        let x = linear(
+            d_low,
+            d_high,
+            7,
+            Quantity {
+                symbol: "D",
+                unit: "kg m²/s",
+            },
+        );
+        let y = linear(
+            0.0,
+            lambda_max,
+            6,
+            Quantity {
+                symbol: "λ",
+                unit: "kg m³/s",
+            },
+        );
+        let margins = Margins {
+            top: 8,
+            right: 10,
+            bottom: 60,
+            left: 100,
+        };
         let heat = chart(&main, &x, &y, k, margins, true)?;
         let plotting = heat.plotting_area();
         let (nx, ny) = CELLS;
@@ -257,15 +288,23 @@ impl Figure for SurfaceFigure<'_> {
                 let (x0, y0) = (d_low + dx * i as f64, dy * j as f64);
                 plotting
                     .draw(&Rectangle::new(
-                        [(x0, y0), (x0 + dx, y0 + dy)],
+                        [(x0, y0), (x0 + 1.5 * dx, y0 + 1.5 * dy)],
                         shade(self.grid.values[j * nx + i]).filled(),
                     ))
                     .map_err(error)?;
             }
         }
         let (upright, inverted) = self.lines;
-        k.polyline(plotting, &[(0.0, 0.0), (upright, lambda_max)], UPRIGHT.stroke_width(k.px(3)))?;
-        k.polyline(plotting, &[(0.0, 0.0), (inverted, lambda_max)], INVERTED.stroke_width(k.px(3)))?;
+        k.polyline(
+            plotting,
+            &[(0.0, 0.0), (upright, lambda_max)],
+            UPRIGHT.stroke_width(k.px(3)),
+        )?;
+        k.polyline(
+            plotting,
+            &[(0.0, 0.0), (inverted, lambda_max)],
+            INVERTED.stroke_width(k.px(3)),
+        )?;
         if let Ok(threshold) = self.analysis.lambda_threshold() {
             if threshold < lambda_max {
                 // dashed: a segment every 2 % of the D axis
@@ -283,7 +322,11 @@ impl Figure for SurfaceFigure<'_> {
         }
         if let Some(ends) = self.inversion {
             let style = BLACK.stroke_width(k.px(2));
-            k.polyline(plotting, &[(ends.d0, self.lambda), (ends.d1, self.lambda)], style)?;
+            k.polyline(
+                plotting,
+                &[(ends.d0, self.lambda), (ends.d1, self.lambda)],
+                style,
+            )?;
             for p in [(ends.d0, self.lambda), (ends.d1, self.lambda)] {
                 plotting
                     .draw(&Circle::new(p, k.px(5), BLACK.filled()))
@@ -303,10 +346,34 @@ impl Figure for SurfaceFigure<'_> {
             }
         }
         // the colour bar, on a log scale
-        let scale = log_axis(log_low, log_high, Quantity { symbol: "F", unit: "J" });
-        let unit = linear(0.0, 1.0, 1, Quantity { symbol: "", unit: "" });
-        let unit = Axis { ticks: Vec::new(), label: String::new(), ..unit };
-        let bar_margins = Margins { top: 8, right: 60, bottom: 60, left: 70 };
+        let scale = log_axis(
+            log_low,
+            log_high,
+            Quantity {
+                symbol: "F",
+                unit: "J",
+            },
+        );
+        let unit = linear(
+            0.0,
+            1.0,
+            1,
+            Quantity {
+                symbol: "",
+                unit: "",
+            },
+        );
+        let unit = Axis {
+            ticks: Vec::new(),
+            label: String::new(),
+            ..unit
+        };
+        let bar_margins = Margins {
+            top: 8,
+            right: 60,
+            bottom: 60,
+            left: 70,
+        };
         let bar_chart = chart(&bar, &unit, &scale, k, bar_margins, false)?;
         let bands = 200;
         let step = (log_high - log_low) / bands as f64;
@@ -315,7 +382,7 @@ impl Figure for SurfaceFigure<'_> {
             bar_chart
                 .plotting_area()
                 .draw(&Rectangle::new(
-                    [(0.0, y0), (1.0, y0 + step)],
+                    [(0.0, y0), (1.0, y0 + 1.5 * step)],
                     colour((b as f64 + 0.5) / bands as f64).filled(),
                 ))
                 .map_err(error)?;

@@ -54,13 +54,58 @@ fn texts(svg: &str) -> Vec<Text> {
         .collect()
 }
 
+/// A tick label as a number: "−0.5", "3π/4", "1.5".
+fn tick_value(label: &str) -> Option<f64> {
+    let label = label.replace('−', "-");
+    if let Some((numerator, denominator)) = label.split_once('π') {
+        let numerator = match numerator {
+            "" => 1.0,
+            "-" => -1.0,
+            n => n.parse().ok()?,
+        };
+        let denominator: f64 = match denominator.strip_prefix('/') {
+            Some(d) => d.parse().ok()?,
+            None if denominator.is_empty() => 1.0,
+            None => return None,
+        };
+        return Some(numerator * std::f64::consts::PI / denominator);
+    }
+    label.parse().ok()
+}
+
+/// The power of ten of an axis label "D [×10⁻³ kg m²/s]" (1 without one).
+fn factor(texts: &[Text], prefix: &str) -> f64 {
+    let Some(text) = texts.iter().find(|t| t.content.starts_with(prefix)) else {
+        return 1.0;
+    };
+    let Some((_, rest)) = text.content.split_once("×10") else {
+        return 1.0;
+    };
+    let digits: String = rest
+        .chars()
+        .take_while(|c| "⁻⁰¹²³⁴⁵⁶⁷⁸⁹".contains(*c))
+        .map(|c| match c {
+            '⁻' => '-',
+            c => char::from_digit(
+                "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c).unwrap() as u32,
+                10,
+            )
+            .unwrap(),
+        })
+        .collect();
+    10f64.powi(digits.parse().unwrap_or(0))
+}
+
 /// The numeric labels with the given anchor: "middle" for the x axis' ticks,
-/// "end" for the y axes'.
-fn ticks(texts: &[Text], anchor: &str) -> Vec<f64> {
+/// "end" for the y axes', times the power of ten of the axis whose label
+/// starts with `axis`.
+fn ticks(texts: &[Text], anchor: &str, axis: &str) -> Vec<f64> {
+    let factor = factor(texts, axis);
     texts
         .iter()
         .filter(|t| t.anchor == anchor)
-        .filter_map(|t| t.content.parse().ok())
+        .filter_map(|t| tick_value(&t.content))
+        .map(|v| v * factor)
         .collect()
 }
 
@@ -91,11 +136,11 @@ fn surface_is_written_with_its_axes_and_the_inversion() {
     let svg = std::fs::read_to_string(dir.join("surface.svg")).expect("surface.svg by default");
     let texts = texts(&svg);
     for label in [
-        "D [kg m^2/s]",
-        "lambda [kg m^3/s]",
-        "F [J] (log scale)",
-        "spinning line theta = 0 (upright)",
-        "spinning line theta = pi (inverted)",
+        "D [×10⁻³ kg m²/s]",
+        "λ [×10⁻⁵ kg m³/s]",
+        "F [J]",
+        "spinning line θ = 0 (upright)",
+        "spinning line θ = π (inverted), drawn white",
     ] {
         assert!(
             texts.iter().any(|t| t.content == label),
@@ -105,7 +150,7 @@ fn surface_is_written_with_its_axes_and_the_inversion() {
     let (analysis, lambda) = paper();
     let ends = analysis.inversion_at_jellett(lambda).unwrap();
     // the D axis covers the inversion from D_1 to D_0
-    let (low, high) = min_max(&ticks(&texts, "middle"));
+    let (low, high) = min_max(&ticks(&texts, "middle", "D ["));
     assert!(
         low <= ends.d1 && high >= ends.d0,
         "D ticks [{low}, {high}] do not cover [{}, {}]",
@@ -113,22 +158,25 @@ fn surface_is_written_with_its_axes_and_the_inversion() {
         ends.d0
     );
     // the lambda axis reaches the inversion's lambda and the threshold is marked
-    let lambda_ticks = ticks(&texts, "end");
+    let lambda_ticks = ticks(&texts, "end", "λ [");
     assert!(lambda_ticks.iter().any(|&t| t >= lambda));
     assert!(lambda_ticks.contains(&0.0));
-    let legend = texts
-        .iter()
-        .find(|t| t.content.starts_with("inversion at lambda = "))
-        .expect("the inversion's legend");
-    let numbers: Vec<f64> = legend
-        .content
-        .split([' ', ':'])
+    let summary = String::from_utf8_lossy(&output.stdout).to_string();
+    let marked = summary
+        .split_once("inversion at lambda = ")
+        .expect("the inversion in the summary")
+        .1;
+    let numbers: Vec<f64> = marked
+        .split([' ', ':', ','])
         .filter_map(|w| w.parse().ok())
         .collect();
-    assert_eq!(numbers.len(), 3, "{}", legend.content);
-    assert!(close(numbers[0], lambda), "{}", legend.content);
-    assert!(close(numbers[1], ends.d0), "{}", legend.content);
-    assert!(close(numbers[2], ends.d1), "{}", legend.content);
+    assert_eq!(numbers.len(), 3, "{summary}");
+    assert!(close(numbers[0], lambda), "{summary}");
+    assert!(close(numbers[1], ends.d0), "{summary}");
+    assert!(close(numbers[2], ends.d1), "{summary}");
+    assert!(texts
+        .iter()
+        .any(|t| t.content.starts_with("inversion at λ = 3.458×10⁻⁵ kg m³/s")));
     let threshold = analysis.lambda_threshold().unwrap();
     assert!(texts
         .iter()
@@ -159,11 +207,7 @@ fn potential_has_curves_from_d0_to_d1_and_the_path_of_the_minimum() {
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
     let svg = std::fs::read_to_string(&path).expect("the figure was written");
     let texts = texts(&svg);
-    for label in [
-        "theta [rad]",
-        "V(cos theta, D, lambda) [J]",
-        "minimum of V (theta_min, F(D, lambda))",
-    ] {
+    for label in ["θ [rad]", "V [J]", "minimum of V: (θ_min, F(D, λ))"] {
         assert!(
             texts.iter().any(|t| t.content == label),
             "no text {label:?}"
@@ -175,19 +219,35 @@ fn potential_has_curves_from_d0_to_d1_and_the_path_of_the_minimum() {
     let ds: Vec<f64> = texts
         .iter()
         .filter_map(|t| t.content.strip_prefix("D = "))
-        .filter_map(|t| t.split(' ').next()?.parse().ok())
+        .filter_map(|t| t.strip_suffix(" kg m²/s"))
+        .filter_map(|t| {
+            let t = t.replace('−', "-");
+            match t.split_once("×10") {
+                Some((m, e)) => {
+                    let e = factor(
+                        &[Text {
+                            anchor: String::new(),
+                            content: format!("×10{e}"),
+                        }],
+                        "×",
+                    );
+                    Some(m.parse::<f64>().ok()? * e)
+                }
+                None => t.parse().ok(),
+            }
+        })
         .collect();
     assert_eq!(ds.len(), 7, "{ds:?}");
     assert!(close(ds[0], ends.d0) && close(ds[6], ends.d1), "{ds:?}");
     assert!(ds.windows(2).all(|w| w[1] < w[0]), "{ds:?}");
     // theta over (0, pi)
-    let (low, high) = min_max(&ticks(&texts, "middle"));
+    let (low, high) = min_max(&ticks(&texts, "middle", "θ ["));
     assert!((0.0..0.5).contains(&low) && high > 2.5 && high <= std::f64::consts::PI);
     // V spans the minima from F(D_1) (inverted) to F(D_0) (upright)
     let f0 = analysis.minimal_surface(ends.d0, lambda).unwrap().value;
     let f1 = analysis.minimal_surface(ends.d1, lambda).unwrap().value;
     let span = f0 - f1;
-    let (low, high) = min_max(&ticks(&texts, "end"));
+    let (low, high) = min_max(&ticks(&texts, "end", "V ["));
     assert!(
         high >= f0 && high <= f0 + 0.6 * span,
         "V ticks up to {high}, F(D_0) = {f0}"
@@ -215,8 +275,16 @@ fn figures_follow_the_parameters_and_lambda() {
         .unwrap()
         .inversion_at_jellett(2e-5)
         .unwrap();
-    assert!(svg.contains(&format!("D = {:.4e} kg m^2/s", ends.d0)));
-    assert!(svg.contains(&format!("D = {:.4e} kg m^2/s", ends.d1)));
+    let summary = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        summary.contains(&format!("D_0 = {:.4e}", ends.d0)),
+        "{summary}"
+    );
+    assert!(
+        summary.contains(&format!("D_1 = {:.4e}", ends.d1)),
+        "{summary}"
+    );
+    assert!(svg.contains("α = 0.2"), "the caption names the parameters");
     // without a threshold, --lambda makes the surface all the same; the top
     // cannot invert (gamma = 1.5625 > 1 + alpha), so no inversion is marked
     let output = tt_in(
@@ -235,8 +303,8 @@ fn figures_follow_the_parameters_and_lambda() {
         stderr(&output)
     );
     let svg = std::fs::read_to_string(dir.join("flat.svg")).expect("flat.svg");
-    assert!(svg.contains("spinning line theta = pi (inverted)"));
-    assert!(!svg.contains("inversion at lambda"));
+    assert!(svg.contains("spinning line θ = π (inverted)"));
+    assert!(!svg.contains("inversion at λ"));
     assert!(String::from_utf8_lossy(&output.stdout).contains("no inversion marked"));
 }
 
@@ -263,7 +331,7 @@ fn below_the_threshold_the_figures_are_drawn_with_a_note() {
         assert_eq!(stderr(&output), "");
     }
     let svg = std::fs::read_to_string(dir.join("surface.svg")).unwrap();
-    assert!(svg.contains("inversion at lambda = 1.0000e-5"));
+    assert!(svg.contains("inversion at λ = 1×10⁻⁵ kg m³/s"));
 }
 
 /// Asserts a usage error: exit status 2, a message, no panic, no figure.
@@ -341,8 +409,8 @@ fn bad_input_is_a_usage_error() {
         );
         assert_usage_error(
             &dir,
-            &[figure, "--output", "figure.png"],
-            "use a path ending in .svg",
+            &[figure, "--output", "figure.pdf"],
+            "--output figure.pdf: unknown extension \"pdf\"; the figure is written as SVG (.svg) or PNG (.png)",
         );
         assert_usage_error(&dir, &[figure, "--bogus"], "--bogus");
     }
@@ -443,9 +511,9 @@ fn alpha_zero_has_no_inversion() {
     );
     assert!(stderr(&output).contains("drawn, without an inversion"));
     let svg = std::fs::read_to_string(dir.join("surface.svg")).expect("surface.svg");
-    assert!(!svg.contains("inversion at lambda"));
-    assert!(!svg.contains("lambda_thres"));
-    let (low, high) = min_max(&ticks(&texts(&svg), "middle"));
+    assert!(!svg.contains("inversion at λ"));
+    assert!(!svg.contains("λ_thres"));
+    let (low, high) = min_max(&ticks(&texts(&svg), "middle", "D ["));
     assert!(
         low < 0.0 && high > 0.0 && close(-low, high),
         "D ticks [{low}, {high}]"

@@ -109,13 +109,7 @@ fn plot_writes_an_svg() {
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
     let svg = std::fs::read_to_string(&path).expect("the SVG was written");
     assert!(svg.contains("<svg"));
-    for label in [
-        "theta [rad]",
-        "energy [J]",
-        "g_n [N]",
-        "omega3 [rad/s]",
-        "t [s]",
-    ] {
+    for label in ["θ [rad]", "E [J]", "gₙ [N]", "ω₃ [rad/s]", "t [s]"] {
         assert!(svg.contains(label), "{label}");
     }
 }

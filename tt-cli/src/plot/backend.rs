@@ -86,7 +86,11 @@ impl Scale {
 
     /// The figures' font at `size` nominal pixels.
     pub fn font(self, size: f64) -> FontDesc<'static> {
-        FontDesc::new(FontFamily::Name(FONT), size * self.k as f64, FontStyle::Normal)
+        FontDesc::new(
+            FontFamily::Name(FONT),
+            size * self.k as f64,
+            FontStyle::Normal,
+        )
     }
 
     /// `text` as this backend draws it: "θ̇" is "dθ/dt" on a bitmap.
@@ -181,7 +185,13 @@ pub fn render_svg<F: Figure>(figure: &F) -> Result<String, String> {
     {
         let root = SVGBackend::with_string(&mut svg, big).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        figure.draw(&root, Scale { k: SCALE, bitmap: false })?;
+        figure.draw(
+            &root,
+            Scale {
+                k: SCALE,
+                bitmap: false,
+            },
+        )?;
         root.present().map_err(|e| e.to_string())?;
     }
     let drawn = format!("<svg width=\"{}\" height=\"{}\" ", big.0, big.1);
@@ -201,7 +211,13 @@ pub fn render_png<F: Figure>(figure: &F) -> Result<Vec<u8>, String> {
     let mut pixels = vec![255u8; big.0 as usize * big.1 as usize * 3];
     {
         let root = BitMapBackend::with_buffer(&mut pixels, big).into_drawing_area();
-        figure.draw(&root, Scale { k: SCALE, bitmap: true })?;
+        figure.draw(
+            &root,
+            Scale {
+                k: SCALE,
+                bitmap: true,
+            },
+        )?;
         root.present().map_err(|e| e.to_string())?;
     }
     let factor = SCALE / PNG_ZOOM;

@@ -109,8 +109,12 @@ pub fn chart<'a, DB: DrawingBackend>(
     if x_labels {
         let style = desc.pos(Pos::new(HPos::Center, VPos::Bottom));
         let height = area.dim_in_pixel().1 as i32;
-        area.draw_text(&k.text(&x.label), &style, ((left + right) / 2, height - k.at(4)))
-            .map_err(error)?;
+        area.draw_text(
+            &k.text(&x.label),
+            &style,
+            ((left + right) / 2, height - k.at(4)),
+        )
+        .map_err(error)?;
     }
     let style = desc
         .transform(FontTransform::Rotate270)

@@ -29,7 +29,10 @@ pub fn legend<DB: DrawingBackend>(
     let columns = columns.max(1);
     let width = area.dim_in_pixel().0 as i32 - k.at(left);
     let column_width = width / columns as i32;
-    let style = k.font(13.0).color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center));
+    let style = k
+        .font(13.0)
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
     for (i, (label, mark)) in entries.iter().enumerate() {
         let x = k.at(left) + column_width * (i % columns) as i32;
         let y = k.at(10 + 20 * (i / columns) as i32);

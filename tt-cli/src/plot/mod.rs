@@ -6,8 +6,8 @@
 pub mod backend;
 pub mod caption;
 pub mod chart;
-pub mod panels;
 pub mod legend;
+pub mod panels;
 pub mod ticks;
 pub mod trajectory;
 
@@ -202,8 +202,12 @@ impl Figure for RunPlot<'_> {
             }
             if let Some(note) = &y.note {
                 // the value a deviation is taken from, above the plotting area
-                area.draw_text(&k.text(note), &k.font(13.0).color(&BLACK), (k.at(110), k.at(-1)))
-                    .map_err(error)?;
+                area.draw_text(
+                    &k.text(note),
+                    &k.font(13.0).color(&BLACK),
+                    (k.at(110), k.at(-1)),
+                )
+                .map_err(error)?;
             }
         }
         Ok(())

@@ -31,7 +31,15 @@ pub struct Point {
 
 /// The columns a trajectory file must have.
 pub const COLUMNS: [&str; 9] = [
-    "t", "theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y", "routh", "jellett",
+    "t",
+    "theta",
+    "theta_dot",
+    "phi_dot",
+    "omega3",
+    "nu_x",
+    "nu_y",
+    "routh",
+    "jellett",
 ];
 
 /// Reads the run in `path` and checks it against `analysis`'s top: its rows
@@ -98,11 +106,21 @@ pub fn parse(text: &str, analysis: &TippeTopAnalysis) -> Result<Vec<Point>, Stri
         }
         let [t, theta, theta_dot, phi_dot, omega3, nu_x, nu_y, d, lambda] = values;
         if !checked && values.iter().all(|v| v.is_finite()) {
-            check(analysis, [theta, theta_dot, phi_dot, omega3, nu_x, nu_y], d, lambda)?;
+            check(
+                analysis,
+                [theta, theta_dot, phi_dot, omega3, nu_x, nu_y],
+                d,
+                lambda,
+            )?;
             checked = true;
         }
         if [t, theta, d, lambda].iter().all(|v| v.is_finite()) {
-            points.push(Point { t, theta, d, lambda });
+            points.push(Point {
+                t,
+                theta,
+                d,
+                lambda,
+            });
         }
     }
     if !checked {
@@ -115,7 +133,8 @@ pub fn parse(text: &str, analysis: &TippeTopAnalysis) -> Result<Vec<Point>, Stri
 fn check(analysis: &TippeTopAnalysis, euler: [f64; 6], d: f64, lambda: f64) -> Result<(), String> {
     let state = EulerState::from_slice(&euler);
     let (d_top, lambda_top) = (analysis.routh(&state), analysis.jellett(&state));
-    let differ = |a: f64, b: f64| (a - b).abs() > 1e-6 * a.abs().max(b.abs()).max(f64::MIN_POSITIVE);
+    let differ =
+        |a: f64, b: f64| (a - b).abs() > 1e-6 * a.abs().max(b.abs()).max(f64::MIN_POSITIVE);
     if differ(d, d_top) || differ(lambda, lambda_top) {
         return Err(format!(
             "the run was made with other parameters than the figure's: its first row has \
@@ -137,7 +156,11 @@ mod tests {
     fn row(analysis: &TippeTopAnalysis, t: f64, euler: [f64; 6]) -> String {
         let state = EulerState::from_slice(&euler);
         let e = euler.map(|v| v.to_string()).join(",");
-        format!("{t},{e},{},{}", analysis.routh(&state), analysis.jellett(&state))
+        format!(
+            "{t},{e},{},{}",
+            analysis.routh(&state),
+            analysis.jellett(&state)
+        )
     }
 
     const HEADER: &str = "t,theta,theta_dot,phi_dot,omega3,nu_x,nu_y,routh,jellett";
@@ -167,7 +190,10 @@ mod tests {
             ..TippeTopAnalysis::paper_top()
         })
         .unwrap();
-        let text = format!("{HEADER}\n{}\n", row(&other, 0.0, [0.1, 0.0, 0.0, 155.0, 0.0, 0.0]));
+        let text = format!(
+            "{HEADER}\n{}\n",
+            row(&other, 0.0, [0.1, 0.0, 0.0, 155.0, 0.0, 0.0])
+        );
         let error = parse(&text, &a).unwrap_err();
         assert!(error.contains("other parameters"), "{error}");
         let error = parse(&format!("{HEADER}\n0,x,0,0,0,0,0,0,0\n"), &a).unwrap_err();
