@@ -167,7 +167,7 @@ fn surface_is_written_with_its_axes_and_the_inversion() {
         .expect("the inversion in the summary")
         .1;
     let numbers: Vec<f64> = marked
-        .split([' ', ':', ','])
+        .split([' ', ':', ',', '\n'])
         .filter_map(|w| w.parse().ok())
         .collect();
     assert_eq!(numbers.len(), 3, "{summary}");
@@ -180,7 +180,8 @@ fn surface_is_written_with_its_axes_and_the_inversion() {
     let threshold = analysis.lambda_threshold().unwrap();
     assert!(texts
         .iter()
-        .any(|t| t.content == format!("lambda_thres = {threshold:.4e}")));
+        .any(|t| t.content == "λ_thres = 3.458×10⁻⁶ kg m³/s (dashed)"));
+    assert!((threshold - 3.458e-6).abs() < 1e-9);
     // the heat map: at least one cell per grid point
     assert!(svg.matches("<rect").count() >= 120 * 80);
     let summary = String::from_utf8_lossy(&output.stdout);
