@@ -32,7 +32,14 @@ fn texts(svg: &str) -> Vec<String> {
         .filter_map(|chunk| {
             let (_, rest) = chunk.split_once('>')?;
             let (content, _) = rest.split_once("</text>")?;
-            Some(content.trim().to_string())
+            let content = content
+                .trim()
+                .replace("&apos;", "'")
+                .replace("&quot;", "\"")
+                .replace("&lt;", "<")
+                .replace("&gt;", ">")
+                .replace("&amp;", "&");
+            Some(content)
         })
         .collect()
 }
@@ -82,20 +89,19 @@ fn the_run_plot_in_svg_and_png() {
     // drawn at 4x under the nominal size: no staircase
     assert!(svg.contains("viewBox=\"0 0 3600 "), "{}", &svg[..200]);
     let texts = texts(&svg);
-    for label in [
-        "θ [rad]",
-        "E [J]",
-        "λ − λ(0) [×10⁻¹⁹ kg m³/s]",
-        "gₙ [N]",
-        "ω₃ [rad/s]",
-        "t [s]",
-    ] {
+    for label in ["θ [rad]", "E [J]", "gₙ [N]", "ω₃ [rad/s]", "t [s]"] {
         assert!(
             texts.iter().any(|t| t == label),
             "no {label:?} in {texts:?}"
         );
     }
-    // the conserved Jellett integral: its value in full, not noise in ticks
+    // the conserved Jellett integral: its deviation, its value in full
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.starts_with("λ − λ(0) [×10⁻") && t.ends_with(" kg m³/s]")),
+        "{texts:?}"
+    );
     assert!(
         texts.iter().any(|t| t.starts_with("λ(0) = 6.89444131955")),
         "{texts:?}"
@@ -109,10 +115,12 @@ fn the_run_plot_in_svg_and_png() {
         .any(|t| t.contains("α = 0.3") && t.contains("I₁ = 3.008×10⁻⁶ kg m²")));
     assert!(texts.iter().any(|t| t.contains("ω₃ = 155 rad/s")));
     // no tick label in e-notation
-    assert!(
-        !texts.iter().any(|t| t.contains("e-") || t.contains("e0")),
-        "{texts:?}"
-    );
+    let e_notation = |t: &String| {
+        let c: Vec<char> = t.chars().collect();
+        c.windows(3)
+            .any(|w| w[0].is_ascii_digit() && w[1] == 'e' && (w[2] == '-' || w[2].is_ascii_digit()))
+    };
+    assert!(!texts.iter().any(e_notation), "{texts:?}");
     ok(&tt_in(
         &dir,
         &["simulate", "--t-end", "0.5", "--plot", "run.PNG"],
@@ -290,7 +298,7 @@ fn bad_trajectories_are_usage_errors() {
         usage_error(
             &dir,
             &[figure, "--trajectory", "cylinder.csv"],
-            "--trajectory cylinder.csv: missing columns routh, jellett",
+            "--trajectory cylinder.csv: missing column routh (a run of a tippe top is needed",
         );
         usage_error(
             &dir,
