@@ -103,7 +103,9 @@ fn the_run_plot_in_svg_and_png() {
         "{texts:?}"
     );
     assert!(
-        texts.iter().any(|t| t.starts_with("λ(0) = 6.89444131955")),
+        texts
+            .iter()
+            .any(|t| t == "λ(0) = 6.89444131955802×10⁻⁶ kg m³/s"),
         "{texts:?}"
     );
     // the caption: body, parameters, initial state

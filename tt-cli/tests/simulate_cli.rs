@@ -185,7 +185,10 @@ fn bad_flags_and_values_are_usage_errors() {
         &tt(&["simulate", "--output", "run.txt"]),
         "use .csv or .json",
     );
-    assert_usage_error(&tt(&["simulate", "--plot", "run.png"]), ".svg");
+    assert_usage_error(
+        &tt(&["simulate", "--plot", "run.gif"]),
+        "--plot run.gif: unknown extension \"gif\"",
+    );
 }
 
 #[test]

@@ -41,7 +41,7 @@ impl<'a> RunPlot<'a> {
     /// The plot of `simulation` (its [`Simulation::plot_samples`]) with `panels`;
     /// angles in degrees if `degrees`.
     pub fn new(simulation: &'a Simulation, panels: &'a [Panel], degrees: bool) -> Self {
-        let stop = simulation.outcome.stop.kind();
+        let stop = simulation.outcome.stop.kind().replace('_', " ");
         let t_last = simulation.plot_samples.last().map_or(0.0, |s| s.t);
         let mut caption = vec![format!(
             "{} ({}): {}, rtol = {}, atol = {}; {stop} at t = {} s",

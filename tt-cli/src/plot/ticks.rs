@@ -27,7 +27,7 @@ pub struct Axis {
     /// degrees).
     pub factor: f64,
     /// What the reader needs besides the label: the value a deviation is
-    /// taken from, in full ("E(0) = 0.04215048203136305 J").
+    /// taken from, to 15 digits ("E(0) = 0.0421504820313631 J").
     pub note: Option<String>,
 }
 
@@ -194,7 +194,7 @@ pub fn linear(low: f64, high: f64, max_ticks: usize, quantity: Quantity<'_>) -> 
 /// The axis of the quantity with `values` (its samples, in order): the range
 /// padded by 5 %, linear ticks; a quantity whose range is below
 /// [`DEVIATION_BELOW`] of its size is drawn as its deviation from the first
-/// value ("E − E(0)", with the value in full in [`Axis::note`]), and one
+/// value ("E − E(0)", with the value to 15 digits in [`Axis::note`]), and one
 /// that is exactly constant as a flat line on an axis around it.
 ///
 /// ```
@@ -228,15 +228,13 @@ pub fn data_axis(values: &[f64], max_ticks: usize, quantity: Quantity<'_>) -> Ax
             },
         );
         axis.offset = first;
+        // 15 digits: within 10⁻¹⁵ of the value, far below the deviations
+        // drawn (above 10⁻⁹ is drawn as it is)
+        let value = significant(first, 15);
         axis.note = Some(if quantity.unit.is_empty() {
-            format!("{}(0) = {}", quantity.symbol, exact(first))
+            format!("{}(0) = {value}", quantity.symbol)
         } else {
-            format!(
-                "{}(0) = {} {}",
-                quantity.symbol,
-                exact(first),
-                quantity.unit
-            )
+            format!("{}(0) = {value} {}", quantity.symbol, quantity.unit)
         });
         return axis;
     }
@@ -322,33 +320,6 @@ pub fn log_axis(log_low: f64, log_high: f64, quantity: Quantity<'_>) -> Axis {
     }
 }
 
-/// `value` exactly (the shortest decimal that reads back as it), with a true
-/// minus sign and a power of ten in superscript where it is small or large.
-///
-/// ```
-/// use tt::plot::ticks::exact;
-/// assert_eq!(exact(0.04215048203136305), "0.04215048203136305");
-/// assert_eq!(exact(-6.894441319558016e-6), "−6.894441319558016×10⁻⁶");
-/// ```
-pub fn exact(value: f64) -> String {
-    let magnitude = if value == 0.0 {
-        0
-    } else {
-        value.abs().log10().floor() as i32
-    };
-    let text = if (-4..6).contains(&magnitude) || !value.is_finite() {
-        format!("{value}")
-    } else {
-        let text = format!("{value:e}");
-        let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
-        format!(
-            "{mantissa}×10{}",
-            superscript(exponent.parse().unwrap_or(0))
-        )
-    };
-    text.replacen('-', "−", 1)
-}
-
 /// An angle axis over `[low, high]` (radians): ticks at multiples of π/4 (or
 /// of π/2, π where the range is wide) labelled "π/4", "π/2", "3π/4"; a range
 /// narrower than π/4 gets nice numbers of radians. With `degrees`, the values
@@ -399,6 +370,18 @@ pub fn angle(low: f64, high: f64, max_ticks: usize, symbol: &str, degrees: bool)
         .find(|&k| quarters / k as f64 <= max_ticks.max(1) as f64)
         .unwrap_or(8);
     let step = per_tick as f64 * PI / 4.0;
+    if multiples(low, high, step).len() < 3 {
+        // two multiples of π/4 say little: plain radians
+        return linear(
+            low,
+            high,
+            max_ticks,
+            Quantity {
+                symbol,
+                unit: "rad",
+            },
+        );
+    }
     let ticks = multiples(low, high, step)
         .into_iter()
         .map(|v| {
@@ -540,7 +523,9 @@ mod tests {
         assert_eq!(axis.label, "θ [rad]");
         let axis = angle(0.0, 2.0 * PI, 5, "θ", false);
         assert_eq!(labels(&axis), ["0", "π/2", "π", "3π/2", "2π"]);
-        // a narrow range: plain radians
+        // a narrow range, or one with two multiples of π/4: plain radians
+        let axis = angle(0.03, 1.6, 5, "θ", false);
+        assert_eq!(labels(&axis), ["0.5", "1", "1.5"]);
         let axis = angle(0.1, 0.3, 5, "θ", false);
         assert_eq!(axis.label, "θ [rad]");
         assert!(labels(&axis).contains(&"0.2"), "{:?}", labels(&axis));
