@@ -192,7 +192,7 @@ impl SurfaceFigure<'_> {
                 Mark::Line(BLACK.stroke_width(k.px(1))),
             ),
         ];
-        if let Some(_) = self.inversion {
+        if self.inversion.is_some() {
             entries.push((
                 format!(
                     "inversion at λ = {} kg m³/s, D₀ → D₁",

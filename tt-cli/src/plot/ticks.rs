@@ -416,7 +416,7 @@ pub fn pi_label(quarters: i64) -> String {
     let sign = if quarters < 0 { "−" } else { "" };
     let mut numerator = quarters.unsigned_abs();
     let mut denominator = 4u64;
-    while denominator > 1 && numerator % 2 == 0 {
+    while denominator > 1 && numerator & 1 == 0 {
         numerator /= 2;
         denominator /= 2;
     }
