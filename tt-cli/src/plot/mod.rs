@@ -144,7 +144,7 @@ impl Figure for RunPlot<'_> {
         for (i, line) in self.caption.iter().enumerate() {
             let size = if i == 0 { 17.0 } else { 14.0 };
             top.draw_text(
-                line,
+                &k.text(line),
                 &k.font(size).color(&BLACK),
                 (k.at(20), k.at(10 + 20 * i as i32)),
             )
