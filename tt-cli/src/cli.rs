@@ -49,7 +49,7 @@ pub enum Command {
     /// 4 cm in radius and 100 g, tilted by 1 rad and rolling at omega3 = 20
     /// rad/s. Prints a summary; --output writes the samples (every --dt
     /// seconds, and the final state) as CSV or JSON as they are made, --plot
-    /// an SVG; both files are created before the run and appear under their
+    /// an SVG or PNG plot (--panels, --degrees); both files are created before the run and appear under their
     /// names only when complete. Exits with 0 if the run reached --t-end and
     /// its monitors agree with the tolerance, 4 if they do not (the Jellett
     /// integral drifted, the energy rose, |e3| left 1: the result cannot be
@@ -62,7 +62,7 @@ pub enum Command {
     /// SIGINT / SIGTERM (the run stops at its next step and what it computed
     /// is written).
     Simulate(SimulateArgs),
-    /// Draw the minimal surface F(D, lambda) of the tippe top (the paper's Fig. 3) as SVG.
+    /// Draw the minimal surface F(D, lambda) of the tippe top (the paper's Fig. 3) as SVG or PNG.
     ///
     /// F(D, lambda) = min over z = cos(theta) in (-1, 1) of the effective
     /// potential V(z, D, lambda) of the main equation, as a heat map over
@@ -82,7 +82,7 @@ pub enum Command {
     /// it, renamed). Exits with 2 for a bad argument, 1 if the file cannot be
     /// written.
     Surface(SurfaceArgs),
-    /// Draw the effective potential V(cos theta, D, lambda) against theta (the paper's Fig. 4) as SVG.
+    /// Draw the effective potential V(cos theta, D, lambda) against theta (the paper's Fig. 4) as SVG or PNG.
     ///
     /// One curve for each of --curves values of D from D_0 (spinning upright)
     /// to D_1 (spinning inverted) at the Jellett integral --lambda (default 10

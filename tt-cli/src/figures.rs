@@ -17,9 +17,12 @@
 //!    `alpha = 0`) or is not a usable number ([`jellett`]);
 //! 4. a `--lambda` not above `lambda_thres` is drawn, with a note that the spin
 //!    does not force the inversion ([`below_threshold`]);
-//! 5. the output must end in `.svg` (exit status 2) and be writable: it is
-//!    opened before anything is computed ([`create_output`], exit status 1),
-//!    and written whole or not at all ([`crate::atomic_file`]).
+//! 5. the output must end in `.svg` or `.png` (exit status 2, naming the
+//!    extension: [`crate::plot::backend::image_format`]) and be writable: it
+//!    is opened before anything is computed ([`create_output`], exit status
+//!    1), and written whole or not at all ([`crate::atomic_file`]);
+//! 6. a `--trajectory` must be a tippe top's run of the same parameters
+//!    ([`crate::plot::trajectory`], exit status 2).
 
 use std::fmt;
 use std::io::{self, Write};
@@ -239,21 +242,6 @@ pub fn below_threshold(analysis: &TippeTopAnalysis, lambda: f64) -> Option<Strin
     })
 }
 
-/// Checks that `path` names an SVG file.
-pub fn check_svg_path(path: &Path) -> Result<(), FigureError> {
-    if path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
-    {
-        Ok(())
-    } else {
-        Err(FigureError::Usage(format!(
-            "--output {}: the figure is an SVG file; use a path ending in .svg",
-            path.display()
-        )))
-    }
-}
-
 /// The colour of `t` in `[0, 1]` (clamped; NaN is 0) on plotters' viridis map.
 ///
 /// ```
@@ -384,15 +372,5 @@ mod tests {
         assert_eq!(jellett(&paper, None), Ok(10.0 * threshold));
         assert!(below_threshold(&paper, threshold).is_some());
         assert_eq!(below_threshold(&paper, 1.001 * threshold), None);
-    }
-
-    #[test]
-    fn svg_paths() {
-        assert!(check_svg_path(Path::new("a.SVG")).is_ok());
-        assert_eq!(
-            check_svg_path(Path::new("a.png")).unwrap_err().exit_code(),
-            2
-        );
-        assert!(check_svg_path(Path::new("svg")).is_err());
     }
 }

@@ -191,6 +191,37 @@ fn panels_per_body_and_by_name() {
     assert!(texts.iter().any(|t| t == "θ [°]"), "{texts:?}");
 }
 
+#[test]
+fn constant_and_undefined_quantities() {
+    let dir = temp_dir("upright");
+    // spinning upright: theta is 0 throughout, phi_dot undefined after the
+    // first sample, omega3 constant
+    let args = [
+        "simulate",
+        "--init",
+        "theta=0",
+        "--t-end",
+        "0.2",
+        "--plot",
+        "u.svg",
+        "--panels",
+        "theta,phi_dot,omega3",
+    ];
+    ok(&tt_in(&dir, &args));
+    let svg = std::fs::read_to_string(dir.join("u.svg")).unwrap();
+    assert!(!svg.contains("NaN"));
+    let texts = texts(&svg);
+    // a flat line at 0 on an axis from -1 to 1, in plain radians
+    assert!(texts.iter().any(|t| t == "θ [rad]"), "{texts:?}");
+    assert!(texts.iter().any(|t| t == "−1") && texts.iter().any(|t| t == "1"));
+    assert!(
+        texts
+            .iter()
+            .any(|t| t == "φ̇ is not defined at 20 of 21 samples (the Euler angles are singular at θ = 0 and π)"),
+        "{texts:?}"
+    );
+}
+
 fn texts_of(path: &Path) -> Vec<String> {
     texts(&std::fs::read_to_string(path).unwrap())
 }

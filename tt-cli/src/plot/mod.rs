@@ -99,19 +99,34 @@ impl<'a> RunPlot<'a> {
             .flat_map(|(_, source)| self.simulation.plot_samples.iter().map(|s| source.value(s)))
             .collect();
         if panel.angle {
-            if let Some((low, high)) = ticks::extent(values.iter().copied()) {
+            if let Some((low, high)) =
+                ticks::extent(values.iter().copied()).filter(|(low, high)| high > low)
+            {
                 let pad = 0.05 * (high - low).max(1e-3);
                 return angle(low - pad, high + pad, 6, &panel.symbol, self.degrees);
             }
         }
-        data_axis(
+        let mut axis = data_axis(
             &values,
             6,
             Quantity {
                 symbol: &panel.symbol,
                 unit: &panel.unit,
             },
-        )
+        );
+        let undefined = values.iter().filter(|v| !v.is_finite()).count();
+        if undefined > 0 {
+            let note = format!(
+                "{} is not defined at {undefined} of {} samples (the Euler angles are singular at θ = 0 and π)",
+                panel.symbol,
+                values.len()
+            );
+            axis.note = Some(match axis.note {
+                Some(first) => format!("{first}; {note}"),
+                None => note,
+            });
+        }
+        axis
     }
 }
 
