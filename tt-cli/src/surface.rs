@@ -234,7 +234,10 @@ impl Figure for SurfaceFigure<'_> {
         let (log_low, log_high) = (f_low.log10(), f_high.log10().max(f_low.log10() + 1e-9));
         let shade = |f: f64| colour((f.log10() - log_low) / (log_high - log_low));
         let title = "Minimal surface F(D, λ) = min_z V(z, D, λ) of the tippe top";
-        let params = caption::assignments(&self.analysis_params());
+        let mut params = caption::assignments(&self.analysis_params());
+        if self.inversion.is_none() {
+            params.push_str(", no inversion: γ = I₁/I₃ is outside (1 − α, 1 + α)");
+        }
         let (head, rest) = root.split_vertically(k.px(HEAD));
         head.draw_text(
             &k.text(title),

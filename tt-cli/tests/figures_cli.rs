@@ -514,6 +514,7 @@ fn alpha_zero_has_no_inversion() {
     let svg = std::fs::read_to_string(dir.join("surface.svg")).expect("surface.svg");
     assert!(!svg.contains("inversion at λ"));
     assert!(!svg.contains("λ_thres"));
+    assert!(svg.contains("no inversion: γ = I₁/I₃ is outside (1 − α, 1 + α)"));
     let (low, high) = min_max(&ticks(&texts(&svg), "middle", "D ["));
     assert!(
         low < 0.0 && high > 0.0 && close(-low, high),
