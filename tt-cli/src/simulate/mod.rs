@@ -172,19 +172,6 @@ struct PlotOutput {
 }
 
 impl Outputs {
-    /// Chooses the plot's panels for a body offering `offer`: a usage error
-    /// for a panel it does not have.
-    fn choose_panels(&mut self, offer: &Offer) -> Result<(), SimulateError> {
-        if let Some(plot) = &mut self.plot {
-            plot.panels = offer
-                .choose(plot.requested.as_deref())
-                .map_err(SimulateError::Usage)?;
-        }
-        Ok(())
-    }
-}
-
-impl Outputs {
     /// Checks the paths of `--output` and `--plot` and creates their files.
     fn create(args: &SimulateArgs) -> Result<Outputs, SimulateError> {
         let format = args.output.as_deref().map(output_format).transpose()?;
@@ -214,6 +201,17 @@ impl Outputs {
             _ => None,
         };
         Ok(Outputs { data, plot })
+    }
+
+    /// Chooses the plot's panels for a body offering `offer`: a usage error
+    /// for a panel it does not have.
+    fn choose_panels(&mut self, offer: &Offer) -> Result<(), SimulateError> {
+        if let Some(plot) = &mut self.plot {
+            plot.panels = offer
+                .choose(plot.requested.as_deref())
+                .map_err(SimulateError::Usage)?;
+        }
+        Ok(())
     }
 
     /// The writer of the data file for a run with columns `layout`.
