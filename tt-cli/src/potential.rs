@@ -267,14 +267,16 @@ impl Figure for PotentialFigure<'_> {
             ("I3", top.I3),
         ]);
         let (head, rest) = root.split_vertically(k.px(HEAD));
-        head.draw_text(
-            &k.text(&title),
+        k.draw_text(
+            &head,
+            &title,
             &k.font(17.0).color(&BLACK),
             (k.at(20), k.at(10)),
         )
         .map_err(error)?;
-        head.draw_text(
-            &k.text(&params),
+        k.draw_text(
+            &head,
+            &params,
             &k.font(14.0).color(&BLACK),
             (k.at(20), k.at(34)),
         )

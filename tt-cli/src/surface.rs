@@ -239,15 +239,17 @@ impl Figure for SurfaceFigure<'_> {
             params.push_str(", no inversion: γ = I₁/I₃ is outside (1 − α, 1 + α)");
         }
         let (head, rest) = root.split_vertically(k.px(HEAD));
-        head.draw_text(
-            &k.text(title),
+        k.draw_text(
+            &head,
+            &title,
             &k.font(17.0).color(&BLACK),
             (k.at(20), k.at(10)),
         )
         .map_err(error)?;
         for (i, line) in caption::wrap(&params, 120).iter().enumerate() {
-            head.draw_text(
-                &k.text(line),
+            k.draw_text(
+                &head,
+                &line,
                 &k.font(14.0).color(&BLACK),
                 (k.at(20), k.at(34 + 19 * i as i32)),
             )

@@ -15,7 +15,8 @@ use std::sync::Once;
 
 use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
-use plotters::style::{FontDesc, FontFamily, FontStyle};
+use plotters::style::text_anchor::{HPos, Pos};
+use plotters::style::{FontDesc, FontFamily, FontStyle, TextStyle};
 
 /// How many drawing units make a pixel of the nominal size.
 pub const SCALE: u32 = 4;
@@ -69,7 +70,7 @@ pub struct Scale {
     /// Drawing on a bitmap: wide lines are drawn segment by segment
     /// (plotters fills a wide path as one polygon, which leaves holes where
     /// a curve folds back), and combining dots, which its text drawing
-    /// places beside the letter, are spelled as derivatives.
+    /// places beside the letter, are drawn over it ([`Scale::draw_text`]).
     pub bitmap: bool,
 }
 
@@ -93,29 +94,53 @@ impl Scale {
         )
     }
 
-    /// `text` as this backend draws it: "θ̇" is "dθ/dt" on a bitmap.
-    ///
-    /// ```
-    /// use tt::plot::backend::Scale;
-    /// let png = Scale { k: 4, bitmap: true };
-    /// assert_eq!(png.text("θ̇ [rad/s]"), "dθ/dt [rad/s]");
-    /// assert_eq!(Scale { k: 4, bitmap: false }.text("φ̇"), "φ̇");
-    /// ```
-    pub fn text(self, text: &str) -> String {
-        if !self.bitmap || !text.contains('\u{307}') {
-            return text.to_string();
+    /// Draws `text` on `area` as `area.draw_text` does, except that on a
+    /// bitmap a combining dot above (θ̇, φ̇), which plotters would put beside
+    /// its letter, is drawn over it: the text without the dot, then a
+    /// spacing dot (˙) centred over the letter and raised to clear its
+    /// ascender, in the text's direction.
+    pub fn draw_text<DB: DrawingBackend>(
+        self,
+        area: &DrawingArea<DB, Shift>,
+        text: &str,
+        style: &TextStyle,
+        pos: (i32, i32),
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        const DOT: char = '\u{307}';
+        if !self.bitmap || !text.contains(DOT) {
+            return area.draw_text(text, style, pos);
         }
-        let mut out = String::new();
+        let letters: String = text.chars().filter(|&c| c != DOT).collect();
+        area.draw_text(&letters, style, pos)?;
+        let width = |t: &str| -> Result<i32, DrawingAreaErrorKind<DB::ErrorType>> {
+            Ok(area.estimate_text_size(t, style)?.0 as i32)
+        };
+        let total = width(&letters)?;
+        let start = match style.pos.h_pos {
+            HPos::Left => 0,
+            HPos::Center => -total / 2,
+            HPos::Right => -total,
+        };
+        let size = style.font.get_size();
+        let transform = style.font.get_transform();
+        let dot_style = TextStyle {
+            pos: Pos::new(HPos::Center, style.pos.v_pos),
+            ..style.clone()
+        };
+        let mut before = String::new();
         let mut chars = text.chars().peekable();
         while let Some(c) = chars.next() {
-            if chars.peek() == Some(&'\u{307}') {
-                chars.next();
-                out.push_str(&format!("d{c}/dt"));
-            } else {
-                out.push(c);
+            if c == DOT {
+                continue;
             }
+            if chars.peek() == Some(&DOT) {
+                let along = start + width(&before)? + width(&c.to_string())? / 2;
+                let (dx, dy) = transform.transform(along, -(0.2 * size) as i32);
+                area.draw_text("˙", &dot_style, (pos.0 + dx, pos.1 + dy))?;
+            }
+            before.push(c);
         }
-        out
+        Ok(())
     }
 
     /// Draws the polyline `points` (drawing coordinates of `area`) in `style`.

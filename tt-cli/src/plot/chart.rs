@@ -90,7 +90,7 @@ pub fn chart<'a, DB: DrawingBackend>(
             .map_err(error)?;
         if x_labels {
             let style = label.pos(Pos::new(HPos::Center, VPos::Top));
-            area.draw_text(&k.text(text), &style, (px, bottom + k.at(6)))
+            k.draw_text(&area, &text, &style, (px, bottom + k.at(6)))
                 .map_err(error)?;
         }
     }
@@ -109,8 +109,9 @@ pub fn chart<'a, DB: DrawingBackend>(
     if x_labels {
         let style = desc.pos(Pos::new(HPos::Center, VPos::Bottom));
         let height = area.dim_in_pixel().1 as i32;
-        area.draw_text(
-            &k.text(&x.label),
+        k.draw_text(
+            &area,
+            &x.label,
             &style,
             ((left + right) / 2, height - k.at(4)),
         )
@@ -119,7 +120,7 @@ pub fn chart<'a, DB: DrawingBackend>(
     let style = desc
         .transform(FontTransform::Rotate270)
         .pos(Pos::new(HPos::Center, VPos::Top));
-    area.draw_text(&k.text(&y.label), &style, (k.at(6), (top + bottom) / 2))
+    k.draw_text(&area, &y.label, &style, (k.at(6), (top + bottom) / 2))
         .map_err(error)?;
     Ok(chart)
 }

@@ -158,8 +158,9 @@ impl Figure for RunPlot<'_> {
         let (top, body) = root.split_vertically(k.px(self.caption_height()));
         for (i, line) in self.caption.iter().enumerate() {
             let size = if i == 0 { 17.0 } else { 14.0 };
-            top.draw_text(
-                &k.text(line),
+            k.draw_text(
+                &top,
+                &line,
                 &k.font(size).color(&BLACK),
                 (k.at(20), k.at(10 + 20 * i as i32)),
             )
@@ -207,8 +208,9 @@ impl Figure for RunPlot<'_> {
                         style,
                     ))
                     .map_err(error)?;
-                    area.draw_text(
-                        &k.text(legend),
+                    k.draw_text(
+                        &area,
+                        &legend,
                         &k.font(13.0).color(&BLACK),
                         (x_text + k.at(27), k.at(-1)),
                     )
@@ -217,8 +219,9 @@ impl Figure for RunPlot<'_> {
             }
             if let Some(note) = &y.note {
                 // the value a deviation is taken from, above the plotting area
-                area.draw_text(
-                    &k.text(note),
+                k.draw_text(
+                    &area,
+                    &note,
                     &k.font(13.0).color(&BLACK),
                     (k.at(110), k.at(-1)),
                 )
