@@ -241,7 +241,7 @@ impl Figure for SurfaceFigure<'_> {
         let (head, rest) = root.split_vertically(k.px(HEAD));
         k.draw_text(
             &head,
-            &title,
+            title,
             &k.font(17.0).color(&BLACK),
             (k.at(20), k.at(10)),
         )
@@ -249,7 +249,7 @@ impl Figure for SurfaceFigure<'_> {
         for (i, line) in caption::wrap(&params, 120).iter().enumerate() {
             k.draw_text(
                 &head,
-                &line,
+                line,
                 &k.font(14.0).color(&BLACK),
                 (k.at(20), k.at(34 + 19 * i as i32)),
             )

@@ -90,7 +90,7 @@ pub fn chart<'a, DB: DrawingBackend>(
             .map_err(error)?;
         if x_labels {
             let style = label.pos(Pos::new(HPos::Center, VPos::Top));
-            k.draw_text(&area, &text, &style, (px, bottom + k.at(6)))
+            k.draw_text(area, text, &style, (px, bottom + k.at(6)))
                 .map_err(error)?;
         }
     }
@@ -110,7 +110,7 @@ pub fn chart<'a, DB: DrawingBackend>(
         let style = desc.pos(Pos::new(HPos::Center, VPos::Bottom));
         let height = area.dim_in_pixel().1 as i32;
         k.draw_text(
-            &area,
+            area,
             &x.label,
             &style,
             ((left + right) / 2, height - k.at(4)),
@@ -120,7 +120,7 @@ pub fn chart<'a, DB: DrawingBackend>(
     let style = desc
         .transform(FontTransform::Rotate270)
         .pos(Pos::new(HPos::Center, VPos::Top));
-    k.draw_text(&area, &y.label, &style, (k.at(6), (top + bottom) / 2))
+    k.draw_text(area, &y.label, &style, (k.at(6), (top + bottom) / 2))
         .map_err(error)?;
     Ok(chart)
 }

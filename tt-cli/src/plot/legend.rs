@@ -44,7 +44,7 @@ pub fn legend<DB: DrawingBackend>(
                 .draw(&Circle::new((x + k.at(13), y), k.px(4), colour.filled()))
                 .map_err(error)?,
         }
-        k.draw_text(&area, &label, &style, (x + k.at(32), y))
+        k.draw_text(area, label, &style, (x + k.at(32), y))
             .map_err(error)?;
     }
     Ok(())

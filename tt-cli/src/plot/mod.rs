@@ -160,7 +160,7 @@ impl Figure for RunPlot<'_> {
             let size = if i == 0 { 17.0 } else { 14.0 };
             k.draw_text(
                 &top,
-                &line,
+                line,
                 &k.font(size).color(&BLACK),
                 (k.at(20), k.at(10 + 20 * i as i32)),
             )
@@ -210,7 +210,7 @@ impl Figure for RunPlot<'_> {
                     .map_err(error)?;
                     k.draw_text(
                         &area,
-                        &legend,
+                        legend,
                         &k.font(13.0).color(&BLACK),
                         (x_text + k.at(27), k.at(-1)),
                     )
@@ -221,7 +221,7 @@ impl Figure for RunPlot<'_> {
                 // the value a deviation is taken from, above the plotting area
                 k.draw_text(
                     &area,
-                    &note,
+                    note,
                     &k.font(13.0).color(&BLACK),
                     (k.at(110), k.at(-1)),
                 )
