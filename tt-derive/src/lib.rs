@@ -22,6 +22,7 @@
 
 mod codegen;
 mod convert;
+mod crate_path;
 mod expand;
 mod parse;
 mod stub;
@@ -30,13 +31,15 @@ mod stub;
 #[proc_macro_derive(ContactBody, attributes(body))]
 pub fn derive_contact_body(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     let input = syn::parse_macro_input!(input as syn::DeriveInput);
-    match expand::derive(&input) {
-        Ok(items) => items.into(),
+    let items = match expand::derive(&input) {
+        Ok(items) => items,
         // the errors, and stub items so that code using the body adds no errors of its own
         Err(e) => {
             let mut out = e.into_compile_error();
             out.extend(stub::items(&input));
-            out.into()
+            out
         }
-    }
+    };
+    // the items name the runtime as `::tt_model`: put the crate's own path for it
+    crate_path::rebase(items, &crate_path::root(&input)).into()
 }

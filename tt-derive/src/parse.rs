@@ -16,7 +16,13 @@ pub struct AttrEntry {
 
 impl Parse for AttrEntry {
     fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
-        let key: Ident = input.parse()?;
+        // `crate` is a keyword: read it as the key of the crate-path override
+        let key: Ident = if input.peek(Token![crate]) {
+            let token: Token![crate] = input.parse()?;
+            Ident::new(crate::crate_path::KEY, token.span)
+        } else {
+            input.parse()?
+        };
         input.parse::<Token![=]>().map_err(|e| {
             syn::Error::new(
                 e.span(),
@@ -38,7 +44,7 @@ pub struct BodyInput<'a> {
     pub fields: Vec<&'a Ident>,
     /// The `#[body(...)]` attribute, for errors about the description as a whole.
     pub attr: &'a syn::Attribute,
-    /// The entries of the attribute.
+    /// The entries of the attribute that describe the body (all but `crate = path`).
     pub entries: Vec<AttrEntry>,
 }
 
@@ -135,7 +141,22 @@ pub fn body_input(input: &DeriveInput) -> syn::Result<BodyInput<'_>> {
     let mut entries = Vec::new();
     if let Some(attr) = attr {
         match attr_entries(attr) {
-            Ok(list) => entries = list,
+            Ok(list) => {
+                let (krate, body): (Vec<_>, Vec<_>) = list
+                    .into_iter()
+                    .partition(|e| e.key == crate::crate_path::KEY);
+                for (n, entry) in krate.iter().enumerate() {
+                    if n > 0 {
+                        errors.push(syn::Error::new_spanned(
+                            &entry.key,
+                            "`crate` is given twice",
+                        ));
+                    } else if let Err(e) = crate::crate_path::override_path(entry) {
+                        errors.push(e);
+                    }
+                }
+                entries = body;
+            }
             Err(e) => errors.push(e),
         }
     }
