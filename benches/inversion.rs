@@ -4,7 +4,7 @@
 //! does on its defaults). Run with `cargo bench --bench inversion`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use tt_model::simulate::{simulate, EulerForm, Options, VectorEquations};
+use tt_model::simulate::{simulate, EulerEquations, Options, VectorEquations};
 use tt_model::{TippeTop, VectorForm};
 
 fn paper_top() -> TippeTop {
@@ -27,7 +27,7 @@ fn inversion(c: &mut Criterion) {
     let options = Options::default();
     let vector = VectorEquations::new(top);
     let v0 = top.euler_to_vector(&PAPER_START);
-    let euler = EulerForm::new(top);
+    let euler = EulerEquations::new(top);
     let mut group = c.benchmark_group("default_inversion_12s");
     group.sample_size(30);
     group.bench_function("vector_form", |b| {

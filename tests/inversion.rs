@@ -6,13 +6,13 @@ mod support;
 
 use support::{paper_top, PAPER_START};
 use tt_model::simulate::{
-    simulate, Dynamics, EulerForm, InputError, Method, Options, Outcome, StopReason,
+    simulate, Dynamics, EulerEquations, InputError, Method, Options, Outcome, StopReason,
     VectorEquations,
 };
 use tt_model::{EulerState, TippeTop, VectorForm};
 
 fn run(top: TippeTop, y0: &[f64], options: &Options) -> Outcome {
-    simulate(&EulerForm::new(top), y0, options).expect("valid inputs")
+    simulate(&EulerEquations::new(top), y0, options).expect("valid inputs")
 }
 
 /// The default run (t from 0 to 12 s, rtol 1e-10) in the vector form, which
@@ -172,7 +172,7 @@ fn large_friction_at_a_state_where_the_model_is_undefined_is_refused() {
     // not defined at this state, and the run does not start.
     let top = paper_top(50.0);
     let y0 = [0.5, 0.0, 0.0, 155.0, 0.1, 0.0];
-    let form = EulerForm::new(top);
+    let form = EulerEquations::new(top);
     let denominator = form.normal_force_denominator(&y0);
     assert!(denominator > 0.0);
     assert_eq!(form.valid_denominator_sign(&y0), Some(-1.0));

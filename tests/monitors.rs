@@ -32,8 +32,11 @@ impl Dynamics for Clock {
     fn jellett(&self, _y: &[f64]) -> Option<f64> {
         None
     }
-    fn euler_state(&self, _y: &[f64]) -> [f64; 6] {
-        [0.1, 0.0, 0.0, 0.0, 0.0, 0.0]
+    fn euler_state(&self, _y: &[f64]) -> tt_model::EulerState {
+        tt_model::EulerState {
+            theta: 0.1,
+            ..Default::default()
+        }
     }
     fn axis_norm(&self, _y: &[f64]) -> Option<f64> {
         None

@@ -265,7 +265,7 @@ fn the_upright_rolling_disk_wobbles_at_the_linear_frequency() {
             ..Options::default()
         };
         let outcome = simulate(
-            &tt_model::simulate::EulerForm::new(disk),
+            &tt_model::simulate::EulerEquations::new(disk),
             &state.to_array(),
             &options,
         )
@@ -327,7 +327,7 @@ fn a_frictionless_disk_falling_flat_stops_when_it_lands() {
             )
         } else {
             simulate(
-                &tt_model::simulate::EulerForm::new(disk),
+                &tt_model::simulate::EulerEquations::new(disk),
                 &start.to_array(),
                 &options,
             )
@@ -369,7 +369,7 @@ fn the_gliding_top_stops_when_its_centre_of_mass_comes_down_to_the_plane() {
         ..Options::default()
     };
     let outcome = simulate(
-        &tt_model::simulate::EulerForm::new(top),
+        &tt_model::simulate::EulerEquations::new(top),
         &start.to_array(),
         &options,
     )
@@ -686,7 +686,7 @@ fn a_quotient_by_an_expression_of_theta_is_exact() {
 /// top follow the same trajectory in both forms, conserving the energy.
 #[test]
 fn rolling_bodies_follow_the_same_flow_in_both_forms() {
-    use tt_model::simulate::{EulerForm, Outcome};
+    use tt_model::simulate::{EulerEquations, Outcome};
     let (m, R) = (0.1, 0.04);
     let disk = EulerDisk {
         m,
@@ -722,19 +722,20 @@ fn rolling_bodies_follow_the_same_flow_in_both_forms() {
             euler.samples.last().unwrap(),
             vector.samples.last().unwrap(),
         );
+        let (ea, eb) = (a.euler_state.to_array(), b.euler_state.to_array());
         for i in 0..4 {
             assert!(
-                close(a.euler[i], b.euler[i], 1e-7),
+                close(ea[i], eb[i], 1e-7),
                 "{name}: coordinate {i}: {} vs {}",
-                a.euler[i],
-                b.euler[i]
+                ea[i],
+                eb[i]
             );
         }
         // rolling: the gliding velocity the vector form's r' implies stays 0
         assert!(
-            b.euler[4].abs() < 1e-9 && b.euler[5].abs() < 1e-9,
+            b.euler_state.nu_x.abs() < 1e-9 && b.euler_state.nu_y.abs() < 1e-9,
             "{name}: {:?}",
-            b.euler
+            b.euler_state
         );
         let e0 = vector.samples[0].energy;
         let drift = vector
@@ -749,7 +750,7 @@ fn rolling_bodies_follow_the_same_flow_in_both_forms() {
         y: [f64; 4],
         options: &Options,
     ) -> (Outcome, Outcome) {
-        let euler = simulate(&EulerForm::new(body), &y, options).expect("valid");
+        let euler = simulate(&EulerEquations::new(body), &y, options).expect("valid");
         let vector = simulate(
             &VectorEquations::new(body),
             &body.euler_to_vector(&y),
@@ -810,6 +811,10 @@ fn the_rolling_disk_precesses_steadily_in_the_vector_form() {
     assert_eq!(outcome.stop, StopReason::Completed, "{}", outcome.stop);
     for s in &outcome.samples {
         assert!((s.theta() - theta).abs() < 1e-8, "{}", s.theta());
-        assert!(close(s.euler[2], omega, 1e-8), "{:?}", s.euler);
+        assert!(
+            close(s.euler_state.phi_dot, omega, 1e-8),
+            "{:?}",
+            s.euler_state
+        );
     }
 }

@@ -247,10 +247,10 @@ fn radau5_inverts_the_default_top_over_12_s() {
         eprintln!(
             "mu = 0.3, 12 s, rtol {rtol:e}, atol {atol:e}: {} steps, theta(12 s) = {}, end {end:.1e} ({:.0} rtol)",
             outcome.stats.accepted_steps,
-            outcome.last.euler[0],
+            outcome.last.theta(),
             end / rtol
         );
-        assert!((outcome.last.euler[0] - reference.last.euler[0]).abs() < 1e-6);
+        assert!((outcome.last.theta() - reference.last.theta()).abs() < 1e-6);
         // atol = 1e-12 is 2e-9 of the largest |L| (5.0e-4 N m s): it controls L then.
         let bound = 100.0 * rtol.max(atol / scale.iter().fold(f64::INFINITY, |a, &b| a.min(b)));
         assert!(end < bound, "rtol {rtol:e}: {end:e} > {bound:e}");

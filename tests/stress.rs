@@ -19,7 +19,7 @@ use rand::rngs::StdRng;
 use rand::Rng;
 use support::rng;
 use tt_model::simulate::{
-    simulate, EulerForm, InputError, Method, Options, Outcome, StopReason, VectorEquations,
+    simulate, EulerEquations, InputError, Method, Options, Outcome, StopReason, VectorEquations,
 };
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDiskGliding, GlidingHst, SpinningEgg, TippeTop, VectorForm,
@@ -324,7 +324,7 @@ fn case(body: usize, seed: u64) -> (Kind, bool) {
                 r.random_range(-1.0..1.0),
             ];
             let (outcome, radau) = match run_with_fallback(|method| {
-                simulate(&EulerForm::new(c), &y0, &options(method))
+                simulate(&EulerEquations::new(c), &y0, &options(method))
             }) {
                 Ok(run) => run,
                 Err(refused) => return (refused, false),

@@ -18,7 +18,7 @@ struct Panel {
 const PANELS: [Panel; 4] = [
     Panel {
         label: "theta [rad]",
-        value: |s| s.euler[0],
+        value: |s| s.theta(),
     },
     Panel {
         label: "energy [J]",
@@ -30,7 +30,7 @@ const PANELS: [Panel; 4] = [
     },
     Panel {
         label: "omega3 [rad/s]",
-        value: |s| s.euler[3],
+        value: |s| s.omega3(),
     },
 ];
 

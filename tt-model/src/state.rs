@@ -47,6 +47,20 @@ impl EulerState {
         }
     }
 
+    /// The state of `[theta, theta_dot, phi_dot, omega3, nu_x, nu_y]`.
+    #[inline]
+    pub fn from_array(y: [f64; 6]) -> EulerState {
+        let [theta, theta_dot, phi_dot, omega3, nu_x, nu_y] = y;
+        EulerState {
+            theta,
+            theta_dot,
+            phi_dot,
+            omega3,
+            nu_x,
+            nu_y,
+        }
+    }
+
     /// The coordinates as an array, in the order of [`EulerState::from_slice`].
     pub fn to_array(&self) -> [f64; 6] {
         [

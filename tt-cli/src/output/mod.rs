@@ -94,7 +94,7 @@ impl Column {
     }
 }
 
-/// The names of the Euler columns, in the order of `Sample::euler`.
+/// The names of the Euler columns, in the order of `EulerState::to_array`.
 const EULER: [&str; 6] = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
 
 /// The columns, in order: `t`, the Euler state, `g_n`, `energy`, `jellett`,

@@ -16,7 +16,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use tt_model::simulate::{
-    simulate_streaming, Dynamics, EulerForm, Method, Options, Outcome, Sample, StopReason,
+    simulate_streaming, Dynamics, EulerEquations, Method, Options, Outcome, Sample, StopReason,
     VectorEquations,
 };
 use tt_model::{
@@ -420,7 +420,13 @@ fn simulate_body<B: ContactBody>(
     };
     let ran = match vector {
         Some(run) => run(body, &y0, &options, context)?,
-        None => run_form(&EulerForm::new(body), &y0, Vec::new(), &options, context)?,
+        None => run_form(
+            &EulerEquations::new(body),
+            &y0,
+            Vec::new(),
+            &options,
+            context,
+        )?,
     };
     let notes = inversion_notes(args.body, &numbers, &y0);
     let warnings = ran.outcome.monitors.warnings(&options);

@@ -44,7 +44,7 @@ pub struct Sink<'a> {
     /// The index of the next sample kept for the plot.
     next_kept: usize,
     progress: Progress,
-    /// The initial Euler coordinates as given (slot in `Sample::euler`,
+    /// The initial Euler coordinates as given (slot in `EulerState::to_array`,
     /// value), written in the first row instead of their round trip through
     /// the integrated form.
     initial_euler: Vec<(usize, f64)>,
@@ -103,9 +103,11 @@ impl Observer for Sink<'_> {
     fn sample(&mut self, sample: &Sample) {
         if self.seen == 0 && !self.initial_euler.is_empty() {
             let mut first = sample.clone();
+            let mut euler = first.euler_state.to_array();
             for (slot, value) in std::mem::take(&mut self.initial_euler) {
-                first.euler[slot] = value;
+                euler[slot] = value;
             }
+            first.euler_state = tt_model::EulerState::from_array(euler);
             self.take(&first);
         } else {
             self.take(sample);

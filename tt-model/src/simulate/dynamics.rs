@@ -1,10 +1,13 @@
 //! [`Dynamics`]: what an integrator needs from a model.
 
+use crate::simulate::InputError;
+use crate::EulerState;
+
 /// A first-order system `dy/dt = f(y)` (autonomous: the generated bodies do
 /// not depend on time) together with the quantities monitored along a run.
 ///
 /// Every form of a body's equations implements it (the Euler-angle form
-/// through [`crate::simulate::EulerForm`]); [`crate::simulate::simulate`]
+/// through [`crate::simulate::EulerEquations`]); [`crate::simulate::simulate`]
 /// integrates any implementation with no further code. All methods take a
 /// state slice of length [`Dynamics::dim`] and must not panic on any finite or
 /// non-finite input: a quantity that is not defined at `y` comes out as a
@@ -47,10 +50,21 @@ pub trait Dynamics {
     /// that conserve it; `None` otherwise.
     fn jellett(&self, y: &[f64]) -> Option<f64>;
 
-    /// The state in Euler coordinates `[theta, theta_dot, phi_dot, omega3,
-    /// nu_x, nu_y]` (radians, SI units), for output; a planar body writes its
-    /// `theta, theta_dot, nu_x` there and zeros elsewhere.
-    fn euler_state(&self, y: &[f64]) -> [f64; 6];
+    /// The state in Euler coordinates (radians, SI units), for output; a
+    /// planar body gives its `theta, theta_dot, nu_x` and zeros elsewhere. A
+    /// coordinate not defined at `y` is NaN (`phi_dot` on the symmetry axis,
+    /// in the vector form).
+    fn euler_state(&self, y: &[f64]) -> EulerState;
+
+    /// The model's state vector at the Euler state `state`, for
+    /// [`crate::simulate::simulate`] from an [`EulerState`]; by default
+    /// [`InputError::NoEulerMap`]. Both forms of a generated body have it;
+    /// an Euler coordinate that the body's state does not have must be 0
+    /// ([`InputError::NotInState`]).
+    fn state_from_euler(&self, state: &EulerState) -> Result<Vec<f64>, InputError> {
+        let _ = state;
+        Err(InputError::NoEulerMap)
+    }
 
     /// `|e3|` for forms whose state carries the symmetry axis `e3` (it must
     /// stay 1); `None` for forms without it.

@@ -1,11 +1,8 @@
-//! [`EulerForm`]: the Euler-angle equations of any generated body as [`Dynamics`].
+//! [`EulerEquations`]: the Euler-angle equations of any generated body as [`Dynamics`].
 
-use crate::simulate::Dynamics;
-use crate::{ContactBody, PreparedBody};
-
-/// The names of the six Euler coordinates, in the order of
-/// [`Dynamics::euler_state`].
-const EULER_NAMES: [&str; 6] = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
+use crate::simulate::initial_state::{body_coordinates, euler_from_coordinates, EULER_NAMES};
+use crate::simulate::{Dynamics, InputError};
+use crate::{ContactBody, EulerState, PreparedBody};
 
 /// The most outputs evaluated on the stack; bodies with more use the heap.
 const STACK_OUTPUTS: usize = 32;
@@ -21,17 +18,17 @@ const STACK_OUTPUTS: usize = 32;
 /// methods use the body's generated Jacobian.
 ///
 /// ```
-/// use tt_model::simulate::{Dynamics, EulerForm};
+/// use tt_model::simulate::{Dynamics, EulerEquations};
 /// use tt_model::TippeTop;
 /// let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
-/// let form = EulerForm::new(top);
+/// let form = EulerEquations::new(top);
 /// assert_eq!(form.dim(), 6);
 /// let y = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
 /// assert!(form.jellett(&y).is_some());
 /// assert!(form.normal_force(&y) > 0.0);
 /// ```
 #[derive(Debug, Clone)]
-pub struct EulerForm<B: ContactBody> {
+pub struct EulerEquations<B: ContactBody> {
     body: B,
     prepared: B::Prepared,
     /// The index of `"jellett"` in [`ContactBody::OUTPUTS`], if the body has one.
@@ -43,7 +40,7 @@ pub struct EulerForm<B: ContactBody> {
     quantities: (Vec<usize>, Vec<&'static str>),
 }
 
-impl<B: ContactBody> EulerForm<B> {
+impl<B: ContactBody> EulerEquations<B> {
     /// The Euler form of `body`: prepares it once.
     pub fn new(body: B) -> Self {
         let prepared = body.prepare();
@@ -52,7 +49,7 @@ impl<B: ContactBody> EulerForm<B> {
             .iter()
             .map(|name| EULER_NAMES.iter().position(|euler| euler == name))
             .collect();
-        EulerForm {
+        EulerEquations {
             body,
             prepared,
             jellett,
@@ -81,7 +78,7 @@ impl<B: ContactBody> EulerForm<B> {
     }
 }
 
-impl<B: ContactBody> Dynamics for EulerForm<B> {
+impl<B: ContactBody> Dynamics for EulerEquations<B> {
     fn dim(&self) -> usize {
         B::STATE.len()
     }
@@ -127,14 +124,14 @@ impl<B: ContactBody> Dynamics for EulerForm<B> {
         Some(self.with_outputs(y, |out| out[index]))
     }
 
-    fn euler_state(&self, y: &[f64]) -> [f64; 6] {
-        let mut euler = [0.0; 6];
-        for (value, slot) in y.iter().zip(&self.slots) {
-            if let Some(slot) = slot {
-                euler[*slot] = *value;
-            }
-        }
-        euler
+    fn euler_state(&self, y: &[f64]) -> EulerState {
+        euler_from_coordinates(B::STATE, y)
+    }
+
+    /// The body's own coordinates of `state` (a planar body's `theta,
+    /// theta_dot, nu_x`): the others must be 0.
+    fn state_from_euler(&self, state: &EulerState) -> Result<Vec<f64>, InputError> {
+        body_coordinates::<B>(state)
     }
 
     fn axis_norm(&self, _y: &[f64]) -> Option<f64> {
@@ -191,7 +188,7 @@ mod tests {
             I3: 3.2e-6,
             mu: 0.3,
         };
-        let form = EulerForm::new(top);
+        let form = EulerEquations::new(top);
         let y = [0.4, 0.3, 2.0, 150.0, 0.01, -0.02];
         let mut a = [0.0; 6];
         let mut b = [0.0; 6];
@@ -200,7 +197,7 @@ mod tests {
         for (a, b) in a.iter().zip(&b) {
             assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} {b}");
         }
-        assert_eq!(form.euler_state(&y), y);
+        assert_eq!(form.euler_state(&y).to_array(), y);
         let state = crate::EulerState::from_slice(&y);
         assert_eq!(form.jellett(&y), Some(top.jellett(&state)));
         assert_eq!(form.energy(&y), top.total_energy(&y));
@@ -218,11 +215,18 @@ mod tests {
             I: 1e-4,
             mu: 0.3,
         };
-        let form = EulerForm::new(cylinder);
+        let form = EulerEquations::new(cylinder);
         assert_eq!(form.dim(), 3);
         assert_eq!(
-            form.euler_state(&[0.5, 1.0, 0.1]),
+            form.euler_state(&[0.5, 1.0, 0.1]).to_array(),
             [0.5, 1.0, 0.0, 0.0, 0.1, 0.0]
         );
+        let state = EulerState {
+            theta: 0.5,
+            theta_dot: 1.0,
+            nu_x: 0.1,
+            ..EulerState::default()
+        };
+        assert_eq!(form.state_from_euler(&state), Ok(vec![0.5, 1.0, 0.1]));
     }
 }

@@ -102,8 +102,8 @@ mod tests {
         fn jellett(&self, _y: &[f64]) -> Option<f64> {
             None
         }
-        fn euler_state(&self, _y: &[f64]) -> [f64; 6] {
-            [0.0; 6]
+        fn euler_state(&self, _y: &[f64]) -> crate::EulerState {
+            crate::EulerState::default()
         }
         fn axis_norm(&self, _y: &[f64]) -> Option<f64> {
             None

@@ -1,7 +1,7 @@
 //! Integration of the generated equations of motion.
 //!
 //! A model implements the thin trait [`Dynamics`] (the Euler-angle form of any
-//! generated body does through [`EulerForm`]); [`simulate`] integrates it with
+//! generated body does through [`EulerEquations`]); [`simulate`] integrates it with
 //! the `differential-equations` crate's DOP853 (explicit, order 8, dense
 //! output of order 7) or Radau5 (implicit, for stiff runs), samples the dense
 //! output at every `k * dt`, evaluates the invariant monitors at every sample
@@ -12,13 +12,17 @@
 //! `pi/2` is recorded. See docs/integration.md.
 //!
 //! ```
-//! use tt_model::simulate::{simulate, EulerForm, Options, StopReason};
-//! use tt_model::TippeTop;
+//! use tt_model::simulate::{simulate, EulerEquations, Options, StopReason, VectorEquations};
+//! use tt_model::{EulerState, TippeTop};
 //! let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
+//! let start = EulerState { theta: 0.1, omega3: 155.0, ..EulerState::default() };
 //! let options = Options { t_end: 0.05, ..Options::default() };
-//! let outcome = simulate(&EulerForm::new(top), &[0.1, 0.0, 0.0, 155.0, 0.0, 0.0], &options)?;
+//! let outcome = simulate(&EulerEquations::new(top), start, &options)?;
 //! assert_eq!(outcome.stop, StopReason::Completed);
 //! assert_eq!(outcome.samples.len(), 6);
+//! // the same run in the vector form (L, e3, r'), from the same state
+//! let vector = simulate(&VectorEquations::new(top), start, &options)?;
+//! assert!((vector.last.euler_state.theta - outcome.last.euler_state.theta).abs() < 1e-8);
 //! # Ok::<(), tt_model::simulate::InputError>(())
 //! ```
 
@@ -26,6 +30,7 @@ mod dense;
 mod domain;
 mod dynamics;
 mod euler;
+mod initial_state;
 mod initial_step;
 mod monitors;
 mod observer;
@@ -38,7 +43,8 @@ mod system;
 mod vector;
 
 pub use dynamics::Dynamics;
-pub use euler::EulerForm;
+pub use euler::EulerEquations;
+pub use initial_state::InitialState;
 pub use monitors::{
     MonitorWarning, Monitors, AXIS_NORM_LIMIT, AXIS_NORM_PER_RTOL, ENERGY_INCREASE_PER_RTOL,
     JELLETT_DRIFT_PER_RTOL,

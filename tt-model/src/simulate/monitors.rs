@@ -205,7 +205,7 @@ mod tests {
         Sample {
             t: 0.0,
             y: vec![],
-            euler: [0.0; 6],
+            euler_state: crate::EulerState::default(),
             g_n: 1.0,
             g_n_denominator: 1.0,
             energy,

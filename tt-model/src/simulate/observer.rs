@@ -8,7 +8,7 @@ use crate::simulate::Sample;
 /// Any `FnMut(&Sample)` closure is an observer that never interrupts.
 ///
 /// ```
-/// use tt_model::simulate::{simulate_streaming, EulerForm, Observer, Options, Sample, StopReason};
+/// use tt_model::simulate::{simulate_streaming, EulerEquations, Observer, Options, Sample, StopReason};
 /// use tt_model::TippeTop;
 /// /// Counts the samples and stops the run after ten.
 /// struct Ten(usize);
@@ -23,7 +23,7 @@ use crate::simulate::Sample;
 /// let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
 /// let mut ten = Ten(0);
 /// let y0 = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
-/// let outcome = simulate_streaming(&EulerForm::new(top), &y0, &Options::default(), &mut ten)?;
+/// let outcome = simulate_streaming(&EulerEquations::new(top), &y0, &Options::default(), &mut ten)?;
 /// assert!(matches!(outcome.stop, StopReason::Interrupted { .. }));
 /// assert!(outcome.samples.is_empty()); // they went to the observer
 /// assert!(ten.0 >= 10 && ten.0 < 1201);

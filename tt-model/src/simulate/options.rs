@@ -208,6 +208,20 @@ pub enum InputError {
         /// The model's dimension.
         dim: usize,
     },
+    /// An Euler initial state gives a coordinate that the model's state does
+    /// not have a value other than 0 (`nu_x` of a rolling body, `phi_dot` of a
+    /// planar one).
+    NotInState {
+        /// The coordinate.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// The model's coordinates.
+        state: &'static [&'static str],
+    },
+    /// The initial state is an [`crate::EulerState`] but the model has no
+    /// map from Euler coordinates ([`crate::simulate::Dynamics::state_from_euler`]).
+    NoEulerMap,
     /// A coordinate of the initial state is not finite.
     NotFinite {
         /// The coordinate's name (or `y[i]`).
@@ -267,6 +281,16 @@ impl fmt::Display for InputError {
             InputError::UnsupportedDimension { dim } => write!(
                 f,
                 "models of dimension {dim} are not supported (at most 16)"
+            ),
+            InputError::NotInState { name, value, state } => write!(
+                f,
+                "the initial {name} = {value} is not a coordinate of this body, whose state is \
+                 ({}): leave it 0",
+                state.join(", ")
+            ),
+            InputError::NoEulerMap => write!(
+                f,
+                "this model takes no Euler state: give its own coordinates"
             ),
             InputError::NotFinite { name, value } => {
                 write!(f, "the initial {name} is not finite ({value})")

@@ -4,6 +4,7 @@
 use std::fmt;
 
 use crate::simulate::Monitors;
+use crate::EulerState;
 
 /// The state and the monitored quantities at one time.
 #[derive(Debug, Clone, PartialEq)]
@@ -12,11 +13,13 @@ pub struct Sample {
     pub t: f64,
     /// The model's state vector.
     pub y: Vec<f64>,
-    /// The state in Euler coordinates, [`crate::simulate::Dynamics::euler_state`];
-    /// a coordinate that is not defined at this state (`phi_dot` on the
-    /// symmetry axis, where the Euler angles are singular) is NaN: read it
-    /// with [`Sample::euler_coordinate`].
-    pub euler: [f64; 6],
+    /// The state in Euler coordinates, [`crate::simulate::Dynamics::euler_state`]
+    /// (a planar body's `phi_dot`, `omega3`, `nu_y` are 0, a rolling body's
+    /// `nu_x`, `nu_y`); a coordinate that is not defined at this state
+    /// (`phi_dot` on the symmetry axis in the vector form, where the Euler
+    /// angles are singular) is NaN: [`Sample::euler_coordinate`] gives it as
+    /// `None`.
+    pub euler_state: EulerState,
     /// The normal force `g_n` (N).
     pub g_n: f64,
     /// The denominator of `g_n`.
@@ -37,27 +40,34 @@ impl Sample {
     /// nu_y`), `None` where it is not defined at this state.
     ///
     /// ```
-    /// use tt_model::simulate::{Dynamics, VectorEquations};
-    /// use tt_model::{TippeTop, VectorForm};
+    /// use tt_model::simulate::{simulate, Options, VectorEquations};
+    /// use tt_model::{EulerState, TippeTop};
     /// let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
-    /// let form = VectorEquations::new(top);
     /// // upright: phi_dot is not defined
-    /// let euler = form.euler_state(&top.euler_to_vector(&[0.0, 0.0, 0.0, 155.0, 0.0, 0.0]));
-    /// assert!(euler[2].is_nan());
-    /// assert!((euler[3] - 155.0).abs() < 1e-9);
+    /// let upright = EulerState { omega3: 155.0, ..EulerState::default() };
+    /// let options = Options { t_end: 0.01, ..Options::default() };
+    /// let first = simulate(&VectorEquations::new(top), upright, &options)?.first;
+    /// assert!(first.euler_state.phi_dot.is_nan());
+    /// assert_eq!(first.euler_coordinate(2), None);
+    /// assert!((first.euler_coordinate(3).unwrap() - 155.0).abs() < 1e-9);
+    /// # Ok::<(), tt_model::simulate::InputError>(())
     /// ```
     pub fn euler_coordinate(&self, i: usize) -> Option<f64> {
-        self.euler.get(i).copied().filter(|v| v.is_finite())
+        self.euler_state
+            .to_array()
+            .get(i)
+            .copied()
+            .filter(|v| v.is_finite())
     }
 
     /// The nutation angle `theta` (rad).
     pub fn theta(&self) -> f64 {
-        self.euler[0]
+        self.euler_state.theta
     }
 
     /// The spin `omega3` (rad/s).
     pub fn omega3(&self) -> f64 {
-        self.euler[3]
+        self.euler_state.omega3
     }
 }
 

@@ -392,7 +392,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             let t = locate(
                 |t| {
                     dense.at(t).map_or(f64::NAN, |y| {
-                        sign * (model.euler_state(y.as_ref())[0] - FRAC_PI_2)
+                        sign * (model.euler_state(y.as_ref()).theta - FRAC_PI_2)
                     })
                 },
                 t_prev,
@@ -454,7 +454,7 @@ fn events<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Events {
     Events {
         g_n: model.normal_force(y),
         denominator: model.normal_force_denominator(y),
-        theta: model.euler_state(y)[0] - FRAC_PI_2,
+        theta: model.euler_state(y).theta - FRAC_PI_2,
         outside: outside(model, y),
     }
 }
@@ -464,7 +464,7 @@ fn sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64]) -> Sample {
     Sample {
         t,
         y: y.to_vec(),
-        euler: model.euler_state(y),
+        euler_state: model.euler_state(y),
         g_n: model.normal_force(y),
         g_n_denominator: model.normal_force_denominator(y),
         energy: model.energy(y),

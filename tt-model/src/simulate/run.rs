@@ -12,7 +12,7 @@ use crate::simulate::observer::Keep;
 use crate::simulate::outcome::{Outcome, Stats, StopReason};
 use crate::simulate::recorder::Recorder;
 use crate::simulate::system::{Buffer, System};
-use crate::simulate::{Dynamics, InputError, Method, Observer, Options};
+use crate::simulate::{Dynamics, InitialState, InputError, Method, Observer, Options};
 
 /// Integrates `model` from `y0` at `t = 0` to `options.t_end`, sampling at
 /// every `k * options.dt`, and stops at the first event: the body leaving the
@@ -21,6 +21,10 @@ use crate::simulate::{Dynamics, InputError, Method, Observer, Options};
 /// solver. Every sample computed before the stop is kept in
 /// [`Outcome::samples`], and the final state is the last of them.
 ///
+/// `y0` is an [`InitialState`]: an [`crate::EulerState`] for either form of
+/// a body, a [`crate::VectorState`] for the vector form, or the model's own
+/// coordinates as a slice or array.
+///
 /// Errors only for inputs that cannot start a run (bad options, parameters
 /// that break the body's rules, an initial state of the wrong length, not
 /// finite, outside the model's domain or where its equations are not
@@ -28,29 +32,29 @@ use crate::simulate::{Dynamics, InputError, Method, Observer, Options};
 /// during the run is in [`Outcome::stop`]. Never panics.
 ///
 /// ```
-/// use tt_model::simulate::{simulate, EulerForm, InputError, Options};
+/// use tt_model::simulate::{simulate, EulerEquations, InputError, Options};
 /// use tt_model::TippeTop;
 /// // a struct literal skips the body's rules; simulate does not
 /// let top = TippeTop { m: -1.0, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
-/// let error = simulate(&EulerForm::new(top), &[0.1, 0.0, 0.0, 155.0, 0.0, 0.0], &Options::default());
+/// let error = simulate(&EulerEquations::new(top), &[0.1, 0.0, 0.0, 155.0, 0.0, 0.0], &Options::default());
 /// assert!(matches!(error, Err(InputError::InvalidParameters { .. })));
 /// ```
 ///
 /// ```
-/// use tt_model::simulate::{simulate, EulerForm, Options};
+/// use tt_model::simulate::{simulate, EulerEquations, Options};
 /// use tt_model::TippeTop;
 /// let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
 /// let options = Options { t_end: 0.1, ..Options::default() };
-/// let outcome = simulate(&EulerForm::new(top), &[0.1, 0.0, 0.0, 155.0, 0.0, 0.0], &options).unwrap();
+/// let outcome = simulate(&EulerEquations::new(top), &[0.1, 0.0, 0.0, 155.0, 0.0, 0.0], &options).unwrap();
 /// assert!(outcome.stop.completed());
 /// assert_eq!(outcome.samples.len(), 11);
 /// assert_eq!(outcome.samples.last(), Some(&outcome.last));
 /// assert!(outcome.monitors.jellett_drift.unwrap() < 1e-9);
 /// assert!(outcome.monitors.warnings(&options).is_empty());
 /// ```
-pub fn simulate<M: Dynamics + ?Sized>(
+pub fn simulate<M: Dynamics + ?Sized, S: InitialState>(
     model: &M,
-    y0: &[f64],
+    y0: S,
     options: &Options,
 ) -> Result<Outcome, InputError> {
     let mut keep = Keep::default();
@@ -62,9 +66,9 @@ pub fn simulate<M: Dynamics + ?Sized>(
 /// [`simulate`], giving every sample to `observer` as it is made instead of
 /// keeping it ([`Outcome::samples`] stays empty), so that a run of any
 /// length takes constant memory; the observer can also interrupt the run.
-pub fn simulate_streaming<M: Dynamics + ?Sized>(
+pub fn simulate_streaming<M: Dynamics + ?Sized, S: InitialState>(
     model: &M,
-    y0: &[f64],
+    y0: S,
     options: &Options,
     observer: &mut dyn Observer,
 ) -> Result<Outcome, InputError> {
@@ -72,6 +76,8 @@ pub fn simulate_streaming<M: Dynamics + ?Sized>(
     if let Some(message) = model.parameter_error() {
         return Err(InputError::InvalidParameters { message });
     }
+    let y0 = y0.state_vector(model)?;
+    let y0: &[f64] = &y0;
     let dim = model.dim();
     if y0.len() != dim {
         return Err(InputError::WrongDimension {
@@ -274,8 +280,8 @@ mod tests {
         fn jellett(&self, _y: &[f64]) -> Option<f64> {
             None
         }
-        fn euler_state(&self, y: &[f64]) -> [f64; 6] {
-            [y[0], y[1], 0.0, 0.0, 0.0, 0.0]
+        fn euler_state(&self, y: &[f64]) -> crate::EulerState {
+            crate::EulerState::from_array([y[0], y[1], 0.0, 0.0, 0.0, 0.0])
         }
         fn axis_norm(&self, _y: &[f64]) -> Option<f64> {
             None
@@ -370,8 +376,8 @@ mod tests {
         fn jellett(&self, _y: &[f64]) -> Option<f64> {
             Some(2.0)
         }
-        fn euler_state(&self, y: &[f64]) -> [f64; 6] {
-            [(self.theta)(y[0]), 0.0, 0.0, 0.0, 0.0, 0.0]
+        fn euler_state(&self, y: &[f64]) -> crate::EulerState {
+            crate::EulerState::from_array([(self.theta)(y[0]), 0.0, 0.0, 0.0, 0.0, 0.0])
         }
         fn axis_norm(&self, _y: &[f64]) -> Option<f64> {
             None
@@ -578,8 +584,8 @@ mod tests {
             fn jellett(&self, _y: &[f64]) -> Option<f64> {
                 None
             }
-            fn euler_state(&self, y: &[f64]) -> [f64; 6] {
-                [y[0], 0.0, 0.0, 0.0, 0.0, 0.0]
+            fn euler_state(&self, y: &[f64]) -> crate::EulerState {
+                crate::EulerState::from_array([y[0], 0.0, 0.0, 0.0, 0.0, 0.0])
             }
             fn axis_norm(&self, _y: &[f64]) -> Option<f64> {
                 None

@@ -1,8 +1,9 @@
 //! [`VectorEquations`]: the vector form (L, e3, r') of a generated body as
 //! [`Dynamics`], the form without coordinate singularity.
 
-use crate::simulate::Dynamics;
-use crate::{PreparedBody, VectorForm};
+use crate::simulate::initial_state::body_coordinates;
+use crate::simulate::{Dynamics, InputError};
+use crate::{EulerState, PreparedBody, VectorForm};
 
 /// Where `sin(theta)` is below this, the symmetry axis is taken as vertical
 /// and `phi_dot` as not defined (NaN in [`Dynamics::euler_state`]): its
@@ -23,13 +24,16 @@ const VECTOR_NAMES: [&str; 8] = [
 ///
 /// ```
 /// use tt_model::simulate::{Dynamics, VectorEquations};
-/// use tt_model::{TippeTop, VectorForm};
+/// use tt_model::{EulerState, TippeTop, VectorForm};
 /// let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
 /// let form = VectorEquations::new(top);
-/// let y = top.euler_to_vector(&[0.1, 0.0, 0.0, 155.0, 0.0, 0.0]);
+/// let start = EulerState { theta: 0.1, omega3: 155.0, ..EulerState::default() };
+/// let y = form.state_from_euler(&start)?;
+/// assert_eq!(y, top.euler_to_vector(&start.to_array()));
 /// assert_eq!(form.dim(), 8);
 /// assert!((form.axis_norm(&y).unwrap() - 1.0).abs() < 1e-15);
-/// assert!((form.euler_state(&y)[3] - 155.0).abs() < 1e-9);
+/// assert!((form.euler_state(&y).omega3 - 155.0).abs() < 1e-9);
+/// # Ok::<(), tt_model::simulate::InputError>(())
 /// ```
 #[derive(Debug, Clone)]
 pub struct VectorEquations<B: VectorForm> {
@@ -110,14 +114,24 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
             .then(|| self.body.vector_jellett_integral(y))
     }
 
-    fn euler_state(&self, y: &[f64]) -> [f64; 6] {
+    /// The Euler state of `y`; `phi_dot` is NaN (not defined) where
+    /// `sin(theta) < `[`AXIS_VERTICAL_SIN_THETA`].
+    fn euler_state(&self, y: &[f64]) -> EulerState {
         let mut euler = self.body.vector_to_euler(y);
         let norm = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5]).sqrt();
         let sin_theta = (y[3] * y[3] + y[4] * y[4]).sqrt() / norm;
         if sin_theta.is_nan() || sin_theta < AXIS_VERTICAL_SIN_THETA {
             euler[2] = f64::NAN;
         }
-        euler
+        EulerState::from_array(euler)
+    }
+
+    /// The vector state of the body at `state` (the generated
+    /// `euler_to_vector` of its own coordinates: a rolling body's `nu_x`,
+    /// `nu_y` must be 0).
+    fn state_from_euler(&self, state: &EulerState) -> Result<Vec<f64>, InputError> {
+        let coordinates = body_coordinates::<B>(state)?;
+        Ok(self.body.euler_to_vector(&coordinates).to_vec())
     }
 
     fn axis_norm(&self, y: &[f64]) -> Option<f64> {
@@ -144,7 +158,7 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
             return;
         }
         const EULER: [&str; 6] = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
-        let euler = self.euler_state(y);
+        let euler = self.euler_state(y).to_array();
         let state: Vec<f64> = B::STATE
             .iter()
             .map(|name| {
