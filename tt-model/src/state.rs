@@ -3,6 +3,7 @@
 /// The state of a body moving in space, in Euler angles (SI units, radians):
 /// the nutation angle and the five velocity coordinates.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct EulerState {
     /// The angle between the vertical and the symmetry axis e3.
     pub theta: f64,
@@ -76,6 +77,7 @@ impl EulerState {
 
 /// The highest derivatives of an [`EulerState`] and the normal force.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct EulerRates {
     /// d(theta_dot)/dt.
     pub theta_ddot: f64,
@@ -93,6 +95,7 @@ pub struct EulerRates {
 
 /// The state of a body in the planar reduction phi_dot = omega3 = nu_y = 0.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct PlanarState {
     /// The angle between the vertical and the axis e3.
     pub theta: f64,
@@ -130,6 +133,7 @@ impl PlanarState {
 
 /// The highest derivatives of a [`PlanarState`] and the normal force.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct PlanarRates {
     /// d(theta_dot)/dt.
     pub theta_ddot: f64,
@@ -145,6 +149,7 @@ pub struct PlanarRates {
 /// singularity: theta = 0 and theta = pi are ordinary states.
 #[allow(non_snake_case)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct VectorState {
     /// L . X
     pub L_x: f64,
@@ -218,6 +223,7 @@ impl VectorState {
 /// The time derivatives of a [`VectorState`] and the normal force.
 #[allow(non_snake_case)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct VectorRates {
     /// dL_x/dt
     pub L_x_dot: f64,
@@ -257,6 +263,7 @@ impl VectorRates {
 
 /// The state of a body rolling without gliding (v_A = 0), in Euler angles.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RollingState {
     /// The angle between the vertical and the symmetry axis e3.
     pub theta: f64,
@@ -302,6 +309,7 @@ impl RollingState {
 /// horizontal contact force that keeps the contact point at rest.
 #[allow(non_snake_case)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RollingRates {
     /// d(theta_dot)/dt.
     pub theta_ddot: f64,

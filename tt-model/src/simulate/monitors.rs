@@ -24,6 +24,7 @@ pub const AXIS_NORM_PER_RTOL: f64 = 1e3;
 
 /// The invariant monitors, over every sample and every accepted step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Monitors {
     /// The largest `|lambda(t) - lambda(0)| / |lambda(0)|` of the Jellett
     /// integral (absolute if `lambda(0) = 0`); `None` if the model has none.
@@ -41,6 +42,11 @@ pub struct Monitors {
 
 /// A monitor showing that a run's result cannot be trusted.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(tag = "kind", rename_all = "snake_case")
+)]
 pub enum MonitorWarning {
     /// The Jellett integral, conserved by the equations, drifted.
     JellettDrift {

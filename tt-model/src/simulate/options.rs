@@ -4,6 +4,11 @@ use std::fmt;
 
 /// The integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "lowercase")
+)]
 pub enum Method {
     /// Dormand and Prince's explicit Runge-Kutta method of order 8(5,3) with
     /// its dense output of order 7: the default, for non-stiff runs.
@@ -40,6 +45,7 @@ impl fmt::Display for Method {
 
 /// How to run an integration from `t = 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Options {
     /// The end time (s), `> 0`.
     pub t_end: f64,

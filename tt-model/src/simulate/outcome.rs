@@ -7,7 +7,11 @@ use crate::simulate::Monitors;
 use crate::EulerState;
 
 /// The state and the monitored quantities at one time.
+///
+/// Serialized (feature `serde`) with its fields as they are named; a NaN
+/// (a coordinate or quantity not defined) is written by `serde_json` as `null`.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Sample {
     /// The time (s).
     pub t: f64,
@@ -72,7 +76,16 @@ impl Sample {
 }
 
 /// Why a run ended.
+///
+/// Serialized (feature `serde`) as an object whose `kind` is
+/// [`StopReason::kind`], beside the variant's fields:
+/// `{"kind":"lift_off","t":1.5,"state":[...]}`.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(tag = "kind", rename_all = "snake_case")
+)]
 pub enum StopReason {
     /// The run reached `t_end`.
     Completed,
@@ -271,6 +284,7 @@ impl fmt::Display for ShownTime {
 
 /// The work a run did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Stats {
     /// Accepted steps.
     pub accepted_steps: usize,
@@ -294,6 +308,7 @@ impl Stats {
 
 /// Everything a run gives.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Outcome {
     /// The samples at `k * dt`, every one computed before the run stopped,
     /// then the final state ([`Outcome::last`]) if it is not one of them.
