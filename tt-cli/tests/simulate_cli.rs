@@ -97,6 +97,57 @@ fn json_has_the_columns_and_the_outcome() {
 }
 
 #[test]
+fn json_keeps_its_key_order_and_writes_shortest_numbers() {
+    let path = temp_path("json-order", "run.json");
+    let output = tt(&[
+        "simulate",
+        "--t-end",
+        "0.05",
+        "--init",
+        "theta=0",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        text.starts_with(r#"{"body":"tippe-top","parameters":{"m":0.02,"g":9.81,"#),
+        "{text:.80}"
+    );
+    let at = |key: &str| {
+        text.find(&format!("\"{key}\":"))
+            .unwrap_or_else(|| panic!("{key}"))
+    };
+    let keys = [
+        "body",
+        "parameters",
+        "initial_state",
+        "options",
+        "samples",
+        "outcome",
+        "summary",
+    ];
+    assert!(
+        keys.windows(2).all(|w| at(w[0]) < at(w[1])),
+        "{keys:?} in order"
+    );
+    assert!(text.contains(
+        r#""initial_state":{"theta":0,"theta_dot":0,"phi_dot":0,"omega3":155,"nu_x":0,"nu_y":0}"#
+    ));
+    assert!(text.contains(
+        r#""options":{"t_end":0.05,"rtol":1e-10,"atol":1e-12,"dt":0.01,"method":"dop853","max_steps":10000000}"#
+    ));
+    assert!(text.contains(r#""samples":{"t":[0,0.01,0.02,0.03,0.04,0.05],"theta":[0,0,0,0,0,0],"#));
+    // upright, phi_dot is not defined after the first sample: null, never NaN
+    assert!(
+        text.contains(r#""phi_dot":[0,null,null,null,null,null]"#),
+        "{text:.400}"
+    );
+    assert!(!text.contains("NaN") && text.ends_with("}}\n"));
+    assert!(text.contains(r#""outcome":{"stop":"completed","completed":true,"#));
+}
+
+#[test]
 fn plot_writes_an_svg() {
     let path = temp_path("plot", "run.svg");
     let output = tt(&[

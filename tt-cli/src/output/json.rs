@@ -1,88 +1,29 @@
 //! The JSON output: one document whose `samples` are column arrays, made in
 //! constant memory. While the run goes, each column's values are appended to
-//! a temporary file of their own (in the output's folder); at the end the
-//! document is assembled from them, in the documented order: `body`,
-//! `parameters`, `initial_state`, `options`, `samples`, `outcome`, `summary`.
+//! a temporary file of their own (in the output's folder, [`Spill`]); at the
+//! end the document is serialized with `serde_json`, the columns read back
+//! from their files as they are written, its keys in the documented order:
+//! `body`, `parameters`, `initial_state`, `options`, `samples`, `outcome`,
+//! `summary`. Numbers are in their shortest round-trip form ([`Shortest`]),
+//! missing values `null`.
 
-use std::fs::File;
-use std::io::{self, BufWriter, Seek, SeekFrom, Write};
+use std::io::{self, Write};
 use std::path::Path;
 
-use serde_json::Value;
-use tt_model::simulate::{Sample, StopReason};
+use serde::ser::SerializeMap;
+use serde::{Serialize, Serializer};
+use tt_model::simulate::{Options, Sample, StopReason};
 
-use crate::output::number::shortest;
+use crate::output::number::Shortest;
+use crate::output::spill::{Spill, SpilledColumn};
 use crate::output::{columns, Column, Layout};
 use crate::simulation::Simulation;
-
-/// A JSON object written with its keys in the order they are given.
-///
-/// ```
-/// use tt::output::json::Object;
-/// let text = Object::new().field("b", 1).field("a", "x").raw("c", "[1,2]").end();
-/// assert_eq!(text, r#"{"b":1,"a":"x","c":[1,2]}"#);
-/// ```
-#[derive(Debug, Default)]
-pub struct Object(String);
-
-impl Object {
-    /// An empty object.
-    pub fn new() -> Self {
-        Object(String::from("{"))
-    }
-
-    /// Appends `key: raw`, where `raw` is JSON text.
-    pub fn raw(mut self, key: &str, raw: &str) -> Self {
-        if self.0.len() > 1 {
-            self.0.push(',');
-        }
-        self.0.push_str(&Value::from(key).to_string());
-        self.0.push(':');
-        self.0.push_str(raw);
-        self
-    }
-
-    /// Appends `key: value` (a non-finite number becomes `null`).
-    pub fn field(self, key: &str, value: impl Into<Value>) -> Self {
-        let raw = value.into().to_string();
-        self.raw(key, &raw)
-    }
-
-    /// The object's text.
-    pub fn end(mut self) -> String {
-        self.0.push('}');
-        self.0
-    }
-}
-
-/// The number `value` as JSON text (`null` if it is not finite).
-fn number(value: Option<f64>) -> String {
-    value
-        .and_then(shortest)
-        .unwrap_or_else(|| "null".to_string())
-}
-
-/// `pairs` as an ordered object of numbers.
-fn numbers(pairs: &[(&'static str, f64)]) -> String {
-    pairs
-        .iter()
-        .fold(Object::new(), |o, (k, v)| o.raw(k, &number(Some(*v))))
-        .end()
-}
-
-/// A column's values so far, in a temporary file.
-#[derive(Debug)]
-struct Spill {
-    column: Column,
-    file: BufWriter<File>,
-    empty: bool,
-}
 
 /// Writes the samples of a run column by column into temporary files, and
 /// the whole document at the end.
 #[derive(Debug)]
 pub struct JsonWriter {
-    spills: Vec<Spill>,
+    spills: Vec<(Column, Spill)>,
 }
 
 impl JsonWriter {
@@ -90,26 +31,15 @@ impl JsonWriter {
     pub fn new(layout: &Layout, folder: &Path) -> io::Result<Self> {
         let spills = columns(layout)
             .into_iter()
-            .map(|column| {
-                Ok(Spill {
-                    column,
-                    file: BufWriter::new(tempfile::tempfile_in(folder)?),
-                    empty: true,
-                })
-            })
+            .map(|column| Ok((column, Spill::new(folder)?)))
             .collect::<io::Result<_>>()?;
         Ok(JsonWriter { spills })
     }
 
     /// Appends `sample` to every column.
     pub fn row(&mut self, sample: &Sample) -> io::Result<()> {
-        for spill in &mut self.spills {
-            if !spill.empty {
-                spill.file.write_all(b",")?;
-            }
-            spill.empty = false;
-            let text = number(spill.column.value(sample));
-            spill.file.write_all(text.as_bytes())?;
+        for (column, spill) in &mut self.spills {
+            spill.push(column.value(sample))?;
         }
         Ok(())
     }
@@ -117,95 +47,140 @@ impl JsonWriter {
     /// Writes the document of `simulation` to `out`, the samples from the
     /// spilled columns.
     pub fn finish(self, simulation: &Simulation, out: &mut impl Write) -> io::Result<()> {
-        let options = &simulation.options;
-        let options = Object::new()
-            .field("t_end", options.t_end)
-            .field("rtol", options.rtol)
-            .field("atol", options.atol)
-            .field("dt", options.dt)
-            .field("method", options.method.name())
-            .end();
-        let head = Object::new()
-            .field("body", simulation.body)
-            .raw("parameters", &numbers(&simulation.parameters))
-            .raw("initial_state", &numbers(&simulation.initial))
-            .raw("options", &options)
-            .end();
-        // the head without its closing brace, then the samples
-        out.write_all(&head.as_bytes()[..head.len() - 1])?;
-        out.write_all(b",\"samples\":{")?;
-        for (i, spill) in self.spills.into_iter().enumerate() {
-            if i > 0 {
-                out.write_all(b",")?;
-            }
-            write!(out, "{}:[", Value::from(spill.column.name.as_str()))?;
-            let mut file = spill.file.into_inner().map_err(|e| e.into_error())?;
-            file.seek(SeekFrom::Start(0))?;
-            io::copy(&mut file, out)?;
-            out.write_all(b"]")?;
-        }
-        out.write_all(b"}")?;
-        let tail = Object::new()
-            .raw("outcome", &outcome(simulation))
-            .raw("summary", &summary(simulation))
-            .end();
-        out.write_all(b",")?;
-        out.write_all(&tail.as_bytes()[1..])?;
+        let samples = self
+            .spills
+            .into_iter()
+            .map(|(column, spill)| Ok((column.name, spill.finish()?)))
+            .collect::<io::Result<Vec<_>>>()?;
+        let document = Document {
+            body: simulation.body,
+            parameters: Numbers(&simulation.parameters),
+            initial_state: Numbers(&simulation.initial),
+            options: &simulation.options,
+            samples: Columns(&samples),
+            outcome: Ending::of(simulation),
+            summary: Summary::of(simulation),
+        };
+        let mut serializer = serde_json::Serializer::with_formatter(&mut *out, Shortest);
+        document
+            .serialize(&mut serializer)
+            .map_err(io::Error::from)?;
         out.write_all(b"\n")?;
         out.flush()
     }
 }
 
+/// The document, its fields in the documented order.
+#[derive(Serialize)]
+struct Document<'a> {
+    body: &'a str,
+    parameters: Numbers<'a>,
+    initial_state: Numbers<'a>,
+    options: &'a Options,
+    samples: Columns<'a>,
+    outcome: Ending,
+    summary: Summary,
+}
+
+/// Named numbers as an object, in their order.
+struct Numbers<'a>(&'a [(&'static str, f64)]);
+
+impl Serialize for Numbers<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for (name, value) in self.0 {
+            map.serialize_entry(name, value)?;
+        }
+        map.end()
+    }
+}
+
+/// The spilled columns as an object of arrays, in their order.
+struct Columns<'a>(&'a [(String, SpilledColumn)]);
+
+impl Serialize for Columns<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for (name, column) in self.0 {
+            map.serialize_entry(name, column)?;
+        }
+        map.end()
+    }
+}
+
 /// The `outcome` object: how the run ended.
-fn outcome(simulation: &Simulation) -> String {
-    let stop = &simulation.outcome.stop;
-    let state = match stop {
-        StopReason::LiftOff { state, .. }
-        | StopReason::InvalidModel { state, .. }
-        | StopReason::LeftDomain { state, .. }
-        | StopReason::StepSizeUnderflow { state, .. } => Some(state.clone()),
-        _ => None,
-    };
-    Object::new()
-        .field("stop", stop.kind())
-        .field("completed", stop.completed())
-        .field("message", stop.to_string())
-        .field("t_stop", stop.time())
-        .field("state_at_stop", state)
-        .field("trusted", simulation.warnings.is_empty())
-        .field(
-            "warnings",
-            simulation
-                .warnings
-                .iter()
-                .map(|w| w.to_string())
-                .collect::<Vec<_>>(),
-        )
-        .end()
+#[derive(Serialize)]
+struct Ending {
+    stop: &'static str,
+    completed: bool,
+    message: String,
+    t_stop: Option<f64>,
+    state_at_stop: Option<Vec<f64>>,
+    trusted: bool,
+    warnings: Vec<String>,
+}
+
+impl Ending {
+    fn of(simulation: &Simulation) -> Ending {
+        let stop = &simulation.outcome.stop;
+        let state_at_stop = match stop {
+            StopReason::LiftOff { state, .. }
+            | StopReason::InvalidModel { state, .. }
+            | StopReason::LeftDomain { state, .. }
+            | StopReason::StepSizeUnderflow { state, .. } => Some(state.clone()),
+            _ => None,
+        };
+        Ending {
+            stop: stop.kind(),
+            completed: stop.completed(),
+            message: stop.to_string(),
+            t_stop: stop.time(),
+            state_at_stop,
+            trusted: simulation.warnings.is_empty(),
+            warnings: simulation.warnings.iter().map(|w| w.to_string()).collect(),
+        }
+    }
 }
 
 /// The `summary` object: the final state, the monitors and the work done.
-fn summary(simulation: &Simulation) -> String {
-    let outcome = &simulation.outcome;
-    let monitors = &outcome.monitors;
-    let stats = &outcome.stats;
-    Object::new()
-        .field("theta_crosses_half_pi", outcome.theta_crosses_half_pi)
-        .field("t_final", outcome.last.t)
-        .field("theta_final", outcome.last.theta())
-        .field("omega3_final", outcome.last.omega3())
-        .field("energy_lost", outcome.energy_lost())
-        .field("jellett_drift", monitors.jellett_drift)
-        .field("energy_increase", monitors.energy_increase)
-        .field(
-            "energy_increase_relative",
-            monitors.energy_increase_relative,
-        )
-        .field("axis_norm_deviation", monitors.axis_norm_deviation)
-        .field("accepted_steps", stats.accepted_steps)
-        .field("rejected_steps", stats.rejected_steps)
-        .field("rhs_evaluations", stats.rhs_evaluations)
-        .field("jacobian_evaluations", stats.jacobian_evaluations)
-        .field("wall_time", stats.wall_time)
-        .end()
+#[derive(Serialize)]
+struct Summary {
+    theta_crosses_half_pi: Option<f64>,
+    t_final: f64,
+    theta_final: f64,
+    omega3_final: f64,
+    energy_lost: f64,
+    jellett_drift: Option<f64>,
+    energy_increase: f64,
+    energy_increase_relative: f64,
+    axis_norm_deviation: Option<f64>,
+    accepted_steps: usize,
+    rejected_steps: usize,
+    rhs_evaluations: usize,
+    jacobian_evaluations: usize,
+    wall_time: f64,
+}
+
+impl Summary {
+    fn of(simulation: &Simulation) -> Summary {
+        let outcome = &simulation.outcome;
+        let monitors = &outcome.monitors;
+        let stats = &outcome.stats;
+        Summary {
+            theta_crosses_half_pi: outcome.theta_crosses_half_pi,
+            t_final: outcome.last.t,
+            theta_final: outcome.last.theta(),
+            omega3_final: outcome.last.omega3(),
+            energy_lost: outcome.energy_lost(),
+            jellett_drift: monitors.jellett_drift,
+            energy_increase: monitors.energy_increase,
+            energy_increase_relative: monitors.energy_increase_relative,
+            axis_norm_deviation: monitors.axis_norm_deviation,
+            accepted_steps: stats.accepted_steps,
+            rejected_steps: stats.rejected_steps,
+            rhs_evaluations: stats.rhs_evaluations,
+            jacobian_evaluations: stats.jacobian_evaluations,
+            wall_time: stats.wall_time,
+        }
+    }
 }

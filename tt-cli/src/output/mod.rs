@@ -9,6 +9,7 @@
 pub mod csv;
 pub mod json;
 pub mod number;
+pub mod spill;
 pub mod summary;
 
 use std::path::Path;

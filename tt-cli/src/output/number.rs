@@ -26,6 +26,41 @@ pub fn shortest(value: f64) -> Option<String> {
     })
 }
 
+/// A `serde_json` formatter that writes every `f64` in its [`shortest`]
+/// form (`155`, `3.008e-6`) instead of `serde_json`'s own (`155.0`); the
+/// serializer writes a non-finite number as `null` before asking it.
+///
+/// ```
+/// use tt::output::number::Shortest;
+/// let mut out = Vec::new();
+/// let mut serializer = serde_json::Serializer::with_formatter(&mut out, Shortest);
+/// serde::Serialize::serialize(&[155.0, 1e-10, f64::NAN], &mut serializer).unwrap();
+/// assert_eq!(String::from_utf8(out).unwrap(), "[155,1e-10,null]");
+/// ```
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Shortest;
+
+impl serde_json::ser::Formatter for Shortest {
+    fn write_f64<W: ?Sized + std::io::Write>(
+        &mut self,
+        writer: &mut W,
+        value: f64,
+    ) -> std::io::Result<()> {
+        match shortest(value) {
+            Some(text) => writer.write_all(text.as_bytes()),
+            None => writer.write_all(b"null"),
+        }
+    }
+
+    fn write_f32<W: ?Sized + std::io::Write>(
+        &mut self,
+        writer: &mut W,
+        value: f32,
+    ) -> std::io::Result<()> {
+        self.write_f64(writer, f64::from(value))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

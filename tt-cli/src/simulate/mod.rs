@@ -272,9 +272,12 @@ fn finish_outputs(
     if let Some((writer, error)) = data {
         let (path, result) = match writer {
             DataWriter::Csv(csv) => {
-                let file = csv.into_inner();
-                let path = file.path().to_path_buf();
-                (path, error.map_or_else(|| file.commit(), Err))
+                let path = csv.get_ref().path().to_path_buf();
+                let result = match error {
+                    Some(e) => Err(e),
+                    None => csv.into_inner().and_then(|file| file.commit()),
+                };
+                (path, result)
             }
             DataWriter::Json(json, mut file) => {
                 let path = file.path().to_path_buf();
