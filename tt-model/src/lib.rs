@@ -24,6 +24,8 @@ mod body;
 pub mod limit;
 pub mod simulate;
 mod state;
+#[cfg(feature = "nalgebra")]
+mod state_nalgebra;
 
 pub use bodies::{
     EccentricCylinder, EccentricCylinderPrepared, EulerDisk, EulerDiskGliding,
