@@ -14,6 +14,11 @@
 //! assert!((r.g_n - top.m * top.g).abs() < 0.05 * top.m * top.g);
 //! assert_eq!(TippeTop::STATE.len(), 6);
 //! ```
+//!
+//! [`simulate`] integrates either form of a body's equations from a typed
+//! [`EulerState`] (or a slice). Features: `serde` (on by default) derives
+//! `serde::Serialize` for the states and what a run gives; `nalgebra` adds
+//! conversions of [`VectorState`] to `nalgebra`'s `Vector3` and `UnitVector3`.
 #![warn(missing_docs)]
 
 extern crate self as tt_model;
