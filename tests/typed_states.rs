@@ -8,7 +8,10 @@ use support::{paper_top, PAPER_START};
 use tt_model::simulate::{
     simulate, Dynamics, EulerEquations, InputError, Options, Sample, VectorEquations,
 };
-use tt_model::{EccentricCylinder, EulerState, RollingTippeTop, VectorForm, VectorState};
+use tt_model::{
+    EccentricCylinder, EulerState, PlanarState, RollingState, RollingTippeTop, VectorForm,
+    VectorState,
+};
 
 fn options() -> Options {
     Options {
@@ -96,6 +99,17 @@ fn rolling_and_planar_bodies_take_their_own_euler_coordinates() {
     assert_same(&typed.samples, &sliced.samples);
     let euler = simulate(&EulerEquations::new(rolling), start, &options()).unwrap();
     assert_eq!(euler.first.y, [0.1, 0.0, 0.0, 155.0]);
+    // the body's own state type gives the same runs, in both forms
+    let own = RollingState {
+        theta: 0.1,
+        theta_dot: 0.0,
+        phi_dot: 0.0,
+        omega3: 155.0,
+    };
+    let vector_own = simulate(&VectorEquations::new(rolling), own, &options()).unwrap();
+    assert_same(&vector_own.samples, &sliced.samples);
+    let euler_own = simulate(&EulerEquations::new(rolling), own, &options()).unwrap();
+    assert_same(&euler_own.samples, &euler.samples);
 
     let cylinder = EccentricCylinder {
         m: 0.1,
@@ -115,6 +129,13 @@ fn rolling_and_planar_bodies_take_their_own_euler_coordinates() {
     let sliced = simulate(&EulerEquations::new(cylinder), &[0.5, 1.0, 0.1], &options()).unwrap();
     assert_same(&typed.samples, &sliced.samples);
     assert_eq!(typed.first.euler_state, start);
+    let own = PlanarState {
+        theta: 0.5,
+        theta_dot: 1.0,
+        nu_x: 0.1,
+    };
+    let planar = simulate(&EulerEquations::new(cylinder), own, &options()).unwrap();
+    assert_same(&planar.samples, &sliced.samples);
 }
 
 #[test]

@@ -5,7 +5,7 @@
 use std::borrow::Cow;
 
 use crate::simulate::{Dynamics, InputError};
-use crate::{ContactBody, EulerState, VectorState};
+use crate::{ContactBody, EulerState, PlanarState, RollingState, VectorState};
 
 /// The names of the six Euler coordinates, in the order of
 /// [`EulerState::to_array`].
@@ -18,6 +18,8 @@ pub(crate) const EULER_NAMES: [&str; 6] =
 ///   any model that maps them to its own ([`Dynamics::state_from_euler`]:
 ///   both forms of a generated body, [`crate::simulate::EulerEquations`] and
 ///   [`crate::simulate::VectorEquations`]);
+/// - [`RollingState`], [`PlanarState`]: a rolling or a planar body's state,
+///   as the [`EulerState`] with the other coordinates 0 (so for either form);
 /// - [`VectorState`] (or `&VectorState`): the vector form's coordinates;
 /// - `&[f64]`, `&[f64; N]`, `&Vec<f64>`: the model's own coordinates, as
 ///   they are ([`Dynamics::state_names`] gives their order).
@@ -50,6 +52,31 @@ impl InitialState for EulerState {
 impl InitialState for &EulerState {
     fn state_vector<M: Dynamics + ?Sized>(&self, model: &M) -> Result<Cow<'_, [f64]>, InputError> {
         model.state_from_euler(self).map(Cow::Owned)
+    }
+}
+
+impl InitialState for RollingState {
+    fn state_vector<M: Dynamics + ?Sized>(&self, model: &M) -> Result<Cow<'_, [f64]>, InputError> {
+        let euler = EulerState {
+            theta: self.theta,
+            theta_dot: self.theta_dot,
+            phi_dot: self.phi_dot,
+            omega3: self.omega3,
+            ..EulerState::default()
+        };
+        model.state_from_euler(&euler).map(Cow::Owned)
+    }
+}
+
+impl InitialState for PlanarState {
+    fn state_vector<M: Dynamics + ?Sized>(&self, model: &M) -> Result<Cow<'_, [f64]>, InputError> {
+        let euler = EulerState {
+            theta: self.theta,
+            theta_dot: self.theta_dot,
+            nu_x: self.nu_x,
+            ..EulerState::default()
+        };
+        model.state_from_euler(&euler).map(Cow::Owned)
     }
 }
 
