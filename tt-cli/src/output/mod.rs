@@ -9,6 +9,7 @@
 pub mod csv;
 pub mod json;
 pub mod number;
+pub mod spill;
 pub mod summary;
 
 use std::path::Path;
@@ -94,7 +95,7 @@ impl Column {
     }
 }
 
-/// The names of the Euler columns, in the order of `Sample::euler`.
+/// The names of the Euler columns, in the order of `EulerState::to_array`.
 const EULER: [&str; 6] = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
 
 /// The columns, in order: `t`, the Euler state, `g_n`, `energy`, `jellett`,

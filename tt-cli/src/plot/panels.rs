@@ -22,7 +22,7 @@ impl Source {
     /// The value at `sample` (NaN where it is not defined: not drawn).
     pub fn value(self, sample: &Sample) -> f64 {
         match self {
-            Source::Euler(i) => sample.euler.get(i).copied(),
+            Source::Euler(i) => sample.euler_coordinate(i),
             Source::Energy => Some(sample.energy),
             Source::Jellett => sample.jellett,
             Source::NormalForce => Some(sample.g_n),

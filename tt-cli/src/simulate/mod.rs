@@ -16,7 +16,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use tt_model::simulate::{
-    simulate_streaming, Dynamics, EulerForm, Method, Options, Outcome, Sample, StopReason,
+    simulate_streaming, Dynamics, EulerEquations, Method, Options, Outcome, Sample, StopReason,
     VectorEquations,
 };
 use tt_model::{
@@ -298,9 +298,12 @@ fn finish_outputs(
     if let Some((writer, error)) = data {
         let (path, result) = match writer {
             DataWriter::Csv(csv) => {
-                let file = csv.into_inner();
-                let path = file.path().to_path_buf();
-                (path, error.map_or_else(|| file.commit(), Err))
+                let path = csv.get_ref().path().to_path_buf();
+                let result = match error {
+                    Some(e) => Err(e),
+                    None => csv.into_inner().and_then(|file| file.commit()),
+                };
+                (path, result)
             }
             DataWriter::Json(json, mut file) => {
                 let path = file.path().to_path_buf();
@@ -464,7 +467,13 @@ fn simulate_body<B: ContactBody>(
     };
     let ran = match vector {
         Some(run) => run(body, &y0, &options, context)?,
-        None => run_form(&EulerForm::new(body), &y0, Vec::new(), &options, context)?,
+        None => run_form(
+            &EulerEquations::new(body),
+            &y0,
+            Vec::new(),
+            &options,
+            context,
+        )?,
     };
     let notes = inversion_notes(args.body, &numbers, &y0);
     let warnings = ran.outcome.monitors.warnings(&options);

@@ -4,6 +4,11 @@ use std::fmt;
 
 /// The integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "lowercase")
+)]
 pub enum Method {
     /// Dormand and Prince's explicit Runge-Kutta method of order 8(5,3) with
     /// its dense output of order 7: the default, for non-stiff runs.
@@ -40,6 +45,7 @@ impl fmt::Display for Method {
 
 /// How to run an integration from `t = 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Options {
     /// The end time (s), `> 0`.
     pub t_end: f64,
@@ -208,6 +214,20 @@ pub enum InputError {
         /// The model's dimension.
         dim: usize,
     },
+    /// An Euler initial state gives a coordinate that the model's state does
+    /// not have a value other than 0 (`nu_x` of a rolling body, `phi_dot` of a
+    /// planar one).
+    NotInState {
+        /// The coordinate.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// The model's coordinates.
+        state: &'static [&'static str],
+    },
+    /// The initial state is an [`crate::EulerState`] but the model has no
+    /// map from Euler coordinates ([`crate::simulate::Dynamics::state_from_euler`]).
+    NoEulerMap,
     /// A coordinate of the initial state is not finite.
     NotFinite {
         /// The coordinate's name (or `y[i]`).
@@ -267,6 +287,16 @@ impl fmt::Display for InputError {
             InputError::UnsupportedDimension { dim } => write!(
                 f,
                 "models of dimension {dim} are not supported (at most 16)"
+            ),
+            InputError::NotInState { name, value, state } => write!(
+                f,
+                "the initial {name} = {value} is not a coordinate of this body, whose state is \
+                 ({}): leave it 0",
+                state.join(", ")
+            ),
+            InputError::NoEulerMap => write!(
+                f,
+                "this model takes no Euler state: give its own coordinates"
             ),
             InputError::NotFinite { name, value } => {
                 write!(f, "the initial {name} is not finite ({value})")
