@@ -43,6 +43,7 @@ pub mod lowest;
 pub mod mechanics;
 pub mod model;
 pub mod poly;
+pub mod print;
 pub mod rational;
 pub mod reduction;
 pub mod sample;

@@ -1,0 +1,322 @@
+//! [`Equations`]: the solved unknowns, the definitions they use and the
+//! body's functions, as printable lines.
+
+use num_traits::Zero;
+
+use super::factor::{content, divide_out, Factorer};
+use super::names::{aux_symbol, latex_name, var_symbol};
+use super::tree::{Symbol, Tree};
+use crate::aux::AuxKind;
+use crate::mechanics::{Derivation, DerivedQuantity};
+use crate::poly::{Monomial, Poly};
+use crate::solve::Block;
+use crate::var::Var;
+
+/// One printed equation, `name = value`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Line {
+    /// The left-hand side.
+    pub name: Symbol,
+    /// The right-hand side.
+    pub value: Tree,
+}
+
+/// A body's derived equations, ready to print.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Equations {
+    /// The square roots, quotients and shared determinants the other lines use.
+    pub definitions: Vec<Line>,
+    /// Every unknown (the highest derivatives, g_n, a rolling body's contact
+    /// force), in an order where each uses only the definitions and the
+    /// unknowns before it.
+    pub unknowns: Vec<Line>,
+    /// The energy, the Jellett integral where the body has it, and the
+    /// declared quantities.
+    pub functions: Vec<Line>,
+}
+
+fn named(text: &str, latex: &str) -> Symbol {
+    Symbol {
+        text: text.to_string(),
+        latex: latex.to_string(),
+        trig: false,
+    }
+}
+
+/// Whether the monomial has only parameters.
+fn parametric(m: &Monomial) -> bool {
+    m.factors().iter().all(|(v, _)| v.is_parameter())
+}
+
+/// `num / den` as a tree: a denominator of parameters alone is distributed
+/// over the terms (`mu g_n nu_x / (m I1) (...)`), any other shares no
+/// common factor with the numerator.
+fn quotient(f: &Factorer, num: &Poly, den: &Poly) -> Tree {
+    if let Some((m, _)) = den.as_term().filter(|(m, _)| parametric(m)) {
+        let _ = m;
+        if let Some(r) = den.parameter_reciprocal() {
+            return f.tree(&(num * &r));
+        }
+    }
+    let (cn, mn) = content(num);
+    let (cd, md) = content(den);
+    let _ = cn;
+    let mut common = Monomial::one();
+    for (v, e) in md.factors() {
+        let k = (*e).min(mn.degree_in(v));
+        if k > 0 {
+            common = common.mul(&Monomial::var(v.clone()).with_degree(v, k));
+        }
+    }
+    let mut num = divide_out(num, &cd, &common);
+    let mut den = divide_out(den, &cd, &common);
+    let negative = den
+        .terms()
+        .filter(|(_, c)| num_traits::Signed::is_negative(*c))
+        .count()
+        * 2
+        > den.len();
+    if negative {
+        num = -&num;
+        den = -&den;
+    }
+    if let Some(c) = den.as_constant() {
+        if !c.is_zero() {
+            return f.tree(&num.scale(&c.recip()));
+        }
+    }
+    Tree::quotient(f.tree(&num), f.tree(&den))
+}
+
+fn unknown(u: &Var) -> Poly {
+    Poly::var(u.clone())
+}
+
+fn is_force(v: &Var) -> bool {
+    matches!(v, Var::NormalForce | Var::ContactForce(_))
+}
+
+/// The order in which a block's unknowns are printed: those given by
+/// Cramer's rule (the forces), then each highest derivative with the
+/// equation that gives it from the ones before (`None`: Cramer's rule).
+fn plan(block: &Block, unknowns: &[Var]) -> Vec<(usize, Option<usize>)> {
+    let n = block.unknowns.len();
+    let mut known: Vec<bool> = (0..n)
+        .map(|j| is_force(&unknowns[block.unknowns[j]]))
+        .collect();
+    if !known.iter().any(|k| *k) {
+        return (0..n).map(|j| (j, None)).collect();
+    }
+    let mut order: Vec<(usize, Option<usize>)> =
+        (0..n).filter(|&j| known[j]).map(|j| (j, None)).collect();
+    let mut used = vec![false; n];
+    loop {
+        let mut best: Option<(usize, usize, (usize, usize))> = None;
+        for j in (0..n).filter(|&j| !known[j]) {
+            for i in (0..n).filter(|&i| !used[i]) {
+                let alone = (0..n).all(|k| k == j || known[k] || block.matrix[i][k].is_zero());
+                if !alone || block.matrix[i][j].is_zero() {
+                    continue;
+                }
+                let cost = (block.matrix[i][j].len(), block.rhs[i].len());
+                if best.is_none_or(|(_, _, c)| cost < c) {
+                    best = Some((j, i, cost));
+                }
+            }
+        }
+        match best {
+            Some((j, i, _)) => {
+                known[j] = true;
+                used[i] = true;
+                order.push((j, Some(i)));
+            }
+            None => break,
+        }
+    }
+    order.extend((0..n).filter(|&j| !known[j]).map(|j| (j, None)));
+    order
+}
+
+impl Equations {
+    /// The printed form of a derivation and its declared quantities (as
+    /// [`Derivation::quantities`] returns them; the auxiliaries they add are
+    /// in `d.model.aux`).
+    pub fn new(d: &Derivation, quantities: &[DerivedQuantity]) -> Equations {
+        let f = Factorer::new(&d.model.params);
+        let sol = &d.solution;
+        let mut definitions = Vec::new();
+        let mut unknowns = Vec::new();
+        let mut used: Vec<Poly> = Vec::new();
+        for (b, block) in sol.blocks.iter().enumerate() {
+            let order = plan(block, &sol.unknowns);
+            let cramer = order.iter().filter(|(_, eq)| eq.is_none()).count();
+            let det_name = (cramer > 1).then(|| {
+                let name = named(
+                    &format!("Delta{}", b + 1),
+                    &format!("\\Delta_{{{}}}", b + 1),
+                );
+                definitions.push(Line {
+                    name: name.clone(),
+                    value: f.tree(&block.det),
+                });
+                used.push(block.det.clone());
+                name
+            });
+            for (j, equation) in order {
+                let u = &sol.unknowns[block.unknowns[j]];
+                let value = match equation {
+                    Some(i) => {
+                        let mut num = block.rhs[i].clone();
+                        for (k, &w) in block.unknowns.iter().enumerate() {
+                            if k != j {
+                                num = &num - &(&block.matrix[i][k] * &unknown(&sol.unknowns[w]));
+                            }
+                        }
+                        used.push(num.clone());
+                        quotient(&f, &num, &block.matrix[i][j])
+                    }
+                    None => {
+                        let mut num = Poly::zero();
+                        for (i, r) in block.rhs.iter().enumerate() {
+                            num = &num + &(&block.cofactors[i][j] * r);
+                        }
+                        used.push(num.clone());
+                        match &det_name {
+                            Some(name) => Tree::quotient(f.tree(&num), Tree::Symbol(name.clone())),
+                            None => {
+                                used.push(block.det.clone());
+                                quotient(&f, &num, &block.det)
+                            }
+                        }
+                    }
+                };
+                unknowns.push(Line {
+                    name: var_symbol(u),
+                    value,
+                });
+            }
+        }
+        let mut functions = vec![Line {
+            name: named("energy", "E"),
+            value: f.tree(&d.energy),
+        }];
+        used.push(d.energy.clone());
+        if let Some(lambda) = &d.jellett {
+            functions.push(Line {
+                name: named("jellett", "\\lambda"),
+                value: f.tree(lambda),
+            });
+            used.push(lambda.clone());
+        }
+        for q in quantities {
+            if functions.iter().any(|l| l.name.text == q.name) {
+                continue;
+            }
+            functions.push(Line {
+                name: named(&q.name, &latex_name(&q.name)),
+                value: f.tree(&q.value),
+            });
+            used.push(q.value.clone());
+        }
+        let aux = Self::auxiliaries(d, &f, &used);
+        definitions.splice(0..0, aux);
+        Equations {
+            definitions,
+            unknowns,
+            functions,
+        }
+    }
+
+    /// The definitions of the auxiliaries the polynomials `used` need (and
+    /// those their bases need), in the order of the tower.
+    fn auxiliaries(d: &Derivation, f: &Factorer, used: &[Poly]) -> Vec<Line> {
+        let aux = &d.model.aux;
+        let mut needed = vec![false; aux.len()];
+        let mark = |p: &Poly, needed: &mut Vec<bool>| {
+            for v in p.vars() {
+                if let Var::Aux(k) = v {
+                    if let Some(slot) = needed.get_mut(usize::from(k)) {
+                        *slot = true;
+                    }
+                }
+            }
+        };
+        for p in used {
+            mark(p, &mut needed);
+        }
+        for k in (0..aux.len()).rev() {
+            if needed[k] {
+                mark(&aux[k].base.clone(), &mut needed);
+                if aux[k].kind == AuxKind::InvSqrt
+                    && k > 0
+                    && aux[k - 1].is_sqrt()
+                    && aux[k - 1].base == aux[k].base
+                {
+                    needed[k - 1] = true;
+                }
+            }
+        }
+        let mut out = Vec::new();
+        for (k, a) in aux.iter().enumerate() {
+            if !needed[k] {
+                continue;
+            }
+            let base = f.tree(&a.base);
+            let value = match a.kind {
+                AuxKind::Sqrt => Tree::Sqrt(Box::new(base)),
+                AuxKind::InvSqrt if k > 0 && aux[k - 1].is_sqrt() && aux[k - 1].base == a.base => {
+                    Tree::quotient(Tree::one(), Tree::Symbol(aux_symbol(k as u16 - 1)))
+                }
+                AuxKind::InvSqrt => Tree::quotient(Tree::one(), Tree::Sqrt(Box::new(base))),
+                AuxKind::Inverse => Tree::quotient(Tree::one(), base),
+            };
+            out.push(Line {
+                name: aux_symbol(k as u16),
+                value,
+            });
+        }
+        out
+    }
+
+    /// Every line: the definitions, the unknowns, the functions.
+    pub fn lines(&self) -> impl Iterator<Item = &Line> {
+        self.definitions
+            .iter()
+            .chain(&self.unknowns)
+            .chain(&self.functions)
+    }
+
+    /// One `name = value` line each, in the description language; a blank
+    /// line between the definitions, the unknowns and the functions.
+    pub fn text(&self) -> String {
+        let mut out = String::new();
+        for group in [&self.definitions, &self.unknowns, &self.functions] {
+            if group.is_empty() {
+                continue;
+            }
+            if !out.is_empty() {
+                out.push('\n');
+            }
+            for line in group {
+                out.push_str(&format!(
+                    "{} = {}\n",
+                    line.name.text,
+                    super::text::text(&line.value)
+                ));
+            }
+        }
+        out
+    }
+
+    /// An `align*` environment, one equation a line.
+    pub fn latex(&self) -> String {
+        let lines: Vec<String> = self
+            .lines()
+            .map(|l| format!("{} &= {}", l.name.latex, super::latex::latex(&l.value)))
+            .collect();
+        format!(
+            "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
+            lines.join(" \\\\\n")
+        )
+    }
+}

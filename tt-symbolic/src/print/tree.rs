@@ -1,0 +1,142 @@
+//! The printable form of an expression: a small tree of sums, products,
+//! quotients and powers over named symbols, built by [`super::factor`] and
+//! written by [`super::text`] and [`super::latex`].
+
+use crate::poly::Coeff;
+
+/// A named symbol with its two spellings.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Symbol {
+    /// As the description language writes it (`theta_dot`, `sin(theta)`, `I1`).
+    pub text: String,
+    /// As LaTeX writes it (`\dot{\theta}`, `\sin\theta`, `I_{1}`).
+    pub latex: String,
+    /// Whether the symbol is `sin(theta)` or `cos(theta)`, whose powers LaTeX
+    /// writes as `\sin^{2}\theta`.
+    pub trig: bool,
+}
+
+/// An expression to print.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Tree {
+    /// A number (non-negative: signs are [`Tree::Neg`]).
+    Number(Coeff),
+    /// A symbol.
+    Symbol(Symbol),
+    /// `base^exponent`, the exponent at least two.
+    Power(Box<Tree>, u32),
+    /// A product of at least two factors.
+    Product(Vec<Tree>),
+    /// A sum of at least two terms, each of them possibly a [`Tree::Neg`].
+    Sum(Vec<Tree>),
+    /// `numerator / denominator`.
+    Quotient(Box<Tree>, Box<Tree>),
+    /// `-operand`.
+    Neg(Box<Tree>),
+    /// The square root.
+    Sqrt(Box<Tree>),
+}
+
+impl Tree {
+    /// The number one.
+    pub fn one() -> Tree {
+        Tree::Number(crate::poly::int(1))
+    }
+
+    /// Whether this is the number one.
+    pub fn is_one(&self) -> bool {
+        matches!(self, Tree::Number(n) if *n == crate::poly::int(1))
+    }
+
+    /// `-self`, cancelling a double negation.
+    pub fn neg(self) -> Tree {
+        match self {
+            Tree::Neg(inner) => *inner,
+            other => Tree::Neg(Box::new(other)),
+        }
+    }
+
+    /// The product of `factors`: ones dropped, nested products flattened and
+    /// signs moved outwards.
+    pub fn product(factors: Vec<Tree>) -> Tree {
+        let mut negative = false;
+        let mut out = Vec::new();
+        for f in factors {
+            let f = match f {
+                Tree::Neg(inner) => {
+                    negative = !negative;
+                    *inner
+                }
+                other => other,
+            };
+            match f {
+                Tree::Product(inner) => out.extend(inner),
+                f if f.is_one() => {}
+                f => out.push(f),
+            }
+        }
+        let tree = match out.len() {
+            0 => Tree::one(),
+            1 => out.pop().unwrap_or_else(Tree::one),
+            _ => Tree::Product(out),
+        };
+        if negative {
+            tree.neg()
+        } else {
+            tree
+        }
+    }
+
+    /// The sum of `terms` (one term is itself; none is zero).
+    pub fn sum(items: Vec<Tree>) -> Tree {
+        // nested sums flattened, a negated sum's terms negated
+        let mut terms = Vec::new();
+        for item in items {
+            match item {
+                Tree::Sum(inner) => terms.extend(inner),
+                Tree::Neg(inner) => match *inner {
+                    Tree::Sum(inner) => terms.extend(inner.into_iter().map(Tree::neg)),
+                    other => terms.push(other.neg()),
+                },
+                other => terms.push(other),
+            }
+        }
+        match terms.len() {
+            0 => Tree::Number(crate::poly::int(0)),
+            1 => terms.pop().unwrap_or_else(Tree::one),
+            _ => Tree::Sum(terms),
+        }
+    }
+
+    /// `numerator / denominator`, or the numerator alone when the denominator is one;
+    /// signs moved outwards.
+    pub fn quotient(numerator: Tree, denominator: Tree) -> Tree {
+        let (negative, numerator) = match numerator {
+            Tree::Neg(inner) => (true, *inner),
+            other => (false, other),
+        };
+        let (negative, denominator) = match denominator {
+            Tree::Neg(inner) => (!negative, *inner),
+            other => (negative, other),
+        };
+        let tree = if denominator.is_one() {
+            numerator
+        } else {
+            Tree::Quotient(Box::new(numerator), Box::new(denominator))
+        };
+        if negative {
+            tree.neg()
+        } else {
+            tree
+        }
+    }
+
+    /// `self^e` (itself for `e = 1`, one for `e = 0`).
+    pub fn pow(self, e: u32) -> Tree {
+        match e {
+            0 => Tree::one(),
+            1 => self,
+            _ => Tree::Power(Box::new(self), e),
+        }
+    }
+}
