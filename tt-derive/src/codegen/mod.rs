@@ -13,6 +13,7 @@ mod contact_body_impl;
 mod context;
 mod domain;
 mod emitter;
+mod equations;
 mod functions;
 mod prepared;
 mod quantities;
@@ -117,4 +118,14 @@ pub fn quantities(
             #items
         }
     }
+}
+
+/// The derived equations as text and LaTeX: `EQUATIONS_TEXT`,
+/// `EQUATIONS_LATEX` and the body's documentation.
+pub fn equations(
+    input: &BodyInput<'_>,
+    d: &Derivation,
+    quantities: &[DerivedQuantity],
+) -> TokenStream {
+    equations::equations_items(input.ident, d, quantities)
 }
