@@ -38,6 +38,15 @@ pub enum Command {
     /// state and outputs, what the engine proves conserved, and the
     /// description it was derived from.
     Describe(DescribeArgs),
+    /// Print a built-in body's equations of motion as the engine derived them.
+    ///
+    /// Each unknown solved (g_n as one fraction, each highest derivative in
+    /// terms of the unknowns before it), then the energy, the Jellett
+    /// integral and the declared quantities, with the square roots and
+    /// shared determinants as named definitions. --format text (default)
+    /// writes one `name = expression` a line in the description language,
+    /// --format latex an align* environment with the paper's symbols.
+    Equations(EquationsArgs),
     /// Integrate a body's equations of motion from an initial state.
     ///
     /// The defaults are the paper's tippe top (m = 0.02 kg, R = 0.02 m,
@@ -105,6 +114,26 @@ pub struct DescribeArgs {
     /// The body.
     #[arg(long, value_enum)]
     pub body: BodyName,
+}
+
+/// The arguments of `tt equations`.
+#[derive(Debug, Clone, Args)]
+pub struct EquationsArgs {
+    /// The body.
+    #[arg(long, value_enum)]
+    pub body: BodyName,
+    /// How to write the equations.
+    #[arg(long, value_enum, default_value_t = EquationFormat::Text)]
+    pub format: EquationFormat,
+}
+
+/// The format of `tt equations`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EquationFormat {
+    /// One `name = expression` a line, in the description language.
+    Text,
+    /// LaTeX with the paper's symbols.
+    Latex,
 }
 
 /// The arguments of `tt surface`.

@@ -2,7 +2,7 @@
 //! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
 //! integration command ([`simulate`], with its [`output`] files and [`plot`]),
 //! the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
-//! sharing [`figures`]), the table of known bodies ([`bodies`]) and their descriptions ([`describe`]), the check of
+//! sharing [`figures`]), the table of known bodies ([`bodies`]) and their descriptions ([`describe`]) and derived equations ([`equations`]), the check of
 //! `tt eval`'s answer format ([`transcript`]) and the files written whole or
 //! not at all ([`atomic_file`]). The binary only parses the
 //! arguments and calls [`run`].
@@ -11,6 +11,7 @@ pub mod atomic_file;
 pub mod bodies;
 pub mod cli;
 pub mod describe;
+pub mod equations;
 pub mod eval;
 pub mod figures;
 pub mod output;
@@ -32,6 +33,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Command::Eval(args) => run_eval(&args),
         Command::Bodies => print(&describe::bodies()),
         Command::Describe(args) => print(&describe::describe(args.body)),
+        Command::Equations(args) => print(equations::equations(args.body, args.format)),
         Command::Simulate(args) => simulate::run_simulate(&args),
         Command::Surface(args) => {
             figures::run_figure("surface", || surface::surface_command(&args))

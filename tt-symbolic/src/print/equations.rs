@@ -111,14 +111,20 @@ fn plan(block: &Block, unknowns: &[Var]) -> Vec<(usize, Option<usize>)> {
         (0..n).filter(|&j| known[j]).map(|j| (j, None)).collect();
     let mut used = vec![false; n];
     loop {
-        let mut best: Option<(usize, usize, (usize, usize))> = None;
+        let mut best: Option<(usize, usize, (bool, usize, usize))> = None;
         for j in (0..n).filter(|&j| !known[j]) {
             for i in (0..n).filter(|&i| !used[i]) {
                 let alone = (0..n).all(|k| k == j || known[k] || block.matrix[i][k].is_zero());
                 if !alone || block.matrix[i][j].is_zero() {
                     continue;
                 }
-                let cost = (block.matrix[i][j].len(), block.rhs[i].len());
+                // a coefficient of parameters alone never vanishes
+                let coefficient = &block.matrix[i][j];
+                let cost = (
+                    !coefficient.as_term().is_some_and(|(m, _)| parametric(m)),
+                    coefficient.len(),
+                    block.rhs[i].len(),
+                );
                 if best.is_none_or(|(_, _, c)| cost < c) {
                     best = Some((j, i, cost));
                 }
@@ -150,6 +156,12 @@ impl Equations {
         for (b, block) in sol.blocks.iter().enumerate() {
             let order = plan(block, &sol.unknowns);
             let cramer = order.iter().filter(|(_, eq)| eq.is_none()).count();
+            // a shared determinant is named, written with its leading term positive
+            let det_sign = if super::factor::leading_negative(&block.det) {
+                -&Poly::one()
+            } else {
+                Poly::one()
+            };
             let det_name = (cramer > 1).then(|| {
                 let name = named(
                     &format!("Delta{}", b + 1),
@@ -157,7 +169,7 @@ impl Equations {
                 );
                 definitions.push(Line {
                     name: name.clone(),
-                    value: f.tree(&block.det),
+                    value: f.tree(&(&block.det * &det_sign)),
                 });
                 used.push(block.det.clone());
                 name
@@ -182,7 +194,10 @@ impl Equations {
                         }
                         used.push(num.clone());
                         match &det_name {
-                            Some(name) => Tree::quotient(f.tree(&num), Tree::Symbol(name.clone())),
+                            Some(name) => Tree::quotient(
+                                f.tree(&(&num * &det_sign)),
+                                Tree::Symbol(name.clone()),
+                            ),
                             None => {
                                 used.push(block.det.clone());
                                 quotient(&f, &num, &block.det)

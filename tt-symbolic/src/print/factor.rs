@@ -260,7 +260,7 @@ impl Factorer {
 /// is the first in reading order (fewest sin/cos, then fewest velocities),
 /// so that `alpha - cos(theta)` and `1 - alpha cos(theta)` are kept, and
 /// `-(a - b)` is written for `b - a` only when every term agrees.
-fn leading_negative(p: &Poly) -> bool {
+pub fn leading_negative(p: &Poly) -> bool {
     let n = p.len();
     let neg = p.terms().filter(|(_, k)| k.is_negative()).count();
     let first = p

@@ -75,6 +75,29 @@ impl Tree {
                 f => out.push(f),
             }
         }
+        // x^a x^b = x^(a+b)
+        let mut merged: Vec<Tree> = Vec::new();
+        for f in out {
+            let (base, e) = match f {
+                Tree::Power(base, e) => (*base, e),
+                other => (other, 1),
+            };
+            let same = merged.iter().position(|m| match m {
+                Tree::Power(b, _) => **b == base,
+                other => *other == base && matches!(base, Tree::Symbol(_)),
+            });
+            match (same, &base) {
+                (Some(i), Tree::Symbol(_)) => {
+                    let k = match &merged[i] {
+                        Tree::Power(_, k) => *k,
+                        _ => 1,
+                    };
+                    merged[i] = base.pow(k + e);
+                }
+                _ => merged.push(base.pow(e)),
+            }
+        }
+        let mut out = merged;
         let tree = match out.len() {
             0 => Tree::one(),
             1 => out.pop().unwrap_or_else(Tree::one),
@@ -99,6 +122,13 @@ impl Tree {
                     other => terms.push(other.neg()),
                 },
                 other => terms.push(other),
+            }
+        }
+        // a positive term first: `b - a`, not `-a + b`
+        if matches!(terms.first(), Some(Tree::Neg(_))) {
+            if let Some(i) = terms.iter().position(|t| !matches!(t, Tree::Neg(_))) {
+                let t = terms.remove(i);
+                terms.insert(0, t);
             }
         }
         match terms.len() {
