@@ -52,15 +52,13 @@ fn parametric(m: &Monomial) -> bool {
 /// over the terms (`mu g_n nu_x / (m I1) (...)`), any other shares no
 /// common factor with the numerator.
 fn quotient(f: &Factorer, num: &Poly, den: &Poly) -> Tree {
-    if let Some((m, _)) = den.as_term().filter(|(m, _)| parametric(m)) {
-        let _ = m;
+    if den.as_term().is_some_and(|(m, _)| parametric(m)) {
         if let Some(r) = den.parameter_reciprocal() {
             return f.tree(&(num * &r));
         }
     }
-    let (cn, mn) = content(num);
+    let (_, mn) = content(num);
     let (cd, md) = content(den);
-    let _ = cn;
     let mut common = Monomial::one();
     for (v, e) in md.factors() {
         let k = (*e).min(mn.degree_in(v));

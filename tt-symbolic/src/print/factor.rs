@@ -7,6 +7,7 @@
 //! become denominators. The result has the polynomial's value exactly.
 
 use std::collections::BTreeMap;
+use std::ops::Neg;
 
 use num_bigint::BigInt;
 use num_integer::Integer;

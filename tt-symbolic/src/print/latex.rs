@@ -93,7 +93,7 @@ fn write(out: &mut String, t: &Tree) {
 /// ```
 /// use tt_symbolic::print::{latex::latex, tree::Tree};
 /// let half = Tree::Number(tt_symbolic::poly::ratio(1, 2));
-/// assert_eq!(latex(&half.neg()), "-\\frac{1}{2}");
+/// assert_eq!(latex(&-half), "-\\frac{1}{2}");
 /// ```
 pub fn latex(t: &Tree) -> String {
     let mut out = String::new();

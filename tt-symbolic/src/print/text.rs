@@ -89,7 +89,7 @@ fn write(out: &mut String, t: &Tree) {
 ///
 /// ```
 /// use tt_symbolic::print::{text::text, tree::Tree};
-/// let t = Tree::quotient(Tree::Sum(vec![Tree::one(), Tree::one().neg()]), Tree::one().neg());
+/// let t = Tree::quotient(Tree::Sum(vec![Tree::one(), -Tree::one()]), -Tree::one());
 /// assert_eq!(text(&t), "-(1 - 1)");
 /// ```
 pub fn text(t: &Tree) -> String {

@@ -3,6 +3,7 @@
 //! written by [`super::text`] and [`super::latex`].
 
 use crate::poly::Coeff;
+use std::ops::Neg;
 
 /// A named symbol with its two spellings.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -46,14 +47,6 @@ impl Tree {
     /// Whether this is the number one.
     pub fn is_one(&self) -> bool {
         matches!(self, Tree::Number(n) if *n == crate::poly::int(1))
-    }
-
-    /// `-self`, cancelling a double negation.
-    pub fn neg(self) -> Tree {
-        match self {
-            Tree::Neg(inner) => *inner,
-            other => Tree::Neg(Box::new(other)),
-        }
     }
 
     /// The product of `factors`: ones dropped, nested products flattened and
@@ -167,6 +160,18 @@ impl Tree {
             0 => Tree::one(),
             1 => self,
             _ => Tree::Power(Box::new(self), e),
+        }
+    }
+}
+
+impl Neg for Tree {
+    type Output = Tree;
+
+    /// `-self`, cancelling a double negation.
+    fn neg(self) -> Tree {
+        match self {
+            Tree::Neg(inner) => *inner,
+            other => Tree::Neg(Box::new(other)),
         }
     }
 }
