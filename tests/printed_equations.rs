@@ -11,7 +11,7 @@ use rand::Rng;
 use std::collections::HashMap;
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
-    SpinningEgg, TippeTop,
+    SpinningEgg, TippeTop, VectorForm,
 };
 use tt_symbolic::expr::{BinOp, ExprKind};
 use tt_symbolic::poly::coeff_to_f64;
@@ -142,6 +142,65 @@ fn text_matches_generated<B: ContactBody>(name: &str, text: &str, seed: u64) -> 
     worst
 }
 
+/// The vector form's text evaluated at 1000 random states (the vector states
+/// of random Euler states) equals the generated vector form: its eight rates,
+/// g_n, the energy and the Jellett integral.
+fn vector_text_matches_generated<B: VectorForm>(name: &str, text: &str, seed: u64) -> f64 {
+    const NAMES: [&str; 8] = [
+        "L_x", "L_y", "L_z", "e3_x", "e3_y", "e3_z", "r_dot_x", "r_dot_y",
+    ];
+    const RATES: [&str; 8] = [
+        "L_x_dot", "L_y_dot", "L_z_dot", "e3_x_dot", "e3_y_dot", "e3_z_dot", "r_ddot_x", "r_ddot_y",
+    ];
+    let parsed = lines(text);
+    for rate in RATES.iter().chain(&["g_n", "energy"]) {
+        let n = parsed.iter().filter(|(l, _)| l == rate).count();
+        assert_eq!(n, 1, "{name}: {rate} has {n} lines in\n{text}");
+    }
+    let mut r = support::rng(seed);
+    let mut worst: f64 = 0.0;
+    for _ in 0..support::CASES {
+        let (body, values) = random_body::<B>(&mut r);
+        let euler: Vec<f64> = B::STATE
+            .iter()
+            .map(|s| match *s {
+                "theta" => r.random_range(0.2..std::f64::consts::PI - 0.2),
+                _ => r.random_range(-3.0..3.0),
+            })
+            .collect();
+        let y = body.euler_to_vector(&euler);
+        let mut rates = [0.0; 8];
+        body.vector_rhs(&y, &mut rates);
+        let mut generated: Vec<(&str, f64)> = RATES.iter().copied().zip(rates).collect();
+        generated.push(("g_n", body.vector_normal_force(&y)));
+        generated.push(("energy", body.vector_total_energy(&y)));
+        if parsed.iter().any(|(l, _)| l == "jellett") {
+            generated.push(("jellett", body.vector_jellett_integral(&y)));
+        }
+        let mut env: HashMap<String, (f64, f64)> = HashMap::new();
+        for (p, v) in B::PARAMETERS.iter().zip(&values) {
+            env.insert(p.to_string(), (*v, v.abs()));
+        }
+        for (s, v) in NAMES.iter().zip(&y) {
+            env.insert(s.to_string(), (*v, v.abs()));
+        }
+        for (line, expr) in &parsed {
+            let v = eval(expr, &env);
+            env.insert(line.clone(), v);
+        }
+        for (output, value) in generated {
+            let (printed, magnitude) = env[output];
+            let d = support::relative_difference(printed, value, magnitude);
+            assert!(
+                d < 1e-12,
+                "{name} (vector form): {output} printed {printed:e}, generated {value:e} at params {values:?}, state {y:?}"
+            );
+            worst = worst.max(d);
+        }
+    }
+    worst
+}
+
 /// The LaTeX is well formed: balanced braces and brackets, every `\frac`
 /// with two groups, no name left in ASCII, and one equation for each line of
 /// the text.
@@ -253,6 +312,32 @@ macro_rules! every_body {
             $( latex_is_well_formed($name, $ty::EQUATIONS_LATEX, $ty::EQUATIONS_TEXT); )*
         }
     };
+}
+
+macro_rules! every_vector_form {
+    ($($ty:ident, $name:literal, $seed:literal;)*) => {
+        #[test]
+        fn the_printed_vector_form_is_the_generated_code() {
+            $(
+                let worst = vector_text_matches_generated::<$ty>($name, $ty::VECTOR_EQUATIONS_TEXT, $seed);
+                eprintln!("{} (vector form): largest relative difference {worst:e}", $name);
+            )*
+        }
+
+        #[test]
+        fn the_printed_vector_latex_is_well_formed() {
+            $( latex_is_well_formed($name, $ty::VECTOR_EQUATIONS_LATEX, $ty::VECTOR_EQUATIONS_TEXT); )*
+        }
+    };
+}
+
+every_vector_form! {
+    TippeTop, "tippe-top", 21;
+    GlidingHst, "gliding-hst", 22;
+    RollingTippeTop, "rolling-tippe-top", 24;
+    SpinningEgg, "spinning-egg", 25;
+    EulerDisk, "euler-disk", 26;
+    EulerDiskGliding, "euler-disk-gliding", 27;
 }
 
 every_body! {

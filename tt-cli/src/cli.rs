@@ -46,6 +46,8 @@ pub enum Command {
     /// shared determinants as named definitions. --format text (default)
     /// writes one `name = expression` a line in the description language,
     /// --format latex an align* environment with the paper's symbols.
+    /// --form vector prints the vector form instead (g_n and the rates of L,
+    /// e3 and r'). Exits with 2 for a body without that form.
     Equations(EquationsArgs),
     /// Integrate a body's equations of motion from an initial state.
     ///
@@ -125,6 +127,10 @@ pub struct EquationsArgs {
     /// How to write the equations.
     #[arg(long, value_enum, default_value_t = EquationFormat::Text)]
     pub format: EquationFormat,
+    /// Which form: the Euler angles (default) or the vector form (L, e3, r'),
+    /// which every body but the eccentric cylinder has.
+    #[arg(long, value_enum, default_value_t = FormName::Euler)]
+    pub form: FormName,
 }
 
 /// The format of `tt equations`.

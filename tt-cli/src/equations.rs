@@ -1,6 +1,7 @@
-//! `tt equations --body NAME [--format text|latex]`: the equations of motion
-//! the macro derived for a built-in body, as it stored them on the body
-//! (`EQUATIONS_TEXT`, `EQUATIONS_LATEX`).
+//! `tt equations --body NAME [--format text|latex] [--form euler|vector]`: the
+//! equations of motion the macro derived for a built-in body, as it stored
+//! them on the body (`EQUATIONS_TEXT`, `EQUATIONS_LATEX`, and the vector
+//! form's `VECTOR_EQUATIONS_TEXT`, `VECTOR_EQUATIONS_LATEX`).
 
 use tt_model::{
     EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop, SpinningEgg,
@@ -8,7 +9,7 @@ use tt_model::{
 };
 
 use crate::bodies::BodyName;
-use crate::cli::EquationFormat;
+use crate::cli::{EquationFormat, EquationsArgs, FormName};
 
 /// The body's derived equations as text and as LaTeX.
 pub fn texts(body: BodyName) -> (&'static str, &'static str) {
@@ -32,13 +33,52 @@ pub fn texts(body: BodyName) -> (&'static str, &'static str) {
     }
 }
 
-/// `tt equations`: the text to print.
-pub fn equations(body: BodyName, format: EquationFormat) -> &'static str {
-    let (text, latex) = texts(body);
-    match format {
+/// The body's vector form as text and as LaTeX, where it has one.
+pub fn vector_texts(body: BodyName) -> Option<(&'static str, &'static str)> {
+    Some(match body {
+        BodyName::TippeTop => (
+            TippeTop::VECTOR_EQUATIONS_TEXT,
+            TippeTop::VECTOR_EQUATIONS_LATEX,
+        ),
+        BodyName::GlidingHst => (
+            GlidingHst::VECTOR_EQUATIONS_TEXT,
+            GlidingHst::VECTOR_EQUATIONS_LATEX,
+        ),
+        BodyName::EccentricCylinder => return None,
+        BodyName::RollingTippeTop => (
+            RollingTippeTop::VECTOR_EQUATIONS_TEXT,
+            RollingTippeTop::VECTOR_EQUATIONS_LATEX,
+        ),
+        BodyName::SpinningEgg => (
+            SpinningEgg::VECTOR_EQUATIONS_TEXT,
+            SpinningEgg::VECTOR_EQUATIONS_LATEX,
+        ),
+        BodyName::EulerDisk => (
+            EulerDisk::VECTOR_EQUATIONS_TEXT,
+            EulerDisk::VECTOR_EQUATIONS_LATEX,
+        ),
+        BodyName::EulerDiskGliding => (
+            EulerDiskGliding::VECTOR_EQUATIONS_TEXT,
+            EulerDiskGliding::VECTOR_EQUATIONS_LATEX,
+        ),
+    })
+}
+
+/// `tt equations`: the text to print, or why there is none.
+pub fn equations(args: &EquationsArgs) -> Result<&'static str, String> {
+    let (text, latex) = match args.form {
+        FormName::Euler => texts(args.body),
+        FormName::Vector => vector_texts(args.body).ok_or_else(|| {
+            format!(
+                "the {} has no vector form (a planar body); use --form euler",
+                args.body.name()
+            )
+        })?,
+    };
+    Ok(match args.format {
         EquationFormat::Text => text,
         EquationFormat::Latex => latex,
-    }
+    })
 }
 
 #[cfg(test)]

@@ -33,7 +33,13 @@ pub fn run(cli: Cli) -> ExitCode {
         Command::Eval(args) => run_eval(&args),
         Command::Bodies => print(&describe::bodies()),
         Command::Describe(args) => print(&describe::describe(args.body)),
-        Command::Equations(args) => print(equations::equations(args.body, args.format)),
+        Command::Equations(args) => match equations::equations(&args) {
+            Ok(text) => print(text),
+            Err(message) => {
+                let _ = writeln!(io::stderr(), "tt equations: {message}");
+                ExitCode::from(2)
+            }
+        },
         Command::Simulate(args) => simulate::run_simulate(&args),
         Command::Surface(args) => {
             figures::run_figure("surface", || surface::surface_command(&args))

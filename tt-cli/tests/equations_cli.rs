@@ -92,3 +92,39 @@ fn an_unknown_body_lists_the_known_ones() {
         "latex",
     );
 }
+
+#[test]
+fn the_vector_form_and_a_body_without_one() {
+    let output = tt(&["equations", "--body", "tippe-top", "--form", "vector"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = stdout(&output);
+    assert!(
+        text.contains("\ne3_z_dot = (L_x*e3_y - L_y*e3_x)/I1\n"),
+        "{text}"
+    );
+    assert!(text.starts_with("g_n = m*(g*I1^2 "), "{text}");
+    let latex = stdout(&tt(&[
+        "equations",
+        "--body",
+        "tippe-top",
+        "--form",
+        "vector",
+        "--format",
+        "latex",
+    ]));
+    assert!(latex.contains("\n\\dot{L}_{x} &= "), "{latex}");
+    let output = tt(&[
+        "equations",
+        "--body",
+        "eccentric-cylinder",
+        "--form",
+        "vector",
+    ]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(
+        stderr(&output).contains("no vector form"),
+        "{}",
+        stderr(&output)
+    );
+    assert!(stdout(&output).is_empty());
+}

@@ -66,7 +66,12 @@ pub fn derive(input: &DeriveInput) -> syn::Result<TokenStream> {
     let vector = VectorForm::new(&derivation.model).map_err(|e| to_syn(&e, &locs, body.attr))?;
     let mut items = codegen::body(&body, &description, &derivation);
     items.extend(codegen::quantities(&body, &derivation, &quantities));
-    items.extend(codegen::equations(&body, &derivation, &quantities));
+    items.extend(codegen::equations(
+        &body,
+        &derivation,
+        &quantities,
+        vector.as_ref(),
+    ));
     if let Some(vector) = &vector {
         items.extend(codegen::vector_form(&body, &derivation, vector));
     }

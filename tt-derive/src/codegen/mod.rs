@@ -126,6 +126,7 @@ pub fn equations(
     input: &BodyInput<'_>,
     d: &Derivation,
     quantities: &[DerivedQuantity],
+    vector: Option<&tt_symbolic::VectorForm>,
 ) -> TokenStream {
-    equations::equations_items(input.ident, d, quantities)
+    equations::equations_items(input.ident, d, quantities, vector)
 }

@@ -4,13 +4,14 @@
 use num_traits::Zero;
 
 use super::factor::{content, divide_out, Factorer};
-use super::names::{aux_symbol, latex_name, var_symbol};
+use super::names::{aux_symbol, latex_name, var_symbol, vector_rate_symbol};
 use super::tree::{Symbol, Tree};
-use crate::aux::AuxKind;
+use crate::aux::{Aux, AuxKind};
 use crate::mechanics::{Derivation, DerivedQuantity};
 use crate::poly::{Monomial, Poly};
-use crate::solve::Block;
+use crate::solve::{Block, Solution};
 use crate::var::Var;
+use crate::vector_form::VectorForm;
 
 /// One printed equation, `name = value`.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,10 +49,32 @@ fn parametric(m: &Monomial) -> bool {
     m.factors().iter().all(|(v, _)| v.is_parameter())
 }
 
+/// The product of parameters that clears every reciprocal parameter of `polys`
+/// (`I1^2` for terms in `1/I1^2`).
+fn clearing(polys: &[&Poly]) -> Poly {
+    let mut out = Poly::one();
+    let mut seen: Vec<std::sync::Arc<str>> = Vec::new();
+    for p in polys {
+        for v in p.vars() {
+            if let Var::Reciprocal(name) = &v {
+                if seen.contains(name) {
+                    continue;
+                }
+                seen.push(name.clone());
+                let e = polys.iter().map(|q| q.degree_in(&v)).max().unwrap_or(0);
+                out = &out * &Poly::var(Var::Param(name.clone())).pow(e);
+            }
+        }
+    }
+    out
+}
+
 /// `num / den` as a tree: a denominator of parameters alone is distributed
 /// over the terms (`mu g_n nu_x / (m I1) (...)`), any other shares no
-/// common factor with the numerator.
+/// common factor with the numerator, and neither has reciprocal parameters.
 fn quotient(f: &Factorer, num: &Poly, den: &Poly) -> Tree {
+    let clear = clearing(&[num, den]);
+    let (num, den) = (&(num * &clear), &(den * &clear));
     if den.as_term().is_some_and(|(m, _)| parametric(m)) {
         if let Some(r) = den.parameter_reciprocal() {
             return f.tree(&(num * &r));
@@ -84,6 +107,14 @@ fn quotient(f: &Factorer, num: &Poly, den: &Poly) -> Tree {
         }
     }
     Tree::quotient(f.tree(&num), f.tree(&den))
+}
+
+/// Renames the symbol `from` (a body-frame force component) to `to`.
+fn inertial(s: &mut Symbol, from: &str, to: &str) {
+    if s.text == from {
+        s.text = to.to_string();
+        s.latex = format!("F_{{{}}}", &to[2..]);
+    }
 }
 
 fn unknown(u: &Var) -> Poly {
@@ -141,74 +172,86 @@ fn plan(block: &Block, unknowns: &[Var]) -> Vec<(usize, Option<usize>)> {
     order
 }
 
+/// Every unknown of `sol`, block by block; a determinant shared by several
+/// goes to `definitions`, and every polynomial printed to `used`.
+fn solved(
+    f: &Factorer,
+    sol: &Solution,
+    definitions: &mut Vec<Line>,
+    used: &mut Vec<Poly>,
+) -> Vec<Line> {
+    let mut unknowns = Vec::new();
+    for (b, block) in sol.blocks.iter().enumerate() {
+        let order = plan(block, &sol.unknowns);
+        let cramer = order.iter().filter(|(_, eq)| eq.is_none()).count();
+        // a shared determinant is named, written with its leading term positive
+        let det_sign = if super::factor::leading_negative(&block.det) {
+            -&Poly::one()
+        } else {
+            Poly::one()
+        };
+        // the determinant and the numerators over it without reciprocal parameters
+        let det_sign = &det_sign * &clearing(&[&block.det]);
+        let det_name = (cramer > 1).then(|| {
+            let name = named(
+                &format!("Delta{}", b + 1),
+                &format!("\\Delta_{{{}}}", b + 1),
+            );
+            definitions.push(Line {
+                name: name.clone(),
+                value: f.tree(&(&block.det * &det_sign)),
+            });
+            used.push(block.det.clone());
+            name
+        });
+        for (j, equation) in order {
+            let u = &sol.unknowns[block.unknowns[j]];
+            let value = match equation {
+                Some(i) => {
+                    let mut num = block.rhs[i].clone();
+                    for (k, &w) in block.unknowns.iter().enumerate() {
+                        if k != j {
+                            num = &num - &(&block.matrix[i][k] * &unknown(&sol.unknowns[w]));
+                        }
+                    }
+                    used.push(num.clone());
+                    quotient(&f, &num, &block.matrix[i][j])
+                }
+                None => {
+                    let mut num = Poly::zero();
+                    for (i, r) in block.rhs.iter().enumerate() {
+                        num = &num + &(&block.cofactors[i][j] * r);
+                    }
+                    used.push(num.clone());
+                    match &det_name {
+                        Some(name) => {
+                            Tree::quotient(f.tree(&(&num * &det_sign)), Tree::Symbol(name.clone()))
+                        }
+                        None => {
+                            used.push(block.det.clone());
+                            quotient(&f, &num, &block.det)
+                        }
+                    }
+                }
+            };
+            unknowns.push(Line {
+                name: var_symbol(u),
+                value,
+            });
+        }
+    }
+    unknowns
+}
+
 impl Equations {
     /// The printed form of a derivation and its declared quantities (as
     /// [`Derivation::quantities`] returns them; the auxiliaries they add are
     /// in `d.model.aux`).
     pub fn new(d: &Derivation, quantities: &[DerivedQuantity]) -> Equations {
         let f = Factorer::new(&d.model.params);
-        let sol = &d.solution;
         let mut definitions = Vec::new();
-        let mut unknowns = Vec::new();
         let mut used: Vec<Poly> = Vec::new();
-        for (b, block) in sol.blocks.iter().enumerate() {
-            let order = plan(block, &sol.unknowns);
-            let cramer = order.iter().filter(|(_, eq)| eq.is_none()).count();
-            // a shared determinant is named, written with its leading term positive
-            let det_sign = if super::factor::leading_negative(&block.det) {
-                -&Poly::one()
-            } else {
-                Poly::one()
-            };
-            let det_name = (cramer > 1).then(|| {
-                let name = named(
-                    &format!("Delta{}", b + 1),
-                    &format!("\\Delta_{{{}}}", b + 1),
-                );
-                definitions.push(Line {
-                    name: name.clone(),
-                    value: f.tree(&(&block.det * &det_sign)),
-                });
-                used.push(block.det.clone());
-                name
-            });
-            for (j, equation) in order {
-                let u = &sol.unknowns[block.unknowns[j]];
-                let value = match equation {
-                    Some(i) => {
-                        let mut num = block.rhs[i].clone();
-                        for (k, &w) in block.unknowns.iter().enumerate() {
-                            if k != j {
-                                num = &num - &(&block.matrix[i][k] * &unknown(&sol.unknowns[w]));
-                            }
-                        }
-                        used.push(num.clone());
-                        quotient(&f, &num, &block.matrix[i][j])
-                    }
-                    None => {
-                        let mut num = Poly::zero();
-                        for (i, r) in block.rhs.iter().enumerate() {
-                            num = &num + &(&block.cofactors[i][j] * r);
-                        }
-                        used.push(num.clone());
-                        match &det_name {
-                            Some(name) => Tree::quotient(
-                                f.tree(&(&num * &det_sign)),
-                                Tree::Symbol(name.clone()),
-                            ),
-                            None => {
-                                used.push(block.det.clone());
-                                quotient(&f, &num, &block.det)
-                            }
-                        }
-                    }
-                };
-                unknowns.push(Line {
-                    name: var_symbol(u),
-                    value,
-                });
-            }
-        }
+        let unknowns = solved(&f, &d.solution, &mut definitions, &mut used);
         let mut functions = vec![Line {
             name: named("energy", "E"),
             value: f.tree(&d.energy),
@@ -231,8 +274,55 @@ impl Equations {
             });
             used.push(q.value.clone());
         }
-        let aux = Self::auxiliaries(d, &f, &used);
+        let aux = Self::auxiliaries(&d.model.aux, &f, &used);
         definitions.splice(0..0, aux);
+        Equations {
+            definitions,
+            unknowns,
+            functions,
+        }
+    }
+
+    /// The printed form of a body's vector form (the state L, e3, r' in the
+    /// inertial frame): g_n (and a rolling body's F_X, F_Y), the eight
+    /// rates, the energy and, where the Euler form has it, the Jellett integral.
+    pub fn vector(d: &Derivation, v: &VectorForm) -> Equations {
+        let f = Factorer::new(&d.model.params);
+        let mut definitions = Vec::new();
+        let mut used: Vec<Poly> = Vec::new();
+        let mut unknowns = solved(&f, &v.solution, &mut definitions, &mut used);
+        for (c, rate) in &v.rates {
+            used.push(rate.clone());
+            unknowns.push(Line {
+                name: vector_rate_symbol(*c),
+                value: f.tree(rate),
+            });
+        }
+        let mut functions = vec![Line {
+            name: named("energy", "E"),
+            value: f.tree(&v.energy),
+        }];
+        used.push(v.energy.clone());
+        if d.jellett.is_some() {
+            functions.push(Line {
+                name: named("jellett", "\\lambda"),
+                value: f.tree(&v.jellett),
+            });
+            used.push(v.jellett.clone());
+        }
+        let aux = Self::auxiliaries(&v.aux, &f, &used);
+        definitions.splice(0..0, aux);
+        // the horizontal contact force in the inertial frame: F_X, F_Y
+        for line in definitions
+            .iter_mut()
+            .chain(&mut unknowns)
+            .chain(&mut functions)
+        {
+            for (from, to) in [("F_x", "F_X"), ("F_y", "F_Y")] {
+                inertial(&mut line.name, from, to);
+                line.value.rename(&|s| inertial(s, from, to));
+            }
+        }
         Equations {
             definitions,
             unknowns,
@@ -242,8 +332,7 @@ impl Equations {
 
     /// The definitions of the auxiliaries the polynomials `used` need (and
     /// those their bases need), in the order of the tower.
-    fn auxiliaries(d: &Derivation, f: &Factorer, used: &[Poly]) -> Vec<Line> {
-        let aux = &d.model.aux;
+    fn auxiliaries(aux: &[Aux], f: &Factorer, used: &[Poly]) -> Vec<Line> {
         let mut needed = vec![false; aux.len()];
         let mark = |p: &Poly, needed: &mut Vec<bool>| {
             for v in p.vars() {

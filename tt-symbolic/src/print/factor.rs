@@ -139,6 +139,8 @@ impl Factorer {
         if p.is_zero() {
             return Tree::Number(Coeff::zero());
         }
+        let cancelled = cancel_reciprocals(p);
+        let p = &cancelled;
         let (c, m) = content(p);
         let mut rest = divide_out(p, &c, &m);
         let negative = leading_negative(&rest);
@@ -255,6 +257,29 @@ impl Factorer {
         items.sort_by_key(|(degree, _)| *degree);
         Tree::sum(items.into_iter().map(|(_, t)| t).collect())
     }
+}
+
+/// `p` with every parameter cancelled against its reciprocal in each term
+/// (`I3 (1/I1) (1/I3)` is `1/I1`; [`Poly`] cancels only the first reciprocal
+/// of a term).
+fn cancel_reciprocals(p: &Poly) -> Poly {
+    let mut out = Poly::zero();
+    for (m, c) in p.terms() {
+        let mut t = m.clone();
+        for (v, e) in m.factors() {
+            if let Var::Reciprocal(name) = v {
+                let param = Var::Param(name.clone());
+                let k = (*e).min(t.degree_in(&param));
+                if k > 0 {
+                    t = t
+                        .with_degree(&param, t.degree_in(&param) - k)
+                        .with_degree(v, e - k);
+                }
+            }
+        }
+        out.add_term(t, c.clone());
+    }
+    out
 }
 
 /// Whether `p` reads better negated: most of its terms are negative and so

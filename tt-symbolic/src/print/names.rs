@@ -3,7 +3,7 @@
 //! LaTeX (`theta_dot` is `\dot{\theta}`, `I1` is `I_{1}`, `alpha` is `\alpha`).
 
 use super::tree::Symbol;
-use crate::var::{Coord, Var};
+use crate::var::{Coord, Var, VecCoord};
 
 const GREEK: [&str; 24] = [
     "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
@@ -106,7 +106,7 @@ pub fn var_symbol(v: &Var) -> Symbol {
         Var::ContactForce(0) => symbol("F_x", "F_{x}"),
         Var::ContactForce(_) => symbol("F_y", "F_{y}"),
         Var::Param(p) | Var::Reciprocal(p) => symbol(p, &latex_name(p)),
-        Var::Vector(c) => symbol(c.name(), &latex_name(c.name())),
+        Var::Vector(c) => symbol(c.name(), vector_latex(*c)),
         Var::Aux(k) => aux_symbol(*k),
         Var::Inverse(k) => symbol(
             &format!("inverse{k}"),
@@ -136,4 +136,32 @@ pub fn display_rank(v: &Var, params: &[String]) -> (u8, usize) {
         Var::Sin => (5, 1),
         Var::Cos => (5, 2),
     }
+}
+
+fn vector_latex(c: VecCoord) -> &'static str {
+    match c {
+        VecCoord::LX => "L_{x}",
+        VecCoord::LY => "L_{y}",
+        VecCoord::LZ => "L_{z}",
+        VecCoord::E3X => "e_{3x}",
+        VecCoord::E3Y => "e_{3y}",
+        VecCoord::E3Z => "e_{3z}",
+        VecCoord::VX => "\\dot{r}_{x}",
+        VecCoord::VY => "\\dot{r}_{y}",
+    }
+}
+
+/// The spellings of the time derivative of a coordinate of the vector form.
+pub fn vector_rate_symbol(c: VecCoord) -> Symbol {
+    let latex = match c {
+        VecCoord::LX => "\\dot{L}_{x}",
+        VecCoord::LY => "\\dot{L}_{y}",
+        VecCoord::LZ => "\\dot{L}_{z}",
+        VecCoord::E3X => "\\dot{e}_{3x}",
+        VecCoord::E3Y => "\\dot{e}_{3y}",
+        VecCoord::E3Z => "\\dot{e}_{3z}",
+        VecCoord::VX => "\\ddot{r}_{x}",
+        VecCoord::VY => "\\ddot{r}_{y}",
+    };
+    symbol(c.rate_name(), latex)
 }
