@@ -215,7 +215,7 @@ fn solved(
                         }
                     }
                     used.push(num.clone());
-                    quotient(&f, &num, &block.matrix[i][j])
+                    quotient(f, &num, &block.matrix[i][j])
                 }
                 None => {
                     let mut num = Poly::zero();
@@ -229,7 +229,7 @@ fn solved(
                         }
                         None => {
                             used.push(block.det.clone());
-                            quotient(&f, &num, &block.det)
+                            quotient(f, &num, &block.det)
                         }
                     }
                 }
