@@ -187,18 +187,84 @@ impl Factorer {
         let trig_major = (by_trig.len() > 1).then(|| self.trig_major(p));
         let param_major = (by_param.len() > 1)
             .then(|| Tree::sum(by_param.values().map(|g| self.tree(g)).collect()));
-        match (trig_major, param_major) {
-            (Some(a), Some(b)) => {
-                if super::text::text(&b).len() < super::text::text(&a).len() {
-                    b
-                } else {
-                    a
+        let plain = (trig_major.is_none() && param_major.is_none())
+            .then(|| Tree::sum(p.terms().map(|(m, c)| self.monomial(c, m)).collect()));
+        // the shortest of the ways to write it
+        [trig_major, param_major, plain, self.square(p)]
+            .into_iter()
+            .flatten()
+            .min_by_key(|t| super::text::text(t).len())
+            .unwrap_or_else(|| Tree::Number(Coeff::zero()))
+    }
+
+    /// `k M (x - y)^2 + rest` where three terms of `p` are `k M x^2`,
+    /// `-2 k M x y` and `k M y^2` (or `+2 k M x y`: `(x + y)^2`), as the
+    /// paper writes `m R^2 (alpha - cos(theta))^2`.
+    fn square(&self, p: &Poly) -> Option<Tree> {
+        let terms: Vec<(&Monomial, &Coeff)> = p.terms().collect();
+        for (i, (mi, ci)) in terms.iter().enumerate() {
+            for (mk, ck) in terms.iter().skip(i + 1) {
+                if ci != ck {
+                    continue;
                 }
+                // the common part M and the squares x^2, y^2
+                let mut common = Monomial::one();
+                for (v, e) in mi.factors() {
+                    let d = (*e).min(mk.degree_in(v));
+                    if d > 0 {
+                        common = common.mul(&Monomial::var(v.clone()).with_degree(v, d));
+                    }
+                }
+                let (xi, xk) = (divide(mi, &common), divide(mk, &common));
+                let root = |m: &Monomial| -> Option<Monomial> {
+                    let mut out = Monomial::one();
+                    for (v, e) in m.factors() {
+                        if e % 2 != 0 {
+                            return None;
+                        }
+                        out = out.mul(&Monomial::var(v.clone()).with_degree(v, e / 2));
+                    }
+                    Some(out)
+                };
+                let (Some(x), Some(y)) = (root(&xi), root(&xk)) else {
+                    continue;
+                };
+                let middle = common.mul(&x).mul(&y);
+                let Some((_, cm)) = terms.iter().find(|(m, _)| **m == middle) else {
+                    continue;
+                };
+                let two_k = *ci * crate::poly::int(2);
+                let sign = if **cm == -two_k.clone() {
+                    -1
+                } else if **cm == two_k {
+                    1
+                } else {
+                    continue;
+                };
+                let binomial = &Poly::from_term(x.clone(), crate::poly::int(1))
+                    + &Poly::from_term(y.clone(), crate::poly::int(sign));
+                let square = &binomial * &binomial;
+                let outer = Poly::from_term(common.clone(), (*ci).clone());
+                let rest = p - &(&outer * &square);
+                // (alpha - cos)^2 rather than (cos - alpha)^2
+                let base = if leading_negative(&binomial) {
+                    -&binomial
+                } else {
+                    binomial.clone()
+                };
+                let base = match self.tree(&base) {
+                    Tree::Neg(inner) => *inner,
+                    other => other,
+                };
+                let squared = Tree::product(vec![self.monomial(ci, &common), base.pow(2)]);
+                return Some(if rest.is_zero() {
+                    squared
+                } else {
+                    Tree::sum(vec![self.tree(&rest), squared])
+                });
             }
-            (Some(a), None) => a,
-            (None, Some(b)) => b,
-            (None, None) => Tree::sum(p.terms().map(|(m, c)| self.monomial(c, m)).collect()),
         }
+        None
     }
 
     /// Grouped by the powers of sin(theta) and cos(theta), each with its
