@@ -190,11 +190,41 @@ impl Factorer {
         let plain = (trig_major.is_none() && param_major.is_none())
             .then(|| Tree::sum(p.terms().map(|(m, c)| self.monomial(c, m)).collect()));
         // the shortest of the ways to write it
-        [trig_major, param_major, plain, self.square(p)]
-            .into_iter()
-            .flatten()
-            .min_by_key(|t| super::text::text(t).len())
-            .unwrap_or_else(|| Tree::Number(Coeff::zero()))
+        [
+            trig_major,
+            param_major,
+            plain,
+            self.square(p),
+            self.partial(p),
+        ]
+        .into_iter()
+        .flatten()
+        .min_by_key(|t| super::text::text(t).len())
+        .unwrap_or_else(|| Tree::Number(Coeff::zero()))
+    }
+
+    /// `rest + v Q`, with `v` the variable that divides the most terms (but
+    /// not all): `I1 + m R^2 (1 + alpha^2 - 2 alpha cos(theta))`.
+    fn partial(&self, p: &Poly) -> Option<Tree> {
+        let mut best: Option<(usize, Var)> = None;
+        for v in p.vars() {
+            let n = p.terms().filter(|(m, _)| m.degree_in(&v) > 0).count();
+            if n >= 2 && n < p.len() && best.as_ref().is_none_or(|(k, _)| n > *k) {
+                best = Some((n, v));
+            }
+        }
+        let (_, v) = best?;
+        let (mut with, mut without) = (Poly::zero(), Poly::zero());
+        for (m, c) in p.terms() {
+            let e = m.degree_in(&v);
+            if e > 0 {
+                with.add_term(m.with_degree(&v, e - 1), c.clone());
+            } else {
+                without.add_term(m.clone(), c.clone());
+            }
+        }
+        let factor = self.tree(&(&with * &Poly::var(v)));
+        Some(Tree::sum(vec![self.tree(&without), factor]))
     }
 
     /// `k M (x - y)^2 + rest` where three terms of `p` are `k M x^2`,
