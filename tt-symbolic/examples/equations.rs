@@ -1,12 +1,12 @@
 //! Prints the derived equations of a description given as text (default: the
 //! tippe top), as text and as LaTeX, with the time the derivation and the
-//! printing took.
+//! printing took (and those of the vector form, which it does not print).
 //!
 //! `cargo run -p tt-symbolic --example equations -- "<description>"`
 
 use std::time::Instant;
 use tt_symbolic::print::Equations;
-use tt_symbolic::{Derivation, Description};
+use tt_symbolic::{Derivation, Description, VectorForm};
 
 const TIPPE_TOP: &str =
     "name = TippeTop; params = m, g, R, alpha, I1, I3, mu; contact = R*(alpha*e3 - ez); \
@@ -33,10 +33,21 @@ fn main() {
     let equations = Equations::new(&d, &quantities);
     let (text, latex) = (equations.text(), equations.latex());
     let printed = start.elapsed();
+    let start = Instant::now();
+    let vector = VectorForm::new(&d.model).unwrap_or_else(|e| fail([e]));
+    let vector_derived = start.elapsed();
+    let start = Instant::now();
+    if let Some(v) = &vector {
+        let _ = Equations::vector(&d, v).latex();
+    }
+    let vector_printed = start.elapsed();
     println!("{text}\n{latex}");
+    let ms = |t: std::time::Duration| t.as_secs_f64() * 1e3;
     eprintln!(
-        "derivation {:.1} ms, printing {:.1} ms",
-        derived.as_secs_f64() * 1e3,
-        printed.as_secs_f64() * 1e3
+        "derivation {:.1} ms, printing {:.1} ms; vector form {:.1} ms, printing it {:.1} ms",
+        ms(derived),
+        ms(printed),
+        ms(vector_derived),
+        ms(vector_printed)
     );
 }

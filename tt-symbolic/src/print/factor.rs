@@ -6,7 +6,8 @@
 //! [`Poly`] keeps only sin(theta) to the first power). Reciprocal parameters
 //! become denominators. The result has the polynomial's value exactly.
 
-use std::collections::BTreeMap;
+use std::cell::RefCell;
+use std::collections::{BTreeMap, HashMap};
 use std::ops::Neg;
 
 use num_bigint::BigInt;
@@ -23,7 +24,13 @@ use crate::var::Var;
 #[derive(Debug, Clone)]
 pub struct Factorer {
     params: Vec<String>,
+    /// The trees already made: the ways of writing a sum share sub-sums.
+    memo: RefCell<HashMap<Poly, Tree>>,
 }
+
+/// The largest sum the partial factorings (`rest + v Q`, squares) are tried
+/// on: they multiply the ways a sum is written, and long sums are long anyway.
+const PARTIAL_TERMS: usize = 16;
 
 /// Whether `v` is a variable of the motion (a velocity, an unknown, an
 /// auxiliary) rather than a parameter or sin/cos(theta).
@@ -98,6 +105,7 @@ impl Factorer {
     pub fn new(params: &[String]) -> Factorer {
         Factorer {
             params: params.to_vec(),
+            memo: RefCell::new(HashMap::new()),
         }
     }
 
@@ -136,6 +144,15 @@ impl Factorer {
     /// assert_eq!(text(&f.tree(&p)), "m*R^2*sin(theta)^2");
     /// ```
     pub fn tree(&self, p: &Poly) -> Tree {
+        if let Some(t) = self.memo.borrow().get(p) {
+            return t.clone();
+        }
+        let t = self.fresh(p);
+        self.memo.borrow_mut().insert(p.clone(), t.clone());
+        t
+    }
+
+    fn fresh(&self, p: &Poly) -> Tree {
         if p.is_zero() {
             return Tree::Number(Coeff::zero());
         }
@@ -206,6 +223,9 @@ impl Factorer {
     /// `rest + v Q`, with `v` the variable that divides the most terms (but
     /// not all): `I1 + m R^2 (1 + alpha^2 - 2 alpha cos(theta))`.
     fn partial(&self, p: &Poly) -> Option<Tree> {
+        if p.len() > PARTIAL_TERMS {
+            return None;
+        }
         let mut best: Option<(usize, Var)> = None;
         for v in p.vars() {
             let n = p.terms().filter(|(m, _)| m.degree_in(&v) > 0).count();
@@ -231,6 +251,9 @@ impl Factorer {
     /// `-2 k M x y` and `k M y^2` (or `+2 k M x y`: `(x + y)^2`), as the
     /// paper writes `m R^2 (alpha - cos(theta))^2`.
     fn square(&self, p: &Poly) -> Option<Tree> {
+        if p.len() > PARTIAL_TERMS {
+            return None;
+        }
         let terms: Vec<(&Monomial, &Coeff)> = p.terms().collect();
         for (i, (mi, ci)) in terms.iter().enumerate() {
             for (mk, ck) in terms.iter().skip(i + 1) {
