@@ -192,7 +192,13 @@ fn solved(
         };
         // the determinant and the numerators over it without reciprocal parameters
         let det_sign = &det_sign * &clearing(&[&block.det]);
-        let det_name = (cramer > 1).then(|| {
+        let system = (cramer > 0 && super::system::is_long(block)).then(|| {
+            let system = super::system::System::new(f, block, b + 1);
+            used.extend(super::system::polynomials(block).cloned());
+            unknowns.extend(system.lines.iter().cloned());
+            system
+        });
+        let det_name = (cramer > 1 && system.is_none()).then(|| {
             let name = named(
                 &format!("Delta{}", b + 1),
                 &format!("\\Delta_{{{}}}", b + 1),
@@ -217,6 +223,10 @@ fn solved(
                     used.push(num.clone());
                     quotient(f, &num, &block.matrix[i][j])
                 }
+                None if system.is_some() => system
+                    .as_ref()
+                    .map(|s| s.values[j].clone())
+                    .unwrap_or_else(Tree::one),
                 None => {
                     let mut num = Poly::zero();
                     for (i, r) in block.rhs.iter().enumerate() {

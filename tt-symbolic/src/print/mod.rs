@@ -10,7 +10,9 @@
 //! ones, as the paper writes theta'' with g_n. Then the energy, the Jellett
 //! integral and the declared quantities. Square roots and quotients of the
 //! description are named definitions (`w1 = sqrt(...)`), as is a
-//! determinant shared by several unknowns (`Delta1`). Every polynomial is
+//! determinant shared by several unknowns (`Delta1`); a block whose solution
+//! would be thousands of terms is written as its linear system
+//! ([`system`]). Every polynomial is
 //! written by [`factor`]: common factors out, grouped by the velocities,
 //! sin(theta) and cos(theta) collected.
 //!
@@ -31,6 +33,7 @@ mod equations;
 pub mod factor;
 pub mod latex;
 pub mod names;
+pub mod system;
 pub mod text;
 pub mod tree;
 
