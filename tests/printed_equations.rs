@@ -201,6 +201,12 @@ fn vector_text_matches_generated<B: VectorForm>(name: &str, text: &str, seed: u6
     worst
 }
 
+/// Names the LaTeX must write as symbols, not as upright words.
+const UNCONVERTED: [&str; 16] = [
+    "alpha", "mu", "theta", "phi", "omega", "nu", "lambda", "dot", "ddot", "sin", "cos", "sqrt",
+    "eps", "epsilon", "gamma", "Delta",
+];
+
 /// The LaTeX is well formed: balanced braces and brackets, every `\frac`
 /// with two groups, no name left in ASCII, and one equation for each line of
 /// the text.
@@ -280,11 +286,13 @@ fn latex_is_well_formed(name: &str, latex: &str, text: &str) {
                     }
                 }
                 if command == "mathrm" {
-                    for n in chars.by_ref() {
-                        if n == '}' {
-                            break;
-                        }
-                    }
+                    // an upright name is a declared quantity's, never a symbol the
+                    // paper writes otherwise (`\mathrm{alpha}` for `\alpha`)
+                    let word: String = chars.by_ref().skip(1).take_while(|&n| n != '}').collect();
+                    assert!(
+                        !UNCONVERTED.contains(&word.as_str()),
+                        "{name}: `{word}` left upright in {eq}"
+                    );
                 }
                 stripped.push(' ');
             } else {
