@@ -98,10 +98,15 @@ fn the_vector_form_and_a_body_without_one() {
     let output = tt(&["equations", "--body", "tippe-top", "--form", "vector"]);
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
     let text = stdout(&output);
-    assert!(
-        text.contains("\ne3_z_dot = (L_x*e3_y - L_y*e3_x)/I1\n"),
-        "{text}"
-    );
+    // the paper's (EOM_TT_constraint): dL/dt = a x F, de3/dt = omega x e3, m r'' = F_h
+    for line in [
+        "\nL_z_dot = a_x*F_y - a_y*F_x\n",
+        "\ne3_z_dot = omega_x*e3_y - omega_y*e3_x\n",
+        "\nr_ddot_x = F_x/m\n",
+        "\na_z = -R*(1 - alpha*e3_z)\n",
+    ] {
+        assert!(text.contains(line), "{line} in {text}");
+    }
     assert!(text.starts_with("g_n = m*(g*I1^2 "), "{text}");
     let latex = stdout(&tt(&[
         "equations",

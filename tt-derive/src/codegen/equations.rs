@@ -30,7 +30,8 @@ pub(crate) fn equations_items(
         let (text, latex) = (equations.text(), equations.latex());
         quote! {
             /// The vector form's equations (the state L, e3, r' in the inertial
-            /// frame) as text: g_n, the eight rates, the energy and the Jellett integral.
+            /// frame) as text: g_n, omega, a and F by components, the eight rates
+            /// (a x F, omega x e3, F_h / m), the energy and the Jellett integral.
             pub const VECTOR_EQUATIONS_TEXT: &'static str = #text;
             /// The vector form's equations in LaTeX.
             pub const VECTOR_EQUATIONS_LATEX: &'static str = #latex;

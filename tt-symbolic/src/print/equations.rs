@@ -109,12 +109,22 @@ fn quotient(f: &Factorer, num: &Poly, den: &Poly) -> Tree {
     Tree::quotient(f.tree(&num), f.tree(&den))
 }
 
-/// Renames the symbol `from` (a body-frame force component) to `to`.
-fn inertial(s: &mut Symbol, from: &str, to: &str) {
-    if s.text == from {
-        s.text = to.to_string();
-        s.latex = format!("F_{{{}}}", &to[2..]);
-    }
+/// `u x v` of vectors given by their components (`None`: zero).
+fn cross(u: &[Option<Tree>], v: &[Option<Tree>]) -> Vec<Tree> {
+    let term = |i: usize, j: usize| match (&u[i], &v[j]) {
+        (Some(a), Some(b)) => Some(Tree::product(vec![a.clone(), b.clone()])),
+        _ => None,
+    };
+    (0..3)
+        .map(|k| {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            let terms: Vec<Tree> = [term(i, j), term(j, i).map(|t| -t)]
+                .into_iter()
+                .flatten()
+                .collect();
+            Tree::sum(terms)
+        })
+        .collect()
 }
 
 fn unknown(u: &Var) -> Poly {
@@ -294,18 +304,69 @@ impl Equations {
     }
 
     /// The printed form of a body's vector form (the state L, e3, r' in the
-    /// inertial frame): g_n (and a rolling body's F_X, F_Y), the eight
-    /// rates, the energy and, where the Euler form has it, the Jellett integral.
+    /// inertial frame): g_n (and a rolling body's F_x, F_y), the components of
+    /// omega, a and F, the eight rates in their names (a x F, omega x e3,
+    /// F_h / m), the energy and, where the Euler form has it, the Jellett integral.
     pub fn vector(d: &Derivation, v: &VectorForm) -> Equations {
         let f = Factorer::new(&d.model.params);
         let mut definitions = Vec::new();
         let mut used: Vec<Poly> = Vec::new();
         let mut unknowns = solved(&f, &v.solution, &mut definitions, &mut used);
-        for (c, rate) in &v.rates {
-            used.push(rate.clone());
+        // the rates are a x F, omega x e3 and F_h / m: the three vectors named
+        let parts = &v.parts;
+        let mut component = |name: &str, latex: &str, p: &Poly, unknowns: &mut Vec<Line>| {
+            used.push(p.clone());
+            if p.is_zero() {
+                return None;
+            }
+            // a component that is one variable (F_z = g_n) is that variable
+            if let Some((m, c)) = p.as_term() {
+                if *c == crate::poly::int(1) && m.factors().len() == 1 && m.factors()[0].1 == 1 {
+                    return Some(f.tree(p));
+                }
+            }
+            let symbol = named(name, latex);
+            unknowns.push(Line {
+                name: symbol.clone(),
+                value: f.tree(p),
+            });
+            Some(Tree::Symbol(symbol))
+        };
+        let axes = ["x", "y", "z"];
+        let mut vector =
+            |name: &str, latex: &str, vec: &crate::vector::Vec3, unknowns: &mut Vec<Line>| {
+                let mut out: Vec<Option<Tree>> = Vec::new();
+                for (k, axis) in axes.iter().enumerate() {
+                    out.push(component(
+                        &format!("{name}_{axis}"),
+                        &format!("{latex}_{{{axis}}}"),
+                        vec.component(k),
+                        unknowns,
+                    ));
+                }
+                out
+            };
+        let omega = vector("omega", "\\omega", &parts.omega, &mut unknowns);
+        let a = vector("a", "\\mathbf{a}", &parts.a, &mut unknowns);
+        let force = vector("F", "F", &parts.force, &mut unknowns);
+        let e3: Vec<Option<Tree>> = (0..3)
+            .map(|k| (!parts.e3.component(k).is_zero()).then(|| f.tree(parts.e3.component(k))))
+            .collect();
+        let l_rate = cross(&a, &force);
+        let e3_rate = cross(&omega, &e3);
+        let mass = f.tree(&d.model.mass);
+        let rates: Vec<Tree> = l_rate
+            .into_iter()
+            .chain(e3_rate)
+            .chain(force.iter().take(2).map(|c| match c {
+                Some(c) => Tree::quotient(c.clone(), mass.clone()),
+                None => Tree::Number(crate::poly::int(0)),
+            }))
+            .collect();
+        for ((c, _), value) in v.rates.iter().zip(rates) {
             unknowns.push(Line {
                 name: vector_rate_symbol(*c),
-                value: f.tree(rate),
+                value,
             });
         }
         let mut functions = vec![Line {
@@ -322,17 +383,6 @@ impl Equations {
         }
         let aux = Self::auxiliaries(&v.aux, &f, &used);
         definitions.splice(0..0, aux);
-        // the horizontal contact force in the inertial frame: F_X, F_Y
-        for line in definitions
-            .iter_mut()
-            .chain(&mut unknowns)
-            .chain(&mut functions)
-        {
-            for (from, to) in [("F_x", "F_X"), ("F_y", "F_Y")] {
-                inertial(&mut line.name, from, to);
-                line.value.rename(&|s| inertial(s, from, to));
-            }
-        }
         Equations {
             definitions,
             unknowns,

@@ -154,24 +154,6 @@ impl Tree {
         }
     }
 
-    /// Applies `f` to every symbol.
-    pub fn rename(&mut self, f: &dyn Fn(&mut Symbol)) {
-        match self {
-            Tree::Number(_) => {}
-            Tree::Symbol(s) => f(s),
-            Tree::Power(a, _) | Tree::Neg(a) | Tree::Sqrt(a) => a.rename(f),
-            Tree::Product(items) | Tree::Sum(items) => {
-                for item in items {
-                    item.rename(f);
-                }
-            }
-            Tree::Quotient(a, b) => {
-                a.rename(f);
-                b.rename(f);
-            }
-        }
-    }
-
     /// `self^e` (itself for `e = 1`, one for `e = 0`).
     pub fn pow(self, e: u32) -> Tree {
         match e {
