@@ -26,6 +26,15 @@
 //! - [`reference`](mod@reference): the reference right-hand sides of `tests/data/rhs-cases.json`.
 #![allow(non_snake_case)]
 #![warn(missing_docs)]
+// The README's Rust examples run as this crate's doctests, where a warning
+// (a lint a user's crate would show, an unused import) is an error; only
+// dead code is allowed, as the examples define bodies they do not all use.
+#![doc(test(attr(deny(warnings), allow(dead_code))))]
+
+/// The README's Rust examples, compiled and run by `cargo test --doc`.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct ReadmeExamples;
 
 pub mod eccentric_cylinder;
 pub mod gliding_hst;
