@@ -97,6 +97,19 @@ pub enum Command {
     /// whole or not at all. Exits with 2 for a bad argument, 1 if the file
     /// cannot be written.
     Potential(PotentialArgs),
+    /// Run a body over a grid, lists or a Latin hypercube of its parameters
+    /// and initial values, and classify each run: inverted, tumbling,
+    /// not_inverted, lift_off or invalid (docs/sweeps.md).
+    ///
+    /// Writes one CSV row per run (--output, default sweep.csv) in index
+    /// order as the runs finish, on every core (--threads), and with --plot
+    /// the phase diagram of a two-axis sweep with the paper's boundaries
+    /// gamma = 1 - alpha, gamma = 1 + alpha and |lambda| = lambda_thres (for
+    /// the tippe top). --shard I/N runs part I of N; `tt sweep merge` joins
+    /// the parts. A run that fails is classified invalid, with its reason.
+    /// Exits with 0 when written, 2 for a bad argument, 1 if a file cannot
+    /// be written.
+    Sweep(crate::sweep::args::SweepCommand),
 }
 
 /// The arguments of `tt describe`.

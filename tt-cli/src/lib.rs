@@ -1,7 +1,7 @@
 //! The `tt` command's logic: the command line ([`cli`]), the line-by-line
 //! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
 //! integration command ([`simulate`], with its [`output`] files and [`plot`]),
-//! the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
+//! sweeps over parameters and initial values ([`sweep`]), the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
 //! sharing [`figures`]), the table of known bodies ([`bodies`]) and their descriptions ([`describe`]), the check of
 //! `tt eval`'s answer format ([`transcript`]) and the files written whole or
 //! not at all ([`atomic_file`]). The binary only parses the
@@ -19,6 +19,7 @@ pub mod potential;
 pub mod simulate;
 pub mod simulation;
 pub mod surface;
+pub mod sweep;
 pub mod transcript;
 
 use std::io::{self, Write};
@@ -39,6 +40,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Command::Potential(args) => {
             figures::run_figure("potential", || potential::potential_command(&args))
         }
+        Command::Sweep(command) => sweep::run_sweep_command(&command),
     }
 }
 

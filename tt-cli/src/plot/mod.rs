@@ -6,8 +6,10 @@
 pub mod backend;
 pub mod caption;
 pub mod chart;
+pub mod contour;
 pub mod legend;
 pub mod panels;
+pub mod phase_map;
 pub mod ticks;
 pub mod trajectory;
 

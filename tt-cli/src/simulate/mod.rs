@@ -6,7 +6,7 @@
 //! was computed is written ([`signals`]).
 
 pub(crate) mod defaults;
-mod progress;
+pub(crate) mod progress;
 pub mod signals;
 pub mod sink;
 

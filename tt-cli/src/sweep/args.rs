@@ -1,0 +1,114 @@
+//! The command line of `tt sweep` and `tt sweep merge`.
+
+use std::path::PathBuf;
+
+use clap::{Args, Subcommand};
+
+use crate::bodies::BodyName;
+use crate::cli::{parse_key_value, parse_positive, FormName, MethodName};
+use crate::sweep::grid::{parse_grid, parse_list, parse_range, AxisSpec, RangeSpec};
+use crate::sweep::shard::Shard;
+
+/// `tt sweep [RUN OPTIONS]` or `tt sweep merge PARTS...`.
+#[derive(Debug, Clone, Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct SweepCommand {
+    /// Merge the parts of a sharded sweep.
+    #[command(subcommand)]
+    pub action: Option<SweepAction>,
+    /// The sweep to run.
+    #[command(flatten)]
+    pub run: SweepArgs,
+}
+
+/// The subcommands of `tt sweep`.
+#[derive(Debug, Clone, Subcommand)]
+pub enum SweepAction {
+    /// Join the CSV files of `tt sweep --shard I/N` into the CSV of the whole
+    /// sweep (byte for byte the file the unsharded sweep writes), and draw
+    /// its phase diagram. The parts must be of the same sweep (the definition
+    /// in their first line), every part 1 to N exactly once, each complete.
+    /// Exits with 2 if they are not, 1 if a file cannot be read or written.
+    Merge(MergeArgs),
+}
+
+/// The arguments of `tt sweep merge`.
+#[derive(Debug, Clone, Args)]
+pub struct MergeArgs {
+    /// The parts (the CSV files of `tt sweep --shard I/N`), in any order.
+    #[arg(value_name = "PART.csv", required = true)]
+    pub parts: Vec<PathBuf>,
+    /// Write the merged CSV to PATH.
+    #[arg(long, value_name = "PATH.csv")]
+    pub output: Option<PathBuf>,
+    /// Draw the phase diagram to PATH (.svg or .png; a sweep over two axes of --grid or --list).
+    #[arg(long, value_name = "PATH")]
+    pub plot: Option<PathBuf>,
+}
+
+/// The arguments of a sweep.
+#[derive(Debug, Clone, Args)]
+pub struct SweepArgs {
+    /// The body.
+    #[arg(long, value_enum, default_value = "tippe-top")]
+    pub body: BodyName,
+    /// An axis: KEY=START:END:COUNT, COUNT evenly spaced values from START to
+    /// END, both included (repeatable; the runs are every combination of the
+    /// axes, the first axis of --grid, then --list, varying slowest). KEY is
+    /// a parameter (`alpha`), `gamma` (= I1/I3: I3 keeps its value, I1 =
+    /// gamma I3) or an initial coordinate (`init.omega3`, or plain `omega3`).
+    #[arg(long = "grid", value_name = "KEY=START:END:COUNT", value_parser = parse_grid)]
+    pub grids: Vec<AxisSpec>,
+    /// An axis of given values: KEY=V1,V2,... (repeatable; after the --grid axes).
+    #[arg(long = "list", value_name = "KEY=V1,V2,...", value_parser = parse_list)]
+    pub lists: Vec<AxisSpec>,
+    /// Latin hypercube sampling: N points over the --range keys (instead of --grid/--list).
+    #[arg(long, value_name = "N", requires = "ranges", value_parser = clap::value_parser!(u64).range(1..=100_000_000))]
+    pub lhs: Option<u64>,
+    /// A key's interval for --lhs, KEY=LOW:HIGH (repeatable).
+    #[arg(long = "range", value_name = "KEY=LOW:HIGH", value_parser = parse_range, requires = "lhs")]
+    pub ranges: Vec<RangeSpec>,
+    /// The seed of --lhs (the same seed, the same points).
+    #[arg(long, default_value_t = 0, requires = "lhs")]
+    pub seed: u64,
+    /// A parameter held fixed, KEY=VALUE (repeatable; as in tt simulate).
+    #[arg(long = "param", value_name = "KEY=VALUE", value_parser = parse_key_value)]
+    pub params: Vec<(String, f64)>,
+    /// An initial coordinate held fixed, KEY=VALUE (repeatable; as in tt simulate).
+    #[arg(long = "init", value_name = "KEY=VALUE", value_parser = parse_key_value)]
+    pub init: Vec<(String, f64)>,
+    /// The end time of every run (s).
+    #[arg(long, default_value_t = 12.0, value_parser = parse_positive, allow_negative_numbers = true)]
+    pub t_end: f64,
+    /// The relative tolerance.
+    #[arg(long, default_value = "1e-10", value_parser = parse_positive, allow_negative_numbers = true)]
+    pub rtol: f64,
+    /// The absolute tolerance.
+    #[arg(long, default_value = "1e-12", value_parser = parse_positive, allow_negative_numbers = true)]
+    pub atol: f64,
+    /// The interval at which the classifier looks at a run (s).
+    #[arg(long, default_value_t = 0.01, value_parser = parse_positive, allow_negative_numbers = true)]
+    pub dt: f64,
+    /// The integration method.
+    #[arg(long, value_enum, default_value = "dop853")]
+    pub method: MethodName,
+    /// The form of the equations (default: vector where the body has it).
+    #[arg(long, value_enum)]
+    pub form: Option<FormName>,
+    /// The most solver steps a run may take (it is then classified invalid).
+    #[arg(long, default_value_t = 10_000_000, value_parser = clap::value_parser!(usize))]
+    pub max_steps: usize,
+    /// Run only part I of N (1-based: `--shard $SLURM_ARRAY_TASK_ID/N` with
+    /// `--array=1-N`): the runs whose index is I - 1 modulo N.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<Shard>,
+    /// The number of threads (default: every core).
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: Option<u16>,
+    /// Write one CSV row per run to PATH.
+    #[arg(long, value_name = "PATH.csv", default_value = "sweep.csv")]
+    pub output: PathBuf,
+    /// Draw the phase diagram to PATH (.svg or .png; a sweep over two axes of --grid or --list).
+    #[arg(long, value_name = "PATH")]
+    pub plot: Option<PathBuf>,
+}

@@ -1,0 +1,89 @@
+//! The keys a sweep varies: a parameter of the body (`alpha`, `mu`, ...),
+//! the derived ratio `gamma = I1/I3` of a body with both moments of inertia,
+//! or an initial coordinate, written `init.NAME` (`init.omega3`) or, where
+//! no parameter has that name, plain (`omega3`). Columns and the sweep's
+//! definition use the canonical spelling: parameters plain, `gamma`, and
+//! `init.NAME`.
+
+use tt_model::{
+    ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
+    SpinningEgg, TippeTop,
+};
+
+use crate::bodies::BodyName;
+
+/// What a key varies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Key {
+    /// A parameter of the body.
+    Param(&'static str),
+    /// `gamma = I1/I3`: I3 keeps its value (given or default), I1 = gamma I3.
+    Gamma,
+    /// An initial coordinate.
+    Init(&'static str),
+}
+
+impl Key {
+    /// The canonical spelling.
+    pub fn name(self) -> String {
+        match self {
+            Key::Param(name) => name.to_string(),
+            Key::Gamma => "gamma".to_string(),
+            Key::Init(name) => format!("init.{name}"),
+        }
+    }
+}
+
+/// The parameter and state names of `body`.
+pub fn body_names(body: BodyName) -> (&'static [&'static str], &'static [&'static str]) {
+    match body {
+        BodyName::TippeTop => (TippeTop::PARAMETERS, TippeTop::STATE),
+        BodyName::GlidingHst => (GlidingHst::PARAMETERS, GlidingHst::STATE),
+        BodyName::EccentricCylinder => (EccentricCylinder::PARAMETERS, EccentricCylinder::STATE),
+        BodyName::RollingTippeTop => (RollingTippeTop::PARAMETERS, RollingTippeTop::STATE),
+        BodyName::SpinningEgg => (SpinningEgg::PARAMETERS, SpinningEgg::STATE),
+        BodyName::EulerDisk => (EulerDisk::PARAMETERS, EulerDisk::STATE),
+        BodyName::EulerDiskGliding => (EulerDiskGliding::PARAMETERS, EulerDiskGliding::STATE),
+    }
+}
+
+/// Whether `body` has the derived key `gamma` (it has `I1` and `I3`).
+pub fn has_gamma(body: BodyName) -> bool {
+    let (params, _) = body_names(body);
+    params.contains(&"I1") && params.contains(&"I3")
+}
+
+/// Resolves `key` for `body`; a message listing the keys otherwise.
+///
+/// ```
+/// use tt::bodies::BodyName;
+/// use tt::sweep::keys::{resolve, Key};
+/// assert_eq!(resolve(BodyName::TippeTop, "alpha"), Ok(Key::Param("alpha")));
+/// assert_eq!(resolve(BodyName::TippeTop, "omega3"), Ok(Key::Init("omega3")));
+/// assert_eq!(resolve(BodyName::TippeTop, "init.theta"), Ok(Key::Init("theta")));
+/// assert!(resolve(BodyName::TippeTop, "beta").unwrap_err().contains("unknown key"));
+/// ```
+pub fn resolve(body: BodyName, key: &str) -> Result<Key, String> {
+    let (params, state) = body_names(body);
+    if let Some(name) = key.strip_prefix("init.") {
+        if let Some(found) = state.iter().find(|s| **s == name) {
+            return Ok(Key::Init(found));
+        }
+    } else if let Some(found) = params.iter().find(|p| **p == key) {
+        return Ok(Key::Param(found));
+    } else if key == "gamma" && has_gamma(body) {
+        return Ok(Key::Gamma);
+    } else if let Some(found) = state.iter().find(|s| **s == key) {
+        return Ok(Key::Init(found));
+    }
+    let mut known: Vec<String> = params.iter().map(|p| p.to_string()).collect();
+    if has_gamma(body) {
+        known.push("gamma".into());
+    }
+    known.extend(state.iter().map(|s| format!("init.{s}")));
+    Err(format!(
+        "unknown key {key:?} for {}; expected one of {}",
+        body.name(),
+        known.join(", ")
+    ))
+}

@@ -1,0 +1,195 @@
+//! Running a sweep: each run built from its [`Point`], integrated and
+//! classified (the only place that calls `tt_model::simulate`), on a rayon
+//! thread pool; the records handed on in index order as they finish.
+//!
+//! The workers take the next index from a shared counter, so the runs finish
+//! roughly in order; a worker more than [`WINDOW`] runs ahead of the writer
+//! waits, so that the reorder buffer holds at most [`WINDOW`] records
+//! however many runs the sweep has.
+
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::mpsc;
+use std::sync::{Condvar, Mutex};
+
+use tt_model::simulate::{
+    simulate_streaming, Dynamics, EulerForm, InputError, Method, Observer, Options, Outcome,
+    VectorEquations,
+};
+use tt_model::{
+    ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
+    SpinningEgg, TippeTop, VectorForm,
+};
+
+use crate::bodies::BodyName;
+use crate::cli::{FormName, MethodName};
+use crate::sweep::classify::{classify, Record, Tracker};
+use crate::sweep::plan::Plan;
+use crate::sweep::point::{point, Point};
+
+/// The most records waiting for an earlier run to finish.
+pub const WINDOW: usize = 4096;
+
+/// The integration options of a sweep's runs.
+pub fn options(plan: &Plan) -> Options {
+    let a = &plan.args;
+    Options {
+        t_end: a.t_end,
+        rtol: a.rtol,
+        atol: a.atol,
+        dt: a.dt,
+        method: match a.method {
+            MethodName::Dop853 => Method::Dop853,
+            MethodName::Radau5 => Method::Radau5,
+        },
+        max_steps: a.max_steps,
+    }
+}
+
+/// Checks what cannot differ between runs before any starts: the options,
+/// the `--param`/`--init` keys, the form for the body.
+pub fn check(plan: &Plan) -> Result<(), String> {
+    options(plan).validate().map_err(|e| e.to_string())?;
+    if plan.body() == BodyName::EccentricCylinder && plan.args.form == Some(FormName::Vector) {
+        return Err(format!(
+            "--form vector: the {} has only the Euler form",
+            plan.body().name()
+        ));
+    }
+    if plan.runs > 0 {
+        point(plan, 0)?;
+    }
+    Ok(())
+}
+
+/// Runs and classifies run `index` of `plan`; never fails: a run that cannot
+/// start is an invalid record.
+pub fn run_one(plan: &Plan, index: usize, options: &Options) -> Record {
+    let point = match point(plan, index) {
+        Ok(point) => point,
+        Err(reason) => return Record::not_started(reason),
+    };
+    let euler = plan.args.form == Some(FormName::Euler);
+    let ran = match plan.body() {
+        BodyName::TippeTop => run_body::<TippeTop>(&point, options, euler),
+        BodyName::GlidingHst => run_body::<GlidingHst>(&point, options, euler),
+        BodyName::SpinningEgg => run_body::<SpinningEgg>(&point, options, euler),
+        BodyName::EulerDiskGliding => run_body::<EulerDiskGliding>(&point, options, euler),
+        BodyName::EulerDisk => run_body::<EulerDisk>(&point, options, euler),
+        BodyName::RollingTippeTop => run_body::<RollingTippeTop>(&point, options, euler),
+        BodyName::EccentricCylinder => run_euler::<EccentricCylinder>(&point, options),
+    };
+    match ran {
+        Ok((outcome, tracker)) => classify(&outcome, &tracker),
+        Err(reason) => Record::not_started(reason),
+    }
+}
+
+/// What a run gives the classifier, or why it could not start.
+type Ran = Result<(Outcome, Tracker), String>;
+
+/// A body with a vector form: that form, or the Euler form if asked.
+fn run_body<B: VectorForm>(point: &Point, options: &Options, euler: bool) -> Ran {
+    if euler {
+        return run_euler::<B>(point, options);
+    }
+    let body = build::<B>(point)?;
+    let y0 = body.euler_to_vector(&point.initial_values());
+    integrate(&VectorEquations::new(body), &y0, options)
+}
+
+/// The Euler form.
+fn run_euler<B: ContactBody>(point: &Point, options: &Options) -> Ran {
+    let body = build::<B>(point)?;
+    integrate(&EulerForm::new(body), &point.initial_values(), options)
+}
+
+/// The body of `point`'s parameters.
+fn build<B: ContactBody>(point: &Point) -> Result<B, String> {
+    B::from_parameters(&point.parameter_values()).map_err(|e| format!("bad parameters: {e}"))
+}
+
+/// The one call of the integrator.
+fn integrate<D: Dynamics>(model: &D, y0: &[f64], options: &Options) -> Ran {
+    let mut tracker = Tracker::new(options.t_end);
+    let outcome = simulate_streaming(model, y0, options, &mut tracker as &mut dyn Observer)
+        .map_err(|e: InputError| e.to_string())?;
+    Ok((outcome, tracker))
+}
+
+/// Runs this part of `plan` on `threads` threads, giving `write` every
+/// record in index order (with its index); stops early if `write` fails,
+/// returning its error.
+pub fn run_all<E: Send>(
+    plan: &Plan,
+    threads: usize,
+    mut write: impl FnMut(usize, Record) -> Result<(), E>,
+) -> Result<(), E> {
+    let options = options(plan);
+    let shard = plan.shard;
+    let total = shard.len(plan.runs);
+    let pool = match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+        Ok(pool) => pool,
+        // no threads to be had: run here, one at a time
+        Err(_) => {
+            for k in 0..total {
+                let index = shard.index(k);
+                write(index, run_one(plan, index, &options))?;
+            }
+            return Ok(());
+        }
+    };
+    let next = AtomicUsize::new(0);
+    let stop = AtomicBool::new(false);
+    let written = Mutex::new(0usize);
+    let advanced = Condvar::new();
+    let (sender, receiver) = mpsc::channel::<(usize, Record)>();
+    std::thread::scope(|scope| {
+        let (next, stop, written, advanced, options) =
+            (&next, &stop, &written, &advanced, &options);
+        let pool = &pool;
+        let work = move || {
+            pool.broadcast(|_| {
+                let sender = sender.clone();
+                loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    if k >= total || stop.load(Ordering::Relaxed) {
+                        break;
+                    }
+                    {
+                        let mut done = written.lock().unwrap_or_else(|e| e.into_inner());
+                        while k >= *done + WINDOW && !stop.load(Ordering::Relaxed) {
+                            done = advanced.wait(done).unwrap_or_else(|e| e.into_inner());
+                        }
+                    }
+                    let index = shard.index(k);
+                    if sender.send((k, run_one(plan, index, options))).is_err() {
+                        break;
+                    }
+                }
+            });
+        };
+        let workers = scope.spawn(work);
+        let mut waiting = BTreeMap::new();
+        let mut expected = 0usize;
+        let mut result = Ok(());
+        for (k, record) in receiver.iter() {
+            if result.is_err() {
+                continue;
+            }
+            waiting.insert(k, record);
+            while let Some(record) = waiting.remove(&expected) {
+                if let Err(e) = write(shard.index(expected), record) {
+                    result = Err(e);
+                    stop.store(true, Ordering::Relaxed);
+                    break;
+                }
+                expected += 1;
+            }
+            *written.lock().unwrap_or_else(|e| e.into_inner()) = expected;
+            advanced.notify_all();
+        }
+        let _ = workers.join();
+        result
+    })
+}
