@@ -283,17 +283,25 @@ impl Figure for PhaseMap {
         let plotting = map.plotting_area();
         let ny = self.y.values.len();
         for i in 0..self.x.values.len() {
-            for j in 0..ny {
-                let colour = class_colour(self.cells[i * ny + j]);
+            // one rectangle for each run of cells of one class up a column
+            let mut j = 0;
+            while j < ny {
+                let class = self.cells[i * ny + j];
+                let mut top = j + 1;
+                while top < ny && self.cells[i * ny + top] == class {
+                    top += 1;
+                }
+                // overlapping the next cells by half a cell, drawn over it
+                // next: no seams between abutting rectangles in the SVG
+                let right = self.x.edges[i + 1] + 0.5 * (self.x.edges[i + 1] - self.x.edges[i]);
+                let up = self.y.edges[top] + 0.5 * (self.y.edges[top] - self.y.edges[top - 1]);
                 plotting
                     .draw(&Rectangle::new(
-                        [
-                            (self.x.edges[i], self.y.edges[j]),
-                            (self.x.edges[i + 1], self.y.edges[j + 1]),
-                        ],
-                        colour.filled(),
+                        [(self.x.edges[i], self.y.edges[j]), (right, up)],
+                        class_colour(class).filled(),
                     ))
                     .map_err(error)?;
+                j = top;
             }
         }
         for (_, colour, segments) in &self.boundaries {
