@@ -1,0 +1,60 @@
+//! A sweep's throughput: a 10 x 10 grid over the tippe top's eccentricity
+//! alpha (0.05 to 0.6) and inertia ratio gamma (0.7 to 1.4), each run the
+//! default 12 s inversion at rtol 1e-8, classified, on one thread and on two
+//! (the plan is made outside the timed loop; the thread pool inside, as
+//! `tt sweep` makes it). Run with `cargo bench -p tt --bench sweep`; the
+//! speed-up is the ratio of the two lines of the same run.
+
+use clap::Parser;
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use tt::cli::{Cli, Command};
+use tt::sweep::plan::Plan;
+use tt::sweep::runner::run_all;
+
+const GRID: [&str; 11] = [
+    "tt",
+    "sweep",
+    "--grid",
+    "alpha=0.05:0.6:10",
+    "--grid",
+    "gamma=0.7:1.4:10",
+    "--rtol",
+    "1e-8",
+    "--t-end",
+    "12",
+    "--output",
+];
+
+fn plan() -> Plan {
+    let mut words = GRID.to_vec();
+    words.push("unused.csv");
+    let cli = Cli::try_parse_from(words).expect("the benchmark's command line parses");
+    let Command::Sweep(command) = cli.command else {
+        panic!("the benchmark's command line is a sweep");
+    };
+    Plan::new(&command.run).expect("the benchmark's sweep is valid")
+}
+
+fn sweep(c: &mut Criterion) {
+    let plan = plan();
+    let mut group = c.benchmark_group("sweep_10x10_tippe_top_12s");
+    group.sample_size(10);
+    for threads in [1usize, 2] {
+        group.bench_function(format!("threads_{threads}"), |b| {
+            b.iter(|| {
+                let mut inverted = 0usize;
+                run_all(&plan, threads, |_, record| {
+                    inverted += usize::from(record.class == tt::sweep::classify::Class::Inverted);
+                    black_box(record);
+                    Ok::<(), ()>(())
+                })
+                .expect("the runs are only counted");
+                inverted
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, sweep);
+criterion_main!(benches);
