@@ -20,7 +20,7 @@ use syn::DeriveInput;
 use crate::parse::{attr_entries, AttrEntry};
 
 /// The key of the override, `#[body(crate = path)]`.
-pub const KEY: &str = "crate";
+pub use tt_description::CRATE_KEY as KEY;
 
 /// The path an override entry gives, or an error at its value.
 pub fn override_path(entry: &AttrEntry) -> syn::Result<syn::Path> {

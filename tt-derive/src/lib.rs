@@ -13,15 +13,15 @@
 //! pub struct TippeTop { pub m: f64, pub g: f64, pub R: f64, pub alpha: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
 //! ```
 //!
-//! The macro reads the description (its module `parse`), converts its
-//! expressions for the symbolic engine `tt-symbolic` (`convert`), which checks
-//! it and derives and solves the Newton-Euler equations, and emits plain `f64`
-//! Rust (`codegen`). Every mistake is a compile error at the offending token. The
+//! The macro reads the struct (its module `parse`) and hands the description's
+//! entries to `tt-description`, the one reader of descriptions (body files
+//! use it too), which converts their expressions for the symbolic engine
+//! `tt-symbolic`; the engine checks the description and derives and solves the
+//! Newton-Euler equations, and the macro emits plain `f64` Rust (`codegen`). Every mistake is a compile error at the offending token. The
 //! syntax is documented in `docs/description.md` of the workspace.
 #![warn(missing_docs)]
 
 mod codegen;
-mod convert;
 mod crate_path;
 mod expand;
 mod parse;

@@ -1,38 +1,10 @@
 //! Reading the struct and its `#[body(...)]` attribute into the macro's own
-//! input type, keeping the syntax for spans.
+//! input type, keeping the syntax for spans. The entries themselves are read
+//! by `tt-description`, which body files share.
 
-use syn::parse::{Parse, ParseStream};
-use syn::punctuated::Punctuated;
 use syn::spanned::Spanned;
-use syn::{Data, DeriveInput, Fields, Ident, Token};
-
-/// One `key = value` entry of the attribute.
-pub struct AttrEntry {
-    /// The key.
-    pub key: Ident,
-    /// The value, as Rust syntax.
-    pub value: syn::Expr,
-}
-
-impl Parse for AttrEntry {
-    fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
-        // `crate` is a keyword: read it as the key of the crate-path override
-        let key: Ident = if input.peek(Token![crate]) {
-            let token: Token![crate] = input.parse()?;
-            Ident::new(crate::crate_path::KEY, token.span)
-        } else {
-            input.parse()?
-        };
-        input.parse::<Token![=]>().map_err(|e| {
-            syn::Error::new(
-                e.span(),
-                format!("expected `=` after `{key}`: each entry of #[body(...)] is `key = value`, e.g. friction = viscous(mu)"),
-            )
-        })?;
-        let value: syn::Expr = input.parse()?;
-        Ok(AttrEntry { key, value })
-    }
-}
+use syn::{Data, DeriveInput, Fields, Ident};
+pub use tt_description::{attr_entries, AttrEntry};
 
 /// The struct the derive is on: its parameters and its description.
 pub struct BodyInput<'a> {
@@ -47,15 +19,6 @@ pub struct BodyInput<'a> {
     /// The entries of the attribute that describe the body (all but `crate = path`).
     pub entries: Vec<AttrEntry>,
 }
-
-/// The `key = value` entries of a `#[body(...)]` attribute.
-pub fn attr_entries(attr: &syn::Attribute) -> syn::Result<Vec<AttrEntry>> {
-    attr.parse_args_with(Punctuated::<AttrEntry, Token![,]>::parse_terminated)
-        .map(|list| list.into_iter().collect())
-}
-
-/// Names a parameter may not have: they mean something in descriptions.
-const RESERVED: [&str; 8] = ["e1", "e2", "e3", "ez", "x", "y", "theta", "none"];
 
 /// Reads the input, collecting every error.
 pub fn body_input(input: &DeriveInput) -> syn::Result<BodyInput<'_>> {
@@ -105,13 +68,7 @@ pub fn body_input(input: &DeriveInput) -> syn::Result<BodyInput<'_>> {
                     format!("the parameter `{ident}` must be an f64 (SI units)"),
                 ));
             }
-            let name = ident.to_string();
-            if RESERVED.contains(&name.as_str()) {
-                errors.push(syn::Error::new_spanned(
-                    ident,
-                    format!("a parameter may not be called `{name}`: in a description that name means the frame vector or angle {name}"),
-                ));
-            }
+            // the names' rule is checked where the description is derived
             fields.push(ident);
         }
     }

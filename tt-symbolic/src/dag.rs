@@ -202,6 +202,11 @@ impl Dag {
         self.intern(Node::Neg(a))
     }
 
+    /// `1 / sqrt(a)`
+    pub fn inv_sqrt(&mut self, a: NodeId) -> NodeId {
+        self.intern(Node::InvSqrt(a))
+    }
+
     /// `a + b`
     pub fn add(&mut self, a: NodeId, b: NodeId) -> NodeId {
         self.binary(Op::Add, a, b)

@@ -13,7 +13,9 @@
 //! * [`Derivation`]: the equations of motion, the solution, the energy, the Jellett integral;
 //! * [`solve`]: block-triangular exact linear solve;
 //! * [`limit`]: scaling limits such as alpha R = -l, R -> 0;
-//! * [`dag`]: hash-consed expression DAG and the program the macro emits.
+//! * [`dag`]: hash-consed expression DAG and the program the macro emits;
+//! * [`body`]: the whole derivation of a description, which the macro and the body files share;
+//! * [`tape`]: the programs compiled to register instructions, for bodies derived at run time.
 //!
 //! ```
 //! use tt_symbolic::{Description, Derivation};
@@ -31,6 +33,7 @@
 #![warn(missing_docs)]
 
 pub mod aux;
+pub mod body;
 pub mod dag;
 pub mod description;
 pub mod error;
@@ -49,11 +52,13 @@ pub mod reduction;
 pub mod sample;
 pub mod shape;
 pub mod solve;
+pub mod tape;
 pub mod value;
 pub mod var;
 pub mod vector;
 pub mod vector_form;
 
+pub use body::DerivedBody;
 pub use description::{Description, Model, Motion};
 pub use error::Error;
 pub use expr::Expr;

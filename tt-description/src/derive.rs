@@ -1,0 +1,68 @@
+//! Entries to a derived body: the entries' expressions converted for the
+//! engine, the description assembled and derived ([`tt_symbolic::DerivedBody`]),
+//! every error of the engine mapped back to the token it is about.
+
+use crate::convert::{self, Locations};
+use crate::entry::AttrEntry;
+use quote::ToTokens;
+use syn::Ident;
+use tt_symbolic::description::Entry;
+use tt_symbolic::{DerivedBody, Description};
+
+/// All the errors as one (syn's errors carry several).
+pub fn combine(errors: impl IntoIterator<Item = syn::Error>) -> Option<syn::Error> {
+    errors.into_iter().reduce(|mut a, b| {
+        a.combine(b);
+        a
+    })
+}
+
+/// The engine's errors at the tokens they are about; those about the whole
+/// description at `whole`.
+fn to_syn(errors: &[tt_symbolic::Error], locs: &Locations, whole: &dyn ToTokens) -> syn::Error {
+    combine(
+        errors
+            .iter()
+            .map(|err| match err.loc.and_then(|l| locs.tokens(l)) {
+                Some(tokens) => syn::Error::new_spanned(tokens, &err.message),
+                None => syn::Error::new_spanned(whole, &err.message),
+            }),
+    )
+    .unwrap_or_else(|| syn::Error::new_spanned(whole, "invalid description"))
+}
+
+/// Derives the body `name` with the parameters `params` from `entries`, the
+/// one path of both the derive and body files. `whole` is what errors about
+/// the description as a whole point at.
+pub fn derive(
+    name: &str,
+    params: &[&Ident],
+    entries: &[AttrEntry],
+    whole: &dyn ToTokens,
+) -> syn::Result<DerivedBody> {
+    let mut errors: Vec<syn::Error> = params
+        .iter()
+        .filter_map(|p| crate::reserved_name(p))
+        .collect();
+    let mut locs = Locations::default();
+    let whole_loc = locs.add(whole);
+    let mut converted = Vec::new();
+    for entry in entries {
+        let key_loc = locs.add(&entry.key);
+        match convert::expr(&entry.value, &mut locs) {
+            Ok(value) => converted.push(Entry {
+                key: entry.key.to_string(),
+                key_loc,
+                value,
+            }),
+            Err(e) => errors.push(e),
+        }
+    }
+    if let Some(e) = combine(errors) {
+        return Err(e);
+    }
+    let params: Vec<String> = params.iter().map(|f| f.to_string()).collect();
+    let description = Description::from_entries(name, params, converted, whole_loc)
+        .map_err(|errs| to_syn(&errs, &locs, whole))?;
+    DerivedBody::derive(description).map_err(|errs| to_syn(&errs, &locs, whole))
+}

@@ -1,0 +1,57 @@
+//! The entries of a description, `key = value` with a Rust expression as the
+//! value, and the rule on the names of parameters.
+
+use syn::parse::{Parse, ParseStream};
+use syn::punctuated::Punctuated;
+use syn::{Ident, Token};
+
+/// The key of the derive's crate-path override, `#[body(crate = path)]`.
+pub const CRATE_KEY: &str = "crate";
+
+/// One `key = value` entry of a description.
+pub struct AttrEntry {
+    /// The key.
+    pub key: Ident,
+    /// The value, as Rust syntax.
+    pub value: syn::Expr,
+}
+
+impl Parse for AttrEntry {
+    fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
+        // `crate` is a keyword: read it as the key of the crate-path override
+        let key: Ident = if input.peek(Token![crate]) {
+            let token: Token![crate] = input.parse()?;
+            Ident::new(CRATE_KEY, token.span)
+        } else {
+            input.parse()?
+        };
+        input.parse::<Token![=]>().map_err(|e| {
+            syn::Error::new(
+                e.span(),
+                format!("expected `=` after `{key}`: each entry of a description is `key = value`, e.g. friction = viscous(mu)"),
+            )
+        })?;
+        let value: syn::Expr = input.parse()?;
+        Ok(AttrEntry { key, value })
+    }
+}
+
+/// The `key = value` entries of a `#[body(...)]` attribute.
+pub fn attr_entries(attr: &syn::Attribute) -> syn::Result<Vec<AttrEntry>> {
+    attr.parse_args_with(Punctuated::<AttrEntry, Token![,]>::parse_terminated)
+        .map(|list| list.into_iter().collect())
+}
+
+/// Names a parameter may not have: they mean something in descriptions.
+pub const RESERVED: [&str; 8] = ["e1", "e2", "e3", "ez", "x", "y", "theta", "none"];
+
+/// The error for a parameter named like a frame vector or angle, if `name` is one.
+pub fn reserved_name(name: &Ident) -> Option<syn::Error> {
+    let text = name.to_string();
+    RESERVED.contains(&text.as_str()).then(|| {
+        syn::Error::new_spanned(
+            name,
+            format!("a parameter may not be called `{text}`: in a description that name means the frame vector or angle {text}"),
+        )
+    })
+}

@@ -1,0 +1,310 @@
+//! An interpreter for the straight-line programs of [`crate::dag`]: a
+//! program's live nodes compiled to a flat tape of register instructions, for
+//! bodies derived at run time (a body file) where the macro would emit Rust.
+//!
+//! Compiling binds the parameters: every node of the parameters alone is
+//! computed once, at compile time, into a constant register (the work a
+//! prepared body stores), so each evaluation runs only the instructions that
+//! depend on the state. The instructions do the same `f64` operations as the
+//! Rust the macro emits for the program (`sin_cos` of theta, `1.0 / x.sqrt()`
+//! for an inverse root, `1.0 / p` for a parameter's reciprocal), in the same
+//! order, so an interpreted body computes what its compiled twin computes.
+//!
+//! ```
+//! use std::collections::HashMap;
+//! use tt_symbolic::dag::{Dag, Program};
+//! use tt_symbolic::tape::Tape;
+//! use tt_symbolic::{Coord, Poly, Var};
+//! // p = R * nu_x - 3
+//! let p = &(&Poly::param("R") * &Poly::var(Var::State(Coord::NuX))) - &Poly::int(3);
+//! let mut dag = Dag::default();
+//! let id = dag.poly(&p, &HashMap::new());
+//! let program = Program { dag, outputs: vec![("p".into(), id)] };
+//! let state = [Var::Theta, Var::State(Coord::NuX)];
+//! let tape = Tape::compile(&program, &["p"], &state, &|name| (name == "R").then_some(2.0)).unwrap();
+//! let mut out = [0.0];
+//! tape.eval(&[0.1, 5.0], &mut out);
+//! assert_eq!(out[0], 7.0);
+//! ```
+
+use crate::dag::{Node, NodeId, Op, Program};
+use crate::var::Var;
+use std::cell::RefCell;
+
+/// One instruction: `regs[dst] = regs[a] op regs[b]`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Ins {
+    op: Code,
+    dst: u32,
+    a: u32,
+    b: u32,
+}
+
+/// The operation of an instruction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Code {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Neg,
+    InvSqrt,
+}
+
+/// Where the value of an input register comes from at each evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Source {
+    /// The state's coordinate `i`.
+    State(usize),
+    /// `sin(theta)`, theta being state coordinate `i`.
+    Sin(usize),
+    /// `cos(theta)`, theta being state coordinate `i`.
+    Cos(usize),
+}
+
+/// A compiled program: instructions over a register file whose constant part
+/// (numbers, parameters and everything computed from them alone) is filled
+/// once.
+#[derive(Debug, Clone)]
+pub struct Tape {
+    code: Vec<Ins>,
+    /// Registers read from the state at each evaluation.
+    inputs: Vec<(u32, Source)>,
+    /// The register of each output.
+    outputs: Vec<u32>,
+    /// The register file: constants filled, the rest scratch.
+    regs: RefCell<Vec<f64>>,
+}
+
+/// Why a program cannot be compiled.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum TapeError {
+    /// An output the program does not have.
+    NoOutput(String),
+    /// A parameter without a value.
+    NoParameter(String),
+    /// An input that is neither a parameter nor one of the state's coordinates.
+    NotAnInput(String),
+}
+
+impl std::fmt::Display for TapeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TapeError::NoOutput(n) => write!(f, "the program has no output `{n}`"),
+            TapeError::NoParameter(n) => write!(f, "the parameter `{n}` has no value"),
+            TapeError::NotAnInput(v) => write!(f, "`{v}` is not an input of the state"),
+        }
+    }
+}
+
+impl std::error::Error for TapeError {}
+
+fn apply(op: Code, x: f64, y: f64) -> f64 {
+    match op {
+        Code::Add => x + y,
+        Code::Sub => x - y,
+        Code::Mul => x * y,
+        Code::Div => x / y,
+        Code::Neg => -x,
+        Code::InvSqrt => 1.0 / x.sqrt(),
+    }
+}
+
+impl Tape {
+    /// Compiles the outputs `names` of `program` for a state whose
+    /// coordinates are `state` (`Var::Theta` for theta, whose sine and cosine
+    /// the program reads; `Var::State` or `Var::Vector` for the others), with
+    /// the parameters' values from `param`.
+    pub fn compile(
+        program: &Program,
+        names: &[&str],
+        state: &[Var],
+        param: &dyn Fn(&str) -> Option<f64>,
+    ) -> Result<Tape, TapeError> {
+        let roots: Vec<NodeId> = names
+            .iter()
+            .map(|n| {
+                program
+                    .output(n)
+                    .ok_or_else(|| TapeError::NoOutput(n.to_string()))
+            })
+            .collect::<Result<_, _>>()?;
+        let live = program.live_from(&roots);
+        let only = program.parameter_only();
+        let nodes = program.dag.nodes();
+        let mut reg: Vec<u32> = vec![u32::MAX; nodes.len()];
+        let mut regs: Vec<f64> = Vec::new();
+        let mut code = Vec::new();
+        let mut inputs = Vec::new();
+        let theta = state.iter().position(|v| *v == Var::Theta);
+        for (k, node) in nodes.iter().enumerate() {
+            if !live[k] {
+                continue;
+            }
+            let r = regs.len() as u32;
+            reg[k] = r;
+            let value = |id: NodeId, regs: &[f64]| regs[reg[id] as usize];
+            let constant = match node {
+                Node::Const(bits) => Some(f64::from_bits(*bits)),
+                Node::Input(Var::Param(name)) => {
+                    Some(param(name).ok_or_else(|| TapeError::NoParameter(name.to_string()))?)
+                }
+                Node::Input(Var::Reciprocal(name)) => Some(
+                    1.0 / param(name).ok_or_else(|| TapeError::NoParameter(name.to_string()))?,
+                ),
+                Node::Input(v) => {
+                    let source = match v {
+                        Var::Sin | Var::Cos | Var::Theta => {
+                            let i = theta.ok_or_else(|| TapeError::NotAnInput(v.to_string()))?;
+                            match v {
+                                Var::Sin => Source::Sin(i),
+                                Var::Cos => Source::Cos(i),
+                                _ => Source::State(i),
+                            }
+                        }
+                        other => Source::State(
+                            state
+                                .iter()
+                                .position(|s| s == other)
+                                .ok_or_else(|| TapeError::NotAnInput(other.to_string()))?,
+                        ),
+                    };
+                    inputs.push((r, source));
+                    None
+                }
+                Node::Binary(op, a, b) => {
+                    let op = match op {
+                        Op::Add => Code::Add,
+                        Op::Sub => Code::Sub,
+                        Op::Mul => Code::Mul,
+                        Op::Div => Code::Div,
+                    };
+                    if only[k] {
+                        Some(apply(op, value(*a, &regs), value(*b, &regs)))
+                    } else {
+                        code.push(Ins {
+                            op,
+                            dst: r,
+                            a: reg[*a],
+                            b: reg[*b],
+                        });
+                        None
+                    }
+                }
+                Node::Neg(a) | Node::InvSqrt(a) => {
+                    let op = if matches!(node, Node::Neg(_)) {
+                        Code::Neg
+                    } else {
+                        Code::InvSqrt
+                    };
+                    if only[k] {
+                        Some(apply(op, value(*a, &regs), 0.0))
+                    } else {
+                        code.push(Ins {
+                            op,
+                            dst: r,
+                            a: reg[*a],
+                            b: reg[*a],
+                        });
+                        None
+                    }
+                }
+            };
+            regs.push(constant.unwrap_or(0.0));
+        }
+        Ok(Tape {
+            code,
+            inputs,
+            outputs: roots.iter().map(|&id| reg[id]).collect(),
+            regs: RefCell::new(regs),
+        })
+    }
+
+    /// The number of outputs.
+    pub fn len(&self) -> usize {
+        self.outputs.len()
+    }
+
+    /// Whether the tape has no outputs.
+    pub fn is_empty(&self) -> bool {
+        self.outputs.is_empty()
+    }
+
+    /// The number of instructions run at each evaluation.
+    pub fn instructions(&self) -> usize {
+        self.code.len()
+    }
+
+    /// Evaluates the outputs at the state `y` into `out` (one value per
+    /// output, in the order compiled). No allocation.
+    ///
+    /// # Panics
+    ///
+    /// If `y` is shorter than the state compiled for or `out` shorter than
+    /// the outputs.
+    pub fn eval(&self, y: &[f64], out: &mut [f64]) {
+        let mut regs = self.regs.borrow_mut();
+        let regs = regs.as_mut_slice();
+        let mut sin_cos = None;
+        for &(r, source) in &self.inputs {
+            regs[r as usize] = match source {
+                Source::State(i) => y[i],
+                Source::Sin(i) => sin_cos.get_or_insert_with(|| y[i].sin_cos()).0,
+                Source::Cos(i) => sin_cos.get_or_insert_with(|| y[i].sin_cos()).1,
+            };
+        }
+        for ins in &self.code {
+            let x = regs[ins.a as usize];
+            let y = regs[ins.b as usize];
+            regs[ins.dst as usize] = apply(ins.op, x, y);
+        }
+        for (o, &r) in out.iter_mut().zip(&self.outputs) {
+            *o = regs[r as usize];
+        }
+    }
+
+    /// The single output's value at `y` (the first output's, if there are several).
+    pub fn eval_one(&self, y: &[f64]) -> f64 {
+        let mut out = [0.0];
+        self.eval(y, &mut out);
+        out[0]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dag::Dag;
+    use crate::{Coord, Poly};
+    use std::collections::HashMap;
+
+    #[test]
+    fn tape_agrees_with_the_dag() {
+        let (r, nu) = (Poly::param("R"), Poly::var(Var::State(Coord::NuX)));
+        let (s, c) = (Poly::var(Var::Sin), Poly::var(Var::Cos));
+        let p = &(&(&r * &nu) * &s) - &(&(&c * &c) * &r);
+        let mut dag = Dag::default();
+        let id = dag.poly(&p, &HashMap::new());
+        let inv = dag.inv_sqrt(id);
+        let program = Program {
+            dag,
+            outputs: vec![("p".into(), id), ("q".into(), inv)],
+        };
+        let state = [Var::Theta, Var::State(Coord::NuX)];
+        let tape = Tape::compile(&program, &["p", "q"], &state, &|_| Some(0.7)).unwrap();
+        let y = [0.3, -2.0];
+        let env = |v: &Var| match v {
+            Var::Param(_) => 0.7,
+            Var::Sin => y[0].sin(),
+            Var::Cos => y[0].cos(),
+            Var::State(_) => y[1],
+            _ => f64::NAN,
+        };
+        let mut out = [0.0; 2];
+        tape.eval(&y, &mut out);
+        assert_eq!(out[0], program.dag.eval(id, &env));
+        assert_eq!(out[1], program.dag.eval(inv, &env));
+        assert!(Tape::compile(&program, &["z"], &state, &|_| Some(1.0)).is_err());
+        assert!(Tape::compile(&program, &["p"], &state, &|_| None).is_err());
+    }
+}
