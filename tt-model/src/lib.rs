@@ -15,6 +15,9 @@
 //! assert_eq!(TippeTop::STATE.len(), 6);
 //! ```
 //!
+//! [`interpreted`] holds bodies derived at run time (body files), their
+//! equations evaluated by the engine's interpreter.
+//!
 //! [`simulate`] integrates either form of a body's equations from a typed
 //! [`EulerState`] (or a slice). Features: `serde` (on by default) derives
 //! `serde::Serialize` for the states and what a run gives; `nalgebra` adds
@@ -26,6 +29,7 @@ extern crate self as tt_model;
 pub mod analysis;
 mod bodies;
 mod body;
+pub mod interpreted;
 pub mod limit;
 pub mod simulate;
 mod state;

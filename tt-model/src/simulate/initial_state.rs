@@ -115,17 +115,25 @@ impl InitialState for &Vec<f64> {
 /// theta_dot, phi_dot, omega3`); an error if a coordinate that `B`'s state
 /// does not have is not 0.
 pub(crate) fn body_coordinates<B: ContactBody>(state: &EulerState) -> Result<Vec<f64>, InputError> {
+    coordinates(B::STATE, state)
+}
+
+/// `state` in the coordinates `names` (see [`body_coordinates`]).
+pub(crate) fn coordinates(
+    names: &'static [&'static str],
+    state: &EulerState,
+) -> Result<Vec<f64>, InputError> {
     let euler = state.to_array();
     for (name, value) in EULER_NAMES.iter().zip(euler) {
-        if value != 0.0 && !B::STATE.contains(name) {
+        if value != 0.0 && !names.contains(name) {
             return Err(InputError::NotInState {
                 name,
                 value,
-                state: B::STATE,
+                state: names,
             });
         }
     }
-    Ok(B::STATE
+    Ok(names
         .iter()
         .map(|name| {
             EULER_NAMES

@@ -30,7 +30,7 @@ mod dense;
 mod domain;
 mod dynamics;
 mod euler;
-mod initial_state;
+pub(crate) mod initial_state;
 mod initial_step;
 mod monitors;
 mod observer;
