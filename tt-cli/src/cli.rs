@@ -114,16 +114,22 @@ pub enum Command {
 #[derive(Debug, Clone, Args)]
 pub struct DescribeArgs {
     /// The body.
-    #[arg(long, value_enum)]
-    pub body: BodyName,
+    #[arg(long, value_enum, required_unless_present = "body_file")]
+    pub body: Option<BodyName>,
+    /// A body described in a file instead (docs/body-files.md).
+    #[arg(long, value_name = "PATH", conflicts_with = "body")]
+    pub body_file: Option<PathBuf>,
 }
 
 /// The arguments of `tt equations`.
 #[derive(Debug, Clone, Args)]
 pub struct EquationsArgs {
     /// The body.
-    #[arg(long, value_enum)]
-    pub body: BodyName,
+    #[arg(long, value_enum, required_unless_present = "body_file")]
+    pub body: Option<BodyName>,
+    /// A body described in a file instead (docs/body-files.md).
+    #[arg(long, value_name = "PATH", conflicts_with = "body")]
+    pub body_file: Option<PathBuf>,
     /// How to write the equations.
     #[arg(long, value_enum, default_value_t = EquationFormat::Text)]
     pub format: EquationFormat,
@@ -208,6 +214,10 @@ pub struct SimulateArgs {
     /// The body.
     #[arg(long, value_enum, default_value = "tippe-top")]
     pub body: BodyName,
+    /// A body described in a file instead of --body (docs/body-files.md): derived
+    /// when the command starts, its defaults those of the file's parameters.
+    #[arg(long, value_name = "PATH", conflicts_with = "body")]
+    pub body_file: Option<PathBuf>,
     /// A parameter, KEY=VALUE (repeatable; `tt describe --body NAME` lists
     /// each body's parameters with their defaults and units).
     #[arg(long = "param", value_name = "KEY=VALUE", value_parser = parse_key_value)]
@@ -313,6 +323,10 @@ pub struct EvalArgs {
     /// The body of lines that do not name one with a "body" key.
     #[arg(long, value_enum)]
     pub body: Option<BodyName>,
+    /// A body described in a file instead (docs/body-files.md): the lines'
+    /// "body" may only name it, by the file's stem.
+    #[arg(long, value_name = "PATH", conflicts_with = "body")]
+    pub body_file: Option<PathBuf>,
 }
 
 #[cfg(test)]

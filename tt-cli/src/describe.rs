@@ -57,7 +57,7 @@ fn describe_body<B: ContactBody>(body: BodyName) -> String {
     let mut lines = vec![format!("{}: {}", body.name(), summary(body))];
     lines.push(String::new());
     lines.push("parameters (--param KEY=VALUE; the default, the unit):".into());
-    let defaults = values(B::PARAMETERS, &[], "param", body, &|name, given| {
+    let defaults = values(B::PARAMETERS, &[], "param", body.name(), &|name, given| {
         default_parameter(body, name, given)
     })
     .unwrap_or_default();
@@ -71,7 +71,7 @@ fn describe_body<B: ContactBody>(body: BodyName) -> String {
         lines.push(format!("  {name:width$}  {default:12}  {}", unit(name)));
     }
     lines.push(String::new());
-    let initial = values(B::STATE, &[], "init", body, &|name, given| {
+    let initial = values(B::STATE, &[], "init", body.name(), &|name, given| {
         Some(default_initial(body, name, given))
     })
     .unwrap_or_default();

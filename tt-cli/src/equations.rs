@@ -66,12 +66,14 @@ pub fn vector_texts(body: BodyName) -> Option<(&'static str, &'static str)> {
 
 /// `tt equations`: the text to print, or why there is none.
 pub fn equations(args: &EquationsArgs) -> Result<&'static str, String> {
+    // clap requires --body where there is no --body-file (crate::body_file)
+    let body = args.body.unwrap_or(BodyName::TippeTop);
     let (text, latex) = match args.form {
-        FormName::Euler => texts(args.body),
-        FormName::Vector => vector_texts(args.body).ok_or_else(|| {
+        FormName::Euler => texts(body),
+        FormName::Vector => vector_texts(body).ok_or_else(|| {
             format!(
                 "the {} has no vector form (a planar body); use --form euler",
-                args.body.name()
+                body.name()
             )
         })?,
     };

@@ -126,7 +126,7 @@ pub fn tippe_top(params: &[(String, f64)]) -> Result<TippeTop, FigureError> {
         TippeTop::PARAMETERS,
         params,
         "param",
-        body,
+        body.name(),
         &|name, given| default_parameter(body, name, given),
     )
     .map_err(|e| FigureError::Usage(e.to_string()))?;

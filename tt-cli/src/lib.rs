@@ -2,13 +2,14 @@
 //! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
 //! integration command ([`simulate`], with its [`output`] files and [`plot`]),
 //! the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
-//! sharing [`figures`]), the table of known bodies ([`bodies`]) and their descriptions ([`describe`]) and derived equations ([`equations`]), the check of
+//! sharing [`figures`]), the table of known bodies ([`bodies`]) and bodies described in files ([`body_file`]) and their descriptions ([`describe`]) and derived equations ([`equations`]), the check of
 //! `tt eval`'s answer format ([`transcript`]) and the files written whole or
 //! not at all ([`atomic_file`]). The binary only parses the
 //! arguments and calls [`run`].
 
 pub mod atomic_file;
 pub mod bodies;
+pub mod body_file;
 pub mod cli;
 pub mod describe;
 pub mod equations;
@@ -32,7 +33,30 @@ pub fn run(cli: Cli) -> ExitCode {
     match cli.command {
         Command::Eval(args) => run_eval(&args),
         Command::Bodies => print(&describe::bodies()),
-        Command::Describe(args) => print(&describe::describe(args.body)),
+        Command::Describe(args) => match (&args.body_file, args.body) {
+            (Some(path), _) => match body_file::load(path) {
+                Ok(file) => print(&body_file::describe(&file, path).unwrap_or_default()),
+                Err(diagnostic) => body_file::refuse(&diagnostic),
+            },
+            (None, Some(body)) => print(&describe::describe(body)),
+            (None, None) => ExitCode::from(2),
+        },
+        Command::Equations(args) if args.body_file.is_some() => {
+            let path = args
+                .body_file
+                .as_deref()
+                .unwrap_or(std::path::Path::new(""));
+            match body_file::load(path) {
+                Ok(file) => match body_file::equations(&file, &args) {
+                    Ok(text) => print(&text),
+                    Err(message) => {
+                        let _ = writeln!(io::stderr(), "tt equations: {message}");
+                        ExitCode::from(2)
+                    }
+                },
+                Err(diagnostic) => body_file::refuse(&diagnostic),
+            }
+        }
         Command::Equations(args) => match equations::equations(&args) {
             Ok(text) => print(text),
             Err(message) => {
@@ -55,7 +79,19 @@ pub fn run(cli: Cli) -> ExitCode {
 fn run_eval(args: &EvalArgs) -> ExitCode {
     let input = io::stdin().lock();
     let output = io::stdout().lock();
-    match eval::eval_stream_with(args.body, input, output, eval::Flush::for_stdout()) {
+    let result = match &args.body_file {
+        Some(path) => match body_file::load(path) {
+            Ok(file) => eval::eval_stream_with(
+                Some(body_file::FileBody::new(file)),
+                input,
+                output,
+                eval::Flush::for_stdout(),
+            ),
+            Err(diagnostic) => return body_file::refuse(&diagnostic),
+        },
+        None => eval::eval_stream_with(args.body, input, output, eval::Flush::for_stdout()),
+    };
+    match result {
         Ok(summary) => ExitCode::from(summary.exit_code()),
         Err(error) => {
             // Not eprintln!, which panics if stderr is gone.

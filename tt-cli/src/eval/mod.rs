@@ -53,7 +53,7 @@ use std::io::{self, BufRead, Write};
 
 pub use answer::{answer, output_object};
 pub use lines::MAX_LINE_BYTES;
-pub use request::{parse_fields, parse_line, parse_request, Request};
+pub use request::{parse_fields, parse_line, parse_request, parse_values, Request};
 pub use writer::Flush;
 
 use lines::{Line, LineReader};

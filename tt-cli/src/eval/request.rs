@@ -69,6 +69,19 @@ pub fn parse_fields<B: ContactBody>(request: &Request) -> Result<(B, Vec<f64>), 
     Ok((body, state))
 }
 
+/// The parameter values and the state vector that `request` gives for a body
+/// with the parameters `params` and the state `state` (a body known only at
+/// run time: a body file).
+pub fn parse_values(
+    request: &Request,
+    params: &[&str],
+    state: &[&str],
+) -> Result<(Vec<f64>, Vec<f64>), String> {
+    let parameters = values("params", &request.params, params)?;
+    let state = values("state", &request.state, state)?;
+    Ok((parameters, state))
+}
+
 /// The members of the JSON object `text`; `None` if `text` is another kind of
 /// JSON value.
 fn object(text: &str) -> Option<Result<Fields, String>> {

@@ -64,8 +64,17 @@ pub(crate) fn default_initial(body: BodyName, name: &str, given: &dyn Fn(&str) -
         (BodyName::SpinningEgg, "omega3") => given("phi_dot") * given("theta").cos(),
         (BodyName::EulerDisk | BodyName::EulerDiskGliding, "theta") => 1.0,
         (BodyName::EulerDisk | BodyName::EulerDiskGliding, "omega3") => 20.0,
-        (_, "theta") => 0.1,
-        (_, "omega3") => 155.0,
+        _ => generic_initial(name),
+    }
+}
+
+/// The default initial value of a state coordinate of a body without
+/// defaults of its own (a body file's): the paper's tippe top's, theta = 0.1
+/// and omega3 = 155 rad/s, everything else 0.
+pub(crate) fn generic_initial(name: &str) -> f64 {
+    match name {
+        "theta" => 0.1,
+        "omega3" => 155.0,
         _ => 0.0,
     }
 }
@@ -80,13 +89,12 @@ pub(crate) fn values(
     names: &'static [&'static str],
     given: &[(String, f64)],
     what: &str,
-    body: BodyName,
+    body: &str,
     default: Default<'_>,
 ) -> Result<Vec<(&'static str, f64)>, SimulateError> {
     if let Some((key, _)) = given.iter().find(|(key, _)| !names.contains(&key.as_str())) {
         return Err(SimulateError::Usage(format!(
-            "unknown {what} key {key:?} for {}; expected one of {}",
-            body.name(),
+            "unknown {what} key {key:?} for {body}; expected one of {}",
             names.join(", ")
         )));
     }
@@ -110,8 +118,7 @@ pub(crate) fn values(
                 .or_else(|| default(name, &lookup))
                 .ok_or_else(|| {
                     SimulateError::Usage(format!(
-                        "{what} {name} has no default for {}; pass --{what} {name}=VALUE",
-                        body.name()
+                        "{what} {name} has no default for {body}; pass --{what} {name}=VALUE"
                     ))
                 })?;
             Ok((*name, value))
@@ -133,7 +140,7 @@ mod tests {
             TippeTop::PARAMETERS,
             &[],
             "param",
-            BodyName::TippeTop,
+            BodyName::TippeTop.name(),
             &|n, g| default_parameter(BodyName::TippeTop, n, g),
         )
         .unwrap();
@@ -154,7 +161,7 @@ mod tests {
             TippeTop::PARAMETERS,
             &given,
             "param",
-            BodyName::TippeTop,
+            BodyName::TippeTop.name(),
             &|n, g| default_parameter(BodyName::TippeTop, n, g),
         )
         .unwrap();
@@ -169,7 +176,7 @@ mod tests {
             TippeTop::PARAMETERS,
             &given,
             "param",
-            BodyName::TippeTop,
+            BodyName::TippeTop.name(),
             &|n, g| default_parameter(BodyName::TippeTop, n, g),
         )
         .unwrap_err();
@@ -195,7 +202,7 @@ mod tests {
                 BodyName::EulerDisk => EulerDisk::PARAMETERS,
                 BodyName::EulerDiskGliding => EulerDiskGliding::PARAMETERS,
             };
-            let parameters = values(names, &[], "param", body, &|n, g| {
+            let parameters = values(names, &[], "param", body.name(), &|n, g| {
                 default_parameter(body, n, g)
             })
             .unwrap();

@@ -6,6 +6,7 @@
 //! was computed is written ([`signals`]).
 
 pub(crate) mod defaults;
+mod file;
 mod progress;
 pub mod signals;
 pub mod sink;
@@ -51,13 +52,15 @@ pub enum SimulateError {
     Usage(String),
     /// An output cannot be created (exit status 1).
     Io(String),
+    /// A body file that cannot be used: its diagnostic, rendered (exit status 2).
+    BodyFile(String),
 }
 
 impl SimulateError {
     /// The exit status.
     pub fn exit_code(&self) -> u8 {
         match self {
-            SimulateError::Usage(_) => 2,
+            SimulateError::Usage(_) | SimulateError::BodyFile(_) => 2,
             SimulateError::Io(_) => 1,
         }
     }
@@ -66,7 +69,9 @@ impl SimulateError {
 impl fmt::Display for SimulateError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SimulateError::Usage(message) | SimulateError::Io(message) => f.write_str(message),
+            SimulateError::Usage(message)
+            | SimulateError::Io(message)
+            | SimulateError::BodyFile(message) => f.write_str(message),
         }
     }
 }
@@ -91,6 +96,10 @@ pub fn run_simulate(args: &SimulateArgs) -> ExitCode {
     let interrupted = || signals::received().is_some();
     let simulation = match simulate_interruptible(args, &interrupted) {
         Ok(simulation) => simulation,
+        Err(SimulateError::BodyFile(diagnostic)) => {
+            let _ = write!(io::stderr(), "{diagnostic}");
+            return ExitCode::from(2);
+        }
         Err(error) => {
             // Not eprintln!, which panics if stderr is gone.
             let _ = writeln!(io::stderr(), "tt simulate: {error}");
@@ -254,11 +263,15 @@ pub fn simulate_interruptible(
     let mut context = Context {
         outputs: &mut outputs,
         interrupted,
-        body: args.body,
+        body: args.body.name(),
         planar: false,
         data: None,
     };
     let mut simulation = match args.body {
+        _ if args.body_file.is_some() => {
+            let path = args.body_file.as_deref().unwrap_or(Path::new(""));
+            file::simulate_file(args, path, &mut context)?
+        }
         BodyName::TippeTop => simulate_body(args, vector_runner::<TippeTop>(args), &mut context)?,
         BodyName::GlidingHst => {
             simulate_body(args, vector_runner::<GlidingHst>(args), &mut context)?
@@ -346,11 +359,11 @@ fn finish_outputs(
 }
 
 /// What a run needs besides the body: where its samples go.
-struct Context<'a> {
+pub(crate) struct Context<'a> {
     outputs: &'a mut Outputs,
     interrupted: &'a dyn Fn() -> bool,
-    /// The body (for the plot's panels).
-    body: BodyName,
+    /// The body's name (for the plot's panels).
+    body: &'static str,
     /// Whether the body is planar (no phi_dot, omega3, nu_y).
     planar: bool,
     /// The data writer after the run, with its first error.
@@ -358,7 +371,7 @@ struct Context<'a> {
 }
 
 /// What a run gives the command.
-struct Ran {
+pub(crate) struct Ran {
     outcome: Outcome,
     plot: Vec<Sample>,
 }
@@ -386,12 +399,13 @@ fn vector_runner<B: VectorForm>(args: &SimulateArgs) -> Option<Runner<B>> {
 }
 
 /// The names of the Euler coordinates.
-const EULER_NAMES: [&str; 6] = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
+pub(crate) const EULER_NAMES: [&str; 6] =
+    ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
 
 /// Runs `model` from `y0` (its own coordinates) with the samples going to
 /// the context's outputs; `initial_euler` is the initial state as given
 /// (slot, value) where the model's coordinates are not the Euler coordinates.
-fn run_form<D: Dynamics>(
+pub(crate) fn run_form<D: Dynamics>(
     model: &D,
     y0: &[f64],
     initial_euler: Vec<(usize, f64)>,
@@ -413,7 +427,7 @@ fn run_form<D: Dynamics>(
             .collect(),
     };
     context.outputs.choose_panels(&Offer {
-        body: context.body.name().to_string(),
+        body: context.body.to_string(),
         planar: context.planar,
         jellett: model.jellett(y0).is_some(),
         quantities: layout.quantities.clone(),
@@ -443,12 +457,16 @@ fn simulate_body<B: ContactBody>(
         B::PARAMETERS,
         &args.params,
         "param",
-        args.body,
+        args.body.name(),
         &|name, given| default_parameter(args.body, name, given),
     )?;
-    let initial = values(B::STATE, &args.init, "init", args.body, &|name, given| {
-        Some(default_initial(args.body, name, given))
-    })?;
+    let initial = values(
+        B::STATE,
+        &args.init,
+        "init",
+        args.body.name(),
+        &|name, given| Some(default_initial(args.body, name, given)),
+    )?;
     let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
     let body = B::from_parameters(&numbers)
         .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
