@@ -68,6 +68,28 @@ impl BodyName {
     }
 }
 
+impl BodyName {
+    /// The default parameters of the body (those of `tt simulate`), in the
+    /// order of its `ContactBody::PARAMETERS`.
+    pub fn default_parameters(self) -> Vec<(&'static str, f64)> {
+        use crate::simulate::defaults::{default_parameter, values};
+        use tt_model::ContactBody;
+        let names = match self {
+            BodyName::TippeTop => TippeTop::PARAMETERS,
+            BodyName::GlidingHst => GlidingHst::PARAMETERS,
+            BodyName::EccentricCylinder => EccentricCylinder::PARAMETERS,
+            BodyName::RollingTippeTop => RollingTippeTop::PARAMETERS,
+            BodyName::SpinningEgg => SpinningEgg::PARAMETERS,
+            BodyName::EulerDisk => EulerDisk::PARAMETERS,
+            BodyName::EulerDiskGliding => EulerDiskGliding::PARAMETERS,
+        };
+        values(names, &[], "param", self.name(), &|name, given| {
+            default_parameter(self, name, given)
+        })
+        .unwrap_or_default()
+    }
+}
+
 impl BodySet for BodyName {
     fn names() -> &'static [&'static str] {
         &[
