@@ -292,7 +292,7 @@ mod tests {
         };
         let state = [Var::Theta, Var::State(Coord::NuX)];
         let tape = Tape::compile(&program, &["p", "q"], &state, &|_| Some(0.7)).unwrap();
-        let y: [f64; 2] = [0.3, -2.0];
+        let y: [f64; 2] = [0.3, 5.0]; // p > 0: its inverse root is real
         let env = |v: &Var| match v {
             Var::Param(_) => 0.7,
             Var::Sin => y[0].sin(),
