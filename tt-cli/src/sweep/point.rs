@@ -45,7 +45,7 @@ pub fn point(plan: &Plan, index: usize) -> Result<Point, String> {
     }
     let defaults = |name: &str, given: &dyn Fn(&str) -> f64| default_parameter(body, name, given);
     let mut parameters =
-        values(param_names, &params, "param", body, &defaults).map_err(|e| e.to_string())?;
+        values(param_names, &params, "param", body.name(), &defaults).map_err(|e| e.to_string())?;
     if let Some(gamma) = gamma {
         // I3 as resolved (given or default); I1 follows it
         let i3 = parameters
@@ -53,10 +53,10 @@ pub fn point(plan: &Plan, index: usize) -> Result<Point, String> {
             .find(|(n, _)| *n == "I3")
             .map_or(f64::NAN, |(_, v)| *v);
         params.push(("I1".to_string(), gamma * i3));
-        parameters =
-            values(param_names, &params, "param", body, &defaults).map_err(|e| e.to_string())?;
+        parameters = values(param_names, &params, "param", body.name(), &defaults)
+            .map_err(|e| e.to_string())?;
     }
-    let initial = values(state_names, &init, "init", body, &|name, given| {
+    let initial = values(state_names, &init, "init", body.name(), &|name, given| {
         Some(default_initial(body, name, given))
     })
     .map_err(|e| e.to_string())?;

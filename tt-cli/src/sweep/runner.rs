@@ -13,7 +13,7 @@ use std::sync::mpsc;
 use std::sync::{Condvar, Mutex};
 
 use tt_model::simulate::{
-    simulate_streaming, Dynamics, EulerForm, InputError, Method, Observer, Options, Outcome,
+    simulate_streaming, Dynamics, EulerEquations, InputError, Method, Observer, Options, Outcome,
     VectorEquations,
 };
 use tt_model::{
@@ -101,7 +101,7 @@ fn run_body<B: VectorForm>(point: &Point, options: &Options, euler: bool) -> Ran
 /// The Euler form.
 fn run_euler<B: ContactBody>(point: &Point, options: &Options) -> Ran {
     let body = build::<B>(point)?;
-    integrate(&EulerForm::new(body), &point.initial_values(), options)
+    integrate(&EulerEquations::new(body), &point.initial_values(), options)
 }
 
 /// The body of `point`'s parameters.
