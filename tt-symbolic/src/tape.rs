@@ -7,8 +7,11 @@
 //! prepared body stores), so each evaluation runs only the instructions that
 //! depend on the state. The instructions do the same `f64` operations as the
 //! Rust the macro emits for the program (`sin_cos` of theta, `1.0 / x.sqrt()`
-//! for an inverse root, `1.0 / p` for a parameter's reciprocal), in the same
-//! order, so an interpreted body computes what its compiled twin computes.
+//! for an inverse root, `1.0 / p` for a parameter's reciprocal) on the same
+//! operands, so an interpreted body computes what its compiled twin computes,
+//! bit for bit; they are only reordered (by level, then grouped by operation,
+//! see `schedule`) so that evaluating dispatches once per run of one
+//! operation.
 //!
 //! ```
 //! use std::collections::HashMap;
@@ -67,7 +70,15 @@ enum Source {
 /// once.
 #[derive(Debug, Clone)]
 pub struct Tape {
-    code: Vec<Ins>,
+    /// The operands of the instructions, grouped into runs of one operation
+    /// (see [`schedule`]); instruction `k` writes register `first + k`, and its
+    /// operands are registers below that (checked when compiled).
+    code: Vec<[u32; 2]>,
+    /// The register the first instruction writes: those below hold the
+    /// constants and the inputs.
+    first: usize,
+    /// The runs of `code`: its operation and the end of each (the next starts there).
+    runs: Vec<(Code, u32)>,
     /// Registers read from the state at each evaluation.
     inputs: Vec<(u32, Source)>,
     /// The register of each output.
@@ -107,6 +118,100 @@ fn apply(op: Code, x: f64, y: f64) -> f64 {
         Code::Div => x / y,
         Code::Neg => -x,
         Code::InvSqrt => 1.0 / x.sqrt(),
+    }
+}
+
+/// Orders the instructions (given in an order where each comes after those
+/// whose results it reads) by level, a level holding the instructions whose
+/// operands were all computed in earlier levels, and within a level by
+/// operation, into runs of one operation each (a level's last run and the
+/// next level's first merge when their operation is the same). Evaluating then dispatches
+/// once per run instead of once per instruction, and no instruction reads a
+/// register written in its own level (so the processor can overlap a level's
+/// instructions without waiting on memory). Only independent instructions
+/// change places, so every value is what the given order computes, bit for
+/// bit. `registers` is the size of the register file.
+fn schedule(code: Vec<Ins>, registers: usize) -> (Vec<Ins>, Vec<(Code, u32)>) {
+    // the level at which each register is written (inputs and constants: 0)
+    let mut written = vec![0u32; registers];
+    let mut keyed: Vec<(u32, u8, usize, Ins)> = code
+        .iter()
+        .enumerate()
+        .map(|(k, ins)| {
+            let level = 1 + written[ins.a as usize].max(written[ins.b as usize]);
+            written[ins.dst as usize] = level;
+            (level, ins.op as u8, k, *ins)
+        })
+        .collect();
+    keyed.sort_unstable_by_key(|(level, op, k, _)| (*level, *op, *k));
+    let mut runs: Vec<(Code, u32)> = Vec::new();
+    let order: Vec<Ins> = keyed.into_iter().map(|(.., ins)| ins).collect();
+    for (k, ins) in order.iter().enumerate() {
+        match runs.last_mut() {
+            Some((op, end)) if *op == ins.op => *end += 1,
+            _ => runs.push((ins.op, k as u32 + 1)),
+        }
+    }
+    (order, runs)
+}
+
+/// The tape of the scheduled instructions `code` (with their `runs`) over
+/// the register file `regs`: the registers renumbered so that those no
+/// instruction writes (constants, inputs) come first, in their order, and
+/// the scheduled instruction k writes the k-th register after them; the
+/// operands, the inputs and the outputs follow the renumbering.
+///
+/// # Panics
+///
+/// If an instruction reads a register written by a later one, or outside
+/// the file: never, for the tapes [`Tape::compile`] schedules; this check is
+/// what makes [`Tape::eval`]'s unchecked register accesses sound.
+fn renumber(
+    code: Vec<Ins>,
+    runs: Vec<(Code, u32)>,
+    inputs: Vec<(u32, Source)>,
+    outputs: Vec<u32>,
+    regs: Vec<f64>,
+) -> Tape {
+    let mut written = vec![false; regs.len()];
+    for ins in &code {
+        written[ins.dst as usize] = true;
+    }
+    let mut new = vec![u32::MAX; regs.len()];
+    let mut file = Vec::with_capacity(regs.len());
+    for (r, value) in regs.iter().enumerate() {
+        if !written[r] {
+            new[r] = file.len() as u32;
+            file.push(*value);
+        }
+    }
+    let first = file.len();
+    for (k, ins) in code.iter().enumerate() {
+        new[ins.dst as usize] = (first + k) as u32;
+    }
+    file.resize(first + code.len(), 0.0);
+    let operands: Vec<[u32; 2]> = code
+        .iter()
+        .enumerate()
+        .map(|(k, ins)| {
+            let [a, b] = [new[ins.a as usize], new[ins.b as usize]];
+            assert!(
+                (a as usize) < first + k && (b as usize) < first + k,
+                "an instruction reads a register not yet written"
+            );
+            [a, b]
+        })
+        .collect();
+    Tape {
+        code: operands,
+        first,
+        runs,
+        inputs: inputs
+            .into_iter()
+            .map(|(r, s)| (new[r as usize], s))
+            .collect(),
+        outputs: outputs.into_iter().map(|r| new[r as usize]).collect(),
+        regs: RefCell::new(file),
     }
 }
 
@@ -212,12 +317,9 @@ impl Tape {
             };
             regs.push(constant.unwrap_or(0.0));
         }
-        Ok(Tape {
-            code,
-            inputs,
-            outputs: roots.iter().map(|&id| reg[id]).collect(),
-            regs: RefCell::new(regs),
-        })
+        let (code, runs) = schedule(code, regs.len());
+        let outputs: Vec<u32> = roots.iter().map(|&id| reg[id]).collect();
+        Ok(renumber(code, runs, inputs, outputs, regs))
     }
 
     /// The number of outputs.
@@ -253,10 +355,53 @@ impl Tape {
                 Source::Cos(i) => sin_cos.get_or_insert_with(|| y[i].sin_cos()).1,
             };
         }
-        for ins in &self.code {
-            let x = regs[ins.a as usize];
-            let y = regs[ins.b as usize];
-            regs[ins.dst as usize] = apply(ins.op, x, y);
+        let base = regs.as_mut_ptr();
+        let mut k = 0;
+        for &(op, end) in &self.runs {
+            let run = &self.code[k..end as usize];
+            let first = self.first + k;
+            k = end as usize;
+            // SAFETY: `renumber` made instruction k write register
+            // `self.first + k` and read registers below it, and sized the
+            // register file for every instruction's result: each offset is
+            // inside `regs`, borrowed mutably for the whole evaluation.
+            let (get, set) = (
+                |r: u32| unsafe { *base.add(r as usize) },
+                |d: usize, v: f64| unsafe { *base.add(d) = v },
+            );
+            // one dispatch per run: each loop below is a single operation
+            match op {
+                Code::Add => {
+                    for (d, [a, b]) in (first..).zip(run) {
+                        set(d, get(*a) + get(*b))
+                    }
+                }
+                Code::Sub => {
+                    for (d, [a, b]) in (first..).zip(run) {
+                        set(d, get(*a) - get(*b))
+                    }
+                }
+                Code::Mul => {
+                    for (d, [a, b]) in (first..).zip(run) {
+                        set(d, get(*a) * get(*b))
+                    }
+                }
+                Code::Div => {
+                    for (d, [a, b]) in (first..).zip(run) {
+                        set(d, get(*a) / get(*b))
+                    }
+                }
+                Code::Neg => {
+                    for (d, [a, _]) in (first..).zip(run) {
+                        set(d, -get(*a))
+                    }
+                }
+                Code::InvSqrt => {
+                    for (d, [a, _]) in (first..).zip(run) {
+                        set(d, 1.0 / get(*a).sqrt())
+                    }
+                }
+            }
         }
         for (o, &r) in out.iter_mut().zip(&self.outputs) {
             *o = regs[r as usize];
