@@ -7,12 +7,12 @@
 //!
 //! - inside `#[derive(ContactBody)]`, as the tokens of the `#[body(...)]`
 //!   attribute, whose entries [`AttrEntry`] reads;
-//! - at run time, as a body file ([`file`]: the same entries, plus the
+//! - at run time, as a body file ([`file`](mod@file): the same entries, plus the
 //!   parameters with their defaults and units), tokenized by `proc-macro2`
 //!   with its `span-locations` feature, so that every token knows its line
 //!   and column.
 //!
-//! Either way [`derive`] converts the entries' expressions for the symbolic
+//! Either way [`derive`](fn@derive) converts the entries' expressions for the symbolic
 //! engine ([`convert`]) and runs its whole derivation
 //! ([`tt_symbolic::DerivedBody::derive`]), mapping each of the engine's errors
 //! back to the token it is about: a body file is refused exactly where the

@@ -1,6 +1,6 @@
 //! The figures' drawing: `tt simulate --plot` (stacked panels against t,
 //! chosen with `--panels`), and what `tt surface` and `tt potential` share
-//! with it: readable [`ticks`], a [`chart`] on them, the [`caption`], and the
+//! with it: readable [`ticks`], a [`chart`](mod@chart) on them, the [`caption`], and the
 //! [`backend`] that writes one drawing as SVG or PNG.
 
 pub mod backend;
