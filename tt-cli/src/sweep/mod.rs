@@ -123,8 +123,12 @@ fn gamma_note(plan: &Plan) -> Option<String> {
     }
     let point = point::point(plan, 0).ok()?;
     let i3 = point.parameters.iter().find(|(n, _)| *n == "I3")?.1;
+    // to 12 significant digits: 2/5 m R^2 reads 3.2e-6, not 3.2000000000000003e-6
+    let text = format!("{i3:.11e}");
+    let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
+    let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
     Some(format!(
-        "gamma = I1/I3 is swept at I3 = {i3:e} kg m^2 (held), I1 = gamma I3\n"
+        "gamma = I1/I3 is swept at I3 = {mantissa}e{exponent} kg m^2 (held), I1 = gamma I3\n"
     ))
 }
 
