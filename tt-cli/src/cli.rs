@@ -210,6 +210,15 @@ pub enum MethodName {
     Radau5,
 }
 
+impl From<MethodName> for tt_model::simulate::Method {
+    fn from(method: MethodName) -> Self {
+        match method {
+            MethodName::Dop853 => tt_model::simulate::Method::Dop853,
+            MethodName::Radau5 => tt_model::simulate::Method::Radau5,
+        }
+    }
+}
+
 /// Which form of the equations to integrate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum FormName {
@@ -281,6 +290,20 @@ pub struct SimulateArgs {
     /// trusted (the warnings are still printed).
     #[arg(long)]
     pub ignore_monitors: bool,
+}
+
+impl SimulateArgs {
+    /// The integration options these arguments give.
+    pub fn options(&self) -> tt_model::simulate::Options {
+        tt_model::simulate::Options {
+            t_end: self.t_end,
+            rtol: self.rtol,
+            atol: self.atol,
+            dt: self.dt,
+            method: self.method.into(),
+            max_steps: self.max_steps,
+        }
+    }
 }
 
 /// Parses `KEY=VALUE` with a finite number as the value: the parser of

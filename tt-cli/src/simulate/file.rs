@@ -6,12 +6,11 @@
 use std::path::Path;
 
 use tt_model::interpreted::InterpretedBody;
-use tt_model::simulate::{Method, Options};
 
 use super::defaults::{generic_initial, values};
 use super::{run_form, Context, SimulateError, EULER_NAMES};
 use crate::body_file::{default_of, load};
-use crate::cli::{FormName, MethodName, SimulateArgs};
+use crate::cli::{FormName, SimulateArgs};
 use crate::simulation::Simulation;
 
 /// A name made to live as long as the process (a run names its body and
@@ -47,17 +46,7 @@ pub(super) fn simulate_file(
     let y0: Vec<f64> = initial.iter().map(|(_, v)| *v).collect();
     context.body = name;
     context.planar = !state.contains(&"omega3");
-    let options = Options {
-        t_end: args.t_end,
-        rtol: args.rtol,
-        atol: args.atol,
-        dt: args.dt,
-        method: match args.method {
-            MethodName::Dop853 => Method::Dop853,
-            MethodName::Radau5 => Method::Radau5,
-        },
-        max_steps: args.max_steps,
-    };
+    let options = args.options();
     let ran = match (args.form, body.vector()) {
         (Some(FormName::Vector), None) => {
             return Err(SimulateError::Usage(format!(

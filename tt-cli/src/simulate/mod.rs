@@ -17,7 +17,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use tt_model::simulate::{
-    simulate_streaming, Dynamics, EulerEquations, Method, Options, Outcome, Sample, StopReason,
+    simulate_streaming, Dynamics, EulerEquations, Options, Outcome, Sample, StopReason,
     VectorEquations,
 };
 use tt_model::{
@@ -27,7 +27,7 @@ use tt_model::{
 
 use crate::atomic_file::AtomicFile;
 use crate::bodies::BodyName;
-use crate::cli::{FormName, MethodName, SimulateArgs};
+use crate::cli::{FormName, SimulateArgs};
 use crate::output::csv::CsvWriter;
 use crate::output::json::JsonWriter;
 use crate::output::{self, Format, Layout};
@@ -472,17 +472,7 @@ fn simulate_body<B: ContactBody>(
         .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
     let y0: Vec<f64> = initial.iter().map(|(_, v)| *v).collect();
     context.planar = !B::STATE.contains(&"omega3");
-    let options = Options {
-        t_end: args.t_end,
-        rtol: args.rtol,
-        atol: args.atol,
-        dt: args.dt,
-        method: match args.method {
-            MethodName::Dop853 => Method::Dop853,
-            MethodName::Radau5 => Method::Radau5,
-        },
-        max_steps: args.max_steps,
-    };
+    let options = args.options();
     let ran = match vector {
         Some(run) => run(body, &y0, &options, context)?,
         None => run_form(

@@ -13,7 +13,7 @@ use std::sync::mpsc;
 use std::sync::{Condvar, Mutex};
 
 use tt_model::simulate::{
-    simulate_streaming, Dynamics, EulerEquations, InputError, Method, Observer, Options, Outcome,
+    simulate_streaming, Dynamics, EulerEquations, InputError, Observer, Options, Outcome,
     VectorEquations,
 };
 use tt_model::{
@@ -22,7 +22,7 @@ use tt_model::{
 };
 
 use crate::bodies::BodyName;
-use crate::cli::{FormName, MethodName};
+use crate::cli::FormName;
 use crate::sweep::classify::{classify, Record, Tracker};
 use crate::sweep::plan::Plan;
 use crate::sweep::point::{point, Point};
@@ -38,10 +38,7 @@ pub fn options(plan: &Plan) -> Options {
         rtol: a.rtol,
         atol: a.atol,
         dt: a.dt,
-        method: match a.method {
-            MethodName::Dop853 => Method::Dop853,
-            MethodName::Radau5 => Method::Radau5,
-        },
+        method: a.method.into(),
         max_steps: a.max_steps,
     }
 }
