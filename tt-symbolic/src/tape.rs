@@ -44,25 +44,64 @@ struct Ins {
 }
 
 /// The operation of an instruction.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Code {
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Code {
+    /// `a + b`.
     Add,
+    /// `a - b`.
     Sub,
+    /// `a * b`.
     Mul,
+    /// `a / b`.
     Div,
+    /// `-a`.
     Neg,
+    /// `1.0 / a.sqrt()`.
     InvSqrt,
 }
 
 /// Where the value of an input register comes from at each evaluation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Source {
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Source {
     /// The state's coordinate `i`.
     State(usize),
     /// `sin(theta)`, theta being state coordinate `i`.
     Sin(usize),
     /// `cos(theta)`, theta being state coordinate `i`.
     Cos(usize),
+}
+
+/// A tape as a code generator reads it (see [`Tape::listing`]): what it
+/// computes, without the values of its constants. Two tapes of one program
+/// and state compiled with different parameter values have equal listings;
+/// only their [`Tape::constants`] differ.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Listing {
+    /// The registers below this hold the constants and the inputs;
+    /// instruction `k` writes register `first + k`.
+    pub first: usize,
+    /// The input registers and what each holds.
+    pub inputs: Vec<(u32, Source)>,
+    /// The instructions in order: the operation and its operands (the
+    /// second ignored by the unary operations), each a register below the
+    /// one the instruction writes.
+    pub instructions: Vec<(Code, u32, u32)>,
+    /// The register of each output.
+    pub outputs: Vec<u32>,
+}
+
+impl Listing {
+    /// The number of state coordinates the tape reads (one more than the
+    /// largest index it reads).
+    pub fn state_len(&self) -> usize {
+        self.inputs
+            .iter()
+            .map(|(_, s)| match s {
+                Source::State(i) | Source::Sin(i) | Source::Cos(i) => i + 1,
+            })
+            .max()
+            .unwrap_or(0)
+    }
 }
 
 /// A compiled program: instructions over a register file whose constant part
@@ -330,6 +369,36 @@ impl Tape {
     /// Whether the tape has no outputs.
     pub fn is_empty(&self) -> bool {
         self.outputs.is_empty()
+    }
+
+    /// What the tape computes, for a code generator (`tt-jit` compiles it
+    /// to machine code).
+    pub fn listing(&self) -> Listing {
+        let mut instructions = Vec::with_capacity(self.code.len());
+        let mut k = 0;
+        for &(op, end) in &self.runs {
+            for [a, b] in &self.code[k..end as usize] {
+                instructions.push((op, *a, *b));
+            }
+            k = end as usize;
+        }
+        Listing {
+            first: self.first,
+            inputs: self.inputs.clone(),
+            instructions,
+            outputs: self.outputs.clone(),
+        }
+    }
+
+    /// The values of the registers below [`Listing::first`]: the constants
+    /// (numbers, parameters and what is computed from them alone); the
+    /// input registers among them hold 0.
+    pub fn constants(&self) -> Vec<f64> {
+        let mut values = self.regs.borrow()[..self.first].to_vec();
+        for (r, _) in &self.inputs {
+            values[*r as usize] = 0.0;
+        }
+        values
     }
 
     /// The number of instructions run at each evaluation.

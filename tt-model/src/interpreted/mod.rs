@@ -52,6 +52,10 @@ use tt_symbolic::expr::CmpOp;
 use tt_symbolic::tape::Tape;
 use tt_symbolic::{DerivedBody, Poly, Var, VecCoord};
 
+mod code;
+use code::Code;
+pub use code::Evaluation;
+
 /// A string made to live as long as the program.
 fn leak(s: &str) -> &'static str {
     Box::leak(s.to_string().into_boxed_str())
@@ -88,17 +92,17 @@ pub struct InterpretedBody {
     jellett: Option<usize>,
     domain_conditions: &'static [DomainCondition],
     /// The coordinates' rates (dy/dt but its first entry, theta_dot).
-    rates: Tape,
+    rates: Code,
     /// Every output of `rates` but g_n_denominator, in order, then g_n_denominator.
-    unknowns: Tape,
-    g_n: Tape,
-    g_n_denominator: Tape,
-    energy: Tape,
-    jellett_tape: Option<Tape>,
+    unknowns: Code,
+    g_n: Code,
+    g_n_denominator: Code,
+    energy: Code,
+    jellett_tape: Option<Code>,
     /// The declared quantities' values, after energy and jellett.
-    declared: Tape,
-    domain: Tape,
-    jacobian: Tape,
+    declared: Code,
+    domain: Code,
+    jacobian: Code,
     vector: Option<VectorTapes>,
 }
 
@@ -106,18 +110,18 @@ pub struct InterpretedBody {
 #[derive(Debug)]
 struct VectorTapes {
     /// The rates, with the slot in dy/dt of each.
-    rates: Tape,
+    rates: Code,
     slots: Vec<usize>,
-    g_n: Tape,
-    g_n_denominator: Tape,
-    energy: Tape,
-    jellett: Tape,
+    g_n: Code,
+    g_n_denominator: Code,
+    energy: Code,
+    jellett: Code,
     /// omega x a (x, y), I1, I3: for the map back to Euler coordinates.
-    back: Tape,
+    back: Code,
     /// The vector state of an Euler state.
-    to_vector: Tape,
-    domain: Tape,
-    jacobian: Tape,
+    to_vector: Code,
+    domain: Code,
+    jacobian: Code,
 }
 
 impl InterpretedBody {
@@ -125,6 +129,15 @@ impl InterpretedBody {
     /// the description's parameters), checked like a compiled body's
     /// `from_parameters`: every value finite, every rule on the values holding.
     pub fn new(derived: &DerivedBody, values: &[f64]) -> Result<InterpretedBody, ParameterError> {
+        InterpretedBody::with_evaluation(derived, values, Evaluation::default())
+    }
+
+    /// [`InterpretedBody::new`], its programs evaluated as `evaluation` asks.
+    pub fn with_evaluation(
+        derived: &DerivedBody,
+        values: &[f64],
+        evaluation: Evaluation,
+    ) -> Result<InterpretedBody, ParameterError> {
         let description = &derived.description;
         let d = &derived.derivation;
         let parameters = leak_list(description.params.iter().map(|p| leak(p)).collect());
@@ -141,6 +154,9 @@ impl InterpretedBody {
                 .map(|i| values[i])
         };
         validate(derived, parameters, values)?;
+        let code = |program: &Program, names: &[&str], state: &[Var]| {
+            Code::new(tape(program, names, state, &value), evaluation)
+        };
         let state_vars: Vec<Var> = std::iter::once(Var::Theta)
             .chain(d.coords.iter().map(|&c| Var::State(c)))
             .collect();
@@ -168,9 +184,9 @@ impl InterpretedBody {
         let declared = |name: &str| description.quantities.iter().any(|q| q.name == name);
         let function = |name: &str| {
             if declared(name) {
-                tape(&quantity_program, &[name], &state_vars, &value)
+                code(&quantity_program, &[name], &state_vars)
             } else {
-                tape(&functions, &[name], &state_vars, &value)
+                code(&functions, &[name], &state_vars)
             }
         };
         // the outputs: the unknowns, energy, jellett, the declared quantities
@@ -282,21 +298,16 @@ impl InterpretedBody {
                 .collect();
             let entry_refs: Vec<&str> = entries.iter().map(String::as_str).collect();
             VectorTapes {
-                rates: tape(&program, &rate_names, &vector_vars, &value),
+                rates: code(&program, &rate_names, &vector_vars),
                 slots,
-                g_n: tape(&program, &["g_n"], &vector_vars, &value),
-                g_n_denominator: tape(&program, &["g_n_denominator"], &vector_vars, &value),
-                energy: tape(&functions, &["energy"], &vector_vars, &value),
-                jellett: tape(&functions, &["jellett"], &vector_vars, &value),
-                back: tape(
-                    &functions,
-                    &["wxa_x", "wxa_y", "I1", "I3"],
-                    &vector_vars,
-                    &value,
-                ),
-                to_vector: tape(&map, &map_names, &state_vars, &value),
-                domain: tape(&domain, &domain_refs, &vector_vars, &value),
-                jacobian: tape(&with_jacobian, &entry_refs, &vector_vars, &value),
+                g_n: code(&program, &["g_n"], &vector_vars),
+                g_n_denominator: code(&program, &["g_n_denominator"], &vector_vars),
+                energy: code(&functions, &["energy"], &vector_vars),
+                jellett: code(&functions, &["jellett"], &vector_vars),
+                back: code(&functions, &["wxa_x", "wxa_y", "I1", "I3"], &vector_vars),
+                to_vector: code(&map, &map_names, &state_vars),
+                domain: code(&domain, &domain_refs, &vector_vars),
+                jacobian: code(&with_jacobian, &entry_refs, &vector_vars),
             }
         });
         Ok(InterpretedBody {
@@ -308,17 +319,32 @@ impl InterpretedBody {
             quantities: (quantity_indices, leak_list(quantity_names)),
             jellett,
             domain_conditions,
-            rates: tape(&rates, &coordinate_rates, &state_vars, &value),
-            unknowns: tape(&rates, &unknowns_and_den, &state_vars, &value),
-            g_n: tape(&rates, &["g_n"], &state_vars, &value),
-            g_n_denominator: tape(&rates, &["g_n_denominator"], &state_vars, &value),
+            rates: code(&rates, &coordinate_rates, &state_vars),
+            unknowns: code(&rates, &unknowns_and_den, &state_vars),
+            g_n: code(&rates, &["g_n"], &state_vars),
+            g_n_denominator: code(&rates, &["g_n_denominator"], &state_vars),
             energy: function("energy"),
             jellett_tape: d.jellett.is_some().then(|| function("jellett")),
-            declared: tape(&quantity_program, &declared_names, &state_vars, &value),
-            domain: tape(&domain_program, &domain_refs, &state_vars, &value),
-            jacobian: tape(&with_jacobian, &entry_refs, &state_vars, &value),
+            declared: code(&quantity_program, &declared_names, &state_vars),
+            domain: code(&domain_program, &domain_refs, &state_vars),
+            jacobian: code(&with_jacobian, &entry_refs, &state_vars),
             vector,
         })
+    }
+
+    /// How the right-hand sides are evaluated: [`Evaluation::Native`] if
+    /// every program of the forms' right-hand sides (the rates and their
+    /// Jacobian) runs as machine code, else [`Evaluation::Tape`].
+    pub fn evaluation(&self) -> Evaluation {
+        let mut codes = vec![&self.rates, &self.jacobian];
+        if let Some(v) = &self.vector {
+            codes.extend([&v.rates, &v.jacobian]);
+        }
+        if codes.iter().all(|c| c.evaluation() == Evaluation::Native) {
+            Evaluation::Native
+        } else {
+            Evaluation::Tape
+        }
     }
 
     /// The body's name.
