@@ -19,7 +19,7 @@ use rand::{Rng, SeedableRng};
 use support::{stderr, stdout, temp_path, tt};
 use tt::bodies::BodyName;
 use tt_description::file::BodyFile;
-use tt_model::interpreted::InterpretedBody;
+use tt_model::interpreted::{Evaluation, InterpretedBody};
 use tt_model::simulate::{simulate, Dynamics, EulerEquations, Options, VectorEquations};
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, EulerState, GlidingHst,
@@ -67,11 +67,17 @@ fn random_state(r: &mut StdRng, names: &[&str]) -> Vec<f64> {
 }
 
 /// Compares the file's body with `B` at 1000 states: counts of values compared and bitwise equal.
-fn compare_euler<B: ContactBody>(body: BodyName, seed: u64) -> (BodyFile, B, usize, usize) {
+fn compare_euler<B: ContactBody>(
+    body: BodyName,
+    seed: u64,
+    evaluation: Evaluation,
+) -> (BodyFile, B, usize, usize) {
     let (_, file) = file_of::<B>(body);
     let values: Vec<f64> = body.default_parameters().iter().map(|(_, v)| *v).collect();
     let compiled = B::from_parameters(&values).expect("valid defaults");
-    let interpreted = InterpretedBody::new(&file.body, &values).expect("valid defaults");
+    let interpreted =
+        InterpretedBody::with_evaluation(&file.body, &values, evaluation).expect("valid defaults");
+    assert_eq!(interpreted.evaluation(), evaluation, "{}", body.name());
     assert_eq!(interpreted.parameter_names(), B::PARAMETERS);
     assert_eq!(interpreted.state_names(), B::STATE);
     assert_eq!(interpreted.output_names(), B::OUTPUTS);
@@ -125,10 +131,15 @@ fn compare_euler<B: ContactBody>(body: BodyName, seed: u64) -> (BodyFile, B, usi
 }
 
 /// The vector form at 1000 states, and a short run of each form.
-fn compare_vector<B: VectorForm>(body: BodyName, seed: u64) -> (usize, usize) {
-    let (file, compiled, mut compared, mut equal) = compare_euler::<B>(body, seed);
+fn compare_vector<B: VectorForm>(
+    body: BodyName,
+    seed: u64,
+    evaluation: Evaluation,
+) -> (usize, usize) {
+    let (file, compiled, mut compared, mut equal) = compare_euler::<B>(body, seed, evaluation);
     let values = compiled.parameters();
-    let interpreted = InterpretedBody::new(&file.body, &values).expect("valid");
+    let interpreted =
+        InterpretedBody::with_evaluation(&file.body, &values, evaluation).expect("valid");
     let form = interpreted.vector().expect("a vector form");
     let vector = VectorEquations::new(B::from_parameters(&values).expect("valid"));
     let mut r = StdRng::seed_from_u64(seed + 1);
@@ -172,34 +183,42 @@ fn compare_vector<B: VectorForm>(body: BodyName, seed: u64) -> (usize, usize) {
 
 #[test]
 fn every_builtin_body_read_from_its_file_computes_what_the_compiled_body_computes() {
+    // both evaluations: the machine code (the default) and the interpreter
+    for evaluation in [Evaluation::Native, Evaluation::Tape] {
+        every_builtin_body_agrees(evaluation);
+    }
+}
+
+/// Each built-in body's file, evaluated as `evaluation` says, against the compiled body.
+fn every_builtin_body_agrees(evaluation: Evaluation) {
     let results = [
         (
             "tippe-top",
-            compare_vector::<TippeTop>(BodyName::TippeTop, 1),
+            compare_vector::<TippeTop>(BodyName::TippeTop, 1, evaluation),
         ),
         (
             "gliding-hst",
-            compare_vector::<GlidingHst>(BodyName::GlidingHst, 2),
+            compare_vector::<GlidingHst>(BodyName::GlidingHst, 2, evaluation),
         ),
         (
             "rolling-tippe-top",
-            compare_vector::<RollingTippeTop>(BodyName::RollingTippeTop, 3),
+            compare_vector::<RollingTippeTop>(BodyName::RollingTippeTop, 3, evaluation),
         ),
         (
             "spinning-egg",
-            compare_vector::<SpinningEgg>(BodyName::SpinningEgg, 4),
+            compare_vector::<SpinningEgg>(BodyName::SpinningEgg, 4, evaluation),
         ),
         (
             "euler-disk",
-            compare_vector::<EulerDisk>(BodyName::EulerDisk, 5),
+            compare_vector::<EulerDisk>(BodyName::EulerDisk, 5, evaluation),
         ),
         (
             "euler-disk-gliding",
-            compare_vector::<EulerDiskGliding>(BodyName::EulerDiskGliding, 6),
+            compare_vector::<EulerDiskGliding>(BodyName::EulerDiskGliding, 6, evaluation),
         ),
         ("eccentric-cylinder", {
             let (_, _, compared, equal) =
-                compare_euler::<EccentricCylinder>(BodyName::EccentricCylinder, 7);
+                compare_euler::<EccentricCylinder>(BodyName::EccentricCylinder, 7, evaluation);
             (compared, equal)
         }),
     ];
@@ -207,7 +226,7 @@ fn every_builtin_body_read_from_its_file_computes_what_the_compiled_body_compute
         // what the interpreter is built to give: the compiled arithmetic, bit for bit
         assert_eq!(
             equal, compared,
-            "{name}: {equal} of {compared} values bitwise equal"
+            "{name} ({evaluation:?}): {equal} of {compared} values bitwise equal"
         );
     }
 }

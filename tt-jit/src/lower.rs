@@ -95,7 +95,11 @@ fn body(
             Source::State(i) => b.ins().load(types::F64, flags, y, offset(i)?),
             Source::Sin(i) | Source::Cos(i) => {
                 let theta = b.ins().load(types::F64, flags, y, offset(i)?);
-                let f = if matches!(source, Source::Sin(_)) { sin } else { cos };
+                let f = if matches!(source, Source::Sin(_)) {
+                    sin
+                } else {
+                    cos
+                };
                 let call = b.ins().call(f, &[theta]);
                 b.inst_results(call)[0]
             }
