@@ -248,29 +248,9 @@ pub struct SimulateArgs {
     /// lists the state and its defaults).
     #[arg(long = "init", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub init: Vec<(String, f64)>,
-    /// The end time (s).
-    #[arg(long, default_value_t = 12.0, value_parser = parse_positive, allow_negative_numbers = true)]
-    pub t_end: f64,
-    /// The relative tolerance (at least 2.2e-15, ten machine epsilons; below 1).
-    #[arg(long, default_value = "1e-10", value_parser = parse_positive, allow_negative_numbers = true)]
-    pub rtol: f64,
-    /// The absolute tolerance (below the largest coordinate of the initial state).
-    #[arg(long, default_value = "1e-12", value_parser = parse_positive, allow_negative_numbers = true)]
-    pub atol: f64,
-    /// The output sampling interval (s); the final state is always the last
-    /// sample, also where --t-end is not a multiple of --dt (or is below it:
-    /// the samples are then the initial and the final state).
-    #[arg(long, default_value_t = 0.01, value_parser = parse_positive, allow_negative_numbers = true)]
-    pub dt: f64,
-    /// The integration method.
-    #[arg(long, value_enum, default_value = "dop853")]
-    pub method: MethodName,
-    /// The form of the equations integrated (default: vector where the body has it).
-    #[arg(long, value_enum)]
-    pub form: Option<FormName>,
-    /// The most solver steps the run may take before it stops and says so.
-    #[arg(long, default_value_t = 10_000_000, value_parser = clap::value_parser!(usize))]
-    pub max_steps: usize,
+    /// How the run is integrated.
+    #[command(flatten)]
+    pub integration: IntegrationArgs,
     /// Write the samples to PATH: CSV if it ends in .csv, JSON if in .json.
     #[arg(long, value_name = "PATH")]
     pub output: Option<PathBuf>,
@@ -294,6 +274,52 @@ pub struct SimulateArgs {
 
 impl SimulateArgs {
     /// The integration options these arguments give.
+    pub fn options(&self) -> tt_model::simulate::Options {
+        self.integration.options()
+    }
+}
+
+/// How a run is integrated: the options `tt simulate` and `tt sweep` share
+/// (flattened into both, with the same names and defaults; `tt sweep` words
+/// the help of `--dt` and `--max-steps` for its runs).
+#[derive(Debug, Clone, Args)]
+pub struct IntegrationArgs {
+    /// The end time (s).
+    #[arg(long, default_value_t = 12.0, value_parser = parse_positive, allow_negative_numbers = true)]
+    pub t_end: f64,
+    /// The relative tolerance (at least 2.2e-15, ten machine epsilons; below 1).
+    #[arg(long, default_value = "1e-10", value_parser = parse_positive, allow_negative_numbers = true)]
+    pub rtol: f64,
+    /// The absolute tolerance (below the largest coordinate of the initial state).
+    #[arg(long, default_value = "1e-12", value_parser = parse_positive, allow_negative_numbers = true)]
+    pub atol: f64,
+    /// The output sampling interval (s); the final state is always the last
+    /// sample, also where --t-end is not a multiple of --dt (or is below it:
+    /// the samples are then the initial and the final state).
+    #[arg(long, default_value_t = 0.01, value_parser = parse_positive, allow_negative_numbers = true)]
+    pub dt: f64,
+    /// The integration method.
+    #[arg(long, value_enum, default_value = "dop853")]
+    pub method: MethodName,
+    /// The form of the equations integrated (default: vector where the body has it).
+    #[arg(long, value_enum)]
+    pub form: Option<FormName>,
+    /// The most solver steps the run may take before it stops and says so.
+    #[arg(long, default_value_t = 10_000_000, value_parser = clap::value_parser!(usize))]
+    pub max_steps: usize,
+}
+
+impl IntegrationArgs {
+    /// The integration options these arguments give.
+    ///
+    /// ```
+    /// use clap::Parser;
+    /// use tt::cli::{Cli, Command};
+    /// let cli = Cli::try_parse_from(["tt", "simulate", "--rtol", "1e-8"]).unwrap();
+    /// let Command::Simulate(args) = cli.command else { unreachable!() };
+    /// let options = args.integration.options();
+    /// assert_eq!((options.t_end, options.rtol, options.max_steps), (12.0, 1e-8, 10_000_000));
+    /// ```
     pub fn options(&self) -> tt_model::simulate::Options {
         tt_model::simulate::Options {
             t_end: self.t_end,
@@ -404,12 +430,44 @@ mod tests {
         };
         assert_eq!(args.body, BodyName::TippeTop);
         assert_eq!(
-            (args.t_end, args.rtol, args.atol, args.dt),
+            (
+                args.integration.t_end,
+                args.integration.rtol,
+                args.integration.atol,
+                args.integration.dt
+            ),
             (12.0, 1e-10, 1e-12, 0.01)
         );
-        assert_eq!(args.method, MethodName::Dop853);
+        assert_eq!(args.integration.method, MethodName::Dop853);
         assert!(args.params.is_empty() && args.init.is_empty());
         assert!(args.output.is_none() && args.plot.is_none());
+    }
+
+    #[test]
+    fn simulate_and_sweep_share_the_integration_flags_and_defaults() {
+        let Command::Simulate(simulate) = Cli::try_parse_from(["tt", "simulate"]).unwrap().command
+        else {
+            panic!("not simulate")
+        };
+        let Command::Sweep(sweep) = Cli::try_parse_from(["tt", "sweep"]).unwrap().command else {
+            panic!("not sweep")
+        };
+        assert_eq!(
+            format!("{:?}", simulate.integration),
+            format!("{:?}", sweep.run.integration)
+        );
+        // each command's help worded for it
+        let mut command = Cli::command();
+        let help = |name: &str, command: &mut clap::Command| {
+            let sub = command.find_subcommand_mut(name).expect("a subcommand");
+            sub.render_long_help().to_string()
+        };
+        let sweep = help("sweep", &mut command);
+        assert!(sweep.contains("The interval at which the classifier looks at a run (s)"));
+        assert!(sweep.contains("The end time of every run (s)"));
+        let simulate = help("simulate", &mut command);
+        assert!(simulate.contains("The output sampling interval (s)"));
+        assert!(!simulate.contains("classifier"));
     }
 
     #[test]

@@ -199,7 +199,7 @@ fn caption_lines(plan: &Plan) -> Vec<String> {
     if plan.keys.contains(&Key::Gamma) {
         text.push_str(", I₁ = γ I₃");
     }
-    let a = &plan.args;
+    let a = &plan.args.integration;
     text.push_str(&format!(
         ", t_end = {} s, rtol = {}",
         crate::plot::ticks::significant(a.t_end, 6),

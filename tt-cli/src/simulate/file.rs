@@ -47,7 +47,7 @@ pub(super) fn simulate_file(
     context.body = name;
     context.planar = !state.contains(&"omega3");
     let options = args.options();
-    let ran = match (args.form, body.vector()) {
+    let ran = match (args.integration.form, body.vector()) {
         (Some(FormName::Vector), None) => {
             return Err(SimulateError::Usage(format!(
                 "--form vector: the body {name} has only the Euler form"

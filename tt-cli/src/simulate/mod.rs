@@ -287,7 +287,7 @@ pub fn simulate_interruptible(
             simulate_body(args, vector_runner::<RollingTippeTop>(args), &mut context)?
         }
         BodyName::EccentricCylinder => {
-            if args.form == Some(FormName::Vector) {
+            if args.integration.form == Some(FormName::Vector) {
                 return Err(SimulateError::Usage(format!(
                     "--form vector: the {} has only the Euler form",
                     args.body.name()
@@ -381,7 +381,7 @@ type Runner<B> = fn(B, &[f64], &Options, &mut Context<'_>) -> Result<Ran, Simula
 
 /// The vector form's runner, unless `--form euler` asks for the Euler form.
 fn vector_runner<B: VectorForm>(args: &SimulateArgs) -> Option<Runner<B>> {
-    if args.form == Some(FormName::Euler) {
+    if args.integration.form == Some(FormName::Euler) {
         return None;
     }
     Some(|body, euler0, options, context| {

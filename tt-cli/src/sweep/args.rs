@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use clap::{Args, Subcommand};
 
 use crate::bodies::BodyName;
-use crate::cli::{parse_key_value, parse_positive, FormName, MethodName};
+use crate::cli::{parse_key_value, IntegrationArgs};
 use crate::sweep::grid::{parse_grid, parse_list, parse_range, AxisSpec, RangeSpec};
 use crate::sweep::shard::Shard;
 
@@ -46,8 +46,17 @@ pub struct MergeArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// The arguments of a sweep.
+/// The arguments of a sweep. The integration options are `tt simulate`'s
+/// ([`IntegrationArgs`]), their help worded for a sweep's runs.
 #[derive(Debug, Clone, Args)]
+#[command(
+    mut_arg("t_end", |a| a.help("The end time of every run (s)")),
+    mut_arg("rtol", |a| a.help("The relative tolerance")),
+    mut_arg("atol", |a| a.help("The absolute tolerance")),
+    mut_arg("dt", |a| a.help("The interval at which the classifier looks at a run (s)")),
+    mut_arg("form", |a| a.help("The form of the equations (default: vector where the body has it)")),
+    mut_arg("max_steps", |a| a.help("The most solver steps a run may take (it is then classified invalid)"))
+)]
 pub struct SweepArgs {
     /// The body.
     #[arg(long, value_enum, default_value = "tippe-top")]
@@ -77,27 +86,9 @@ pub struct SweepArgs {
     /// An initial coordinate held fixed, KEY=VALUE (repeatable; as in tt simulate).
     #[arg(long = "init", value_name = "KEY=VALUE", value_parser = parse_key_value)]
     pub init: Vec<(String, f64)>,
-    /// The end time of every run (s).
-    #[arg(long, default_value_t = 12.0, value_parser = parse_positive, allow_negative_numbers = true)]
-    pub t_end: f64,
-    /// The relative tolerance.
-    #[arg(long, default_value = "1e-10", value_parser = parse_positive, allow_negative_numbers = true)]
-    pub rtol: f64,
-    /// The absolute tolerance.
-    #[arg(long, default_value = "1e-12", value_parser = parse_positive, allow_negative_numbers = true)]
-    pub atol: f64,
-    /// The interval at which the classifier looks at a run (s).
-    #[arg(long, default_value_t = 0.01, value_parser = parse_positive, allow_negative_numbers = true)]
-    pub dt: f64,
-    /// The integration method.
-    #[arg(long, value_enum, default_value = "dop853")]
-    pub method: MethodName,
-    /// The form of the equations (default: vector where the body has it).
-    #[arg(long, value_enum)]
-    pub form: Option<FormName>,
-    /// The most solver steps a run may take (it is then classified invalid).
-    #[arg(long, default_value_t = 10_000_000, value_parser = clap::value_parser!(usize))]
-    pub max_steps: usize,
+    /// How each run is integrated (as in tt simulate).
+    #[command(flatten)]
+    pub integration: IntegrationArgs,
     /// Run only part I of N (1-based: `--shard $SLURM_ARRAY_TASK_ID/N` with
     /// `--array=1-N`): the runs whose index is I - 1 modulo N.
     #[arg(long, value_name = "I/N")]

@@ -142,22 +142,23 @@ impl Plan {
     /// that changes a run, numbers in their shortest round-trip form.
     pub fn definition(&self) -> String {
         let a = &self.args;
+        let i = &a.integration;
         let text = |v: f64| shortest(v).unwrap_or_default();
         let mut words = vec![
             format!("--body {}", a.body.name()),
-            format!("--t-end {}", text(a.t_end)),
-            format!("--rtol {}", text(a.rtol)),
-            format!("--atol {}", text(a.atol)),
-            format!("--dt {}", text(a.dt)),
+            format!("--t-end {}", text(i.t_end)),
+            format!("--rtol {}", text(i.rtol)),
+            format!("--atol {}", text(i.atol)),
+            format!("--dt {}", text(i.dt)),
             format!(
                 "--method {}",
-                match a.method {
+                match i.method {
                     MethodName::Dop853 => "dop853",
                     MethodName::Radau5 => "radau5",
                 }
             ),
         ];
-        if let Some(form) = a.form {
+        if let Some(form) = i.form {
             words.push(format!(
                 "--form {}",
                 match form {
@@ -166,7 +167,7 @@ impl Plan {
                 }
             ));
         }
-        words.push(format!("--max-steps {}", a.max_steps));
+        words.push(format!("--max-steps {}", i.max_steps));
         for (key, value) in &a.params {
             words.push(format!("--param {key}={}", text(*value)));
         }

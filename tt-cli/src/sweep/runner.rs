@@ -32,22 +32,16 @@ pub const WINDOW: usize = 4096;
 
 /// The integration options of a sweep's runs.
 pub fn options(plan: &Plan) -> Options {
-    let a = &plan.args;
-    Options {
-        t_end: a.t_end,
-        rtol: a.rtol,
-        atol: a.atol,
-        dt: a.dt,
-        method: a.method.into(),
-        max_steps: a.max_steps,
-    }
+    plan.args.integration.options()
 }
 
 /// Checks what cannot differ between runs before any starts: the options,
 /// the `--param`/`--init` keys, the form for the body.
 pub fn check(plan: &Plan) -> Result<(), String> {
     options(plan).validate().map_err(|e| e.to_string())?;
-    if plan.body() == BodyName::EccentricCylinder && plan.args.form == Some(FormName::Vector) {
+    if plan.body() == BodyName::EccentricCylinder
+        && plan.args.integration.form == Some(FormName::Vector)
+    {
         return Err(format!(
             "--form vector: the {} has only the Euler form",
             plan.body().name()
@@ -66,7 +60,7 @@ pub fn run_one(plan: &Plan, index: usize, options: &Options) -> Record {
         Ok(point) => point,
         Err(reason) => return Record::not_started(reason),
     };
-    let euler = plan.args.form == Some(FormName::Euler);
+    let euler = plan.args.integration.form == Some(FormName::Euler);
     let ran = match plan.body() {
         BodyName::TippeTop => run_body::<TippeTop>(&point, options, euler),
         BodyName::GlidingHst => run_body::<GlidingHst>(&point, options, euler),
