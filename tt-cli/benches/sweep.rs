@@ -8,6 +8,7 @@
 use clap::Parser;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use tt::cli::{Cli, Command};
+use tt::sweep::body::SweepBody;
 use tt::sweep::plan::Plan;
 use tt::sweep::runner::run_all;
 
@@ -32,7 +33,8 @@ fn plan() -> Plan {
     let Command::Sweep(command) = cli.command else {
         panic!("the benchmark's command line is a sweep");
     };
-    Plan::new(&command.run).expect("the benchmark's sweep is valid")
+    let body = SweepBody::load(&command.run).expect("a built-in body");
+    Plan::new(&command.run, body).expect("the benchmark's sweep is valid")
 }
 
 fn sweep(c: &mut Criterion) {

@@ -112,14 +112,16 @@ pub enum Command {
     /// and initial values, and classify each run: inverted, tumbling,
     /// not_inverted, lift_off or invalid (docs/sweeps.md).
     ///
-    /// Writes one CSV row per run (--output, default sweep.csv) in index
-    /// order as the runs finish, on every core (--threads), and with --plot
-    /// the phase diagram of a two-axis sweep with the paper's boundaries
-    /// gamma = 1 - alpha, gamma = 1 + alpha and |lambda| = lambda_thres (for
-    /// the tippe top). --shard I/N runs part I of N; `tt sweep merge` joins
+    /// The body is a built-in one (--body) or one described in a file
+    /// (--body-file), read and derived once when the sweep starts. Writes one
+    /// CSV row per run (--output, default sweep.csv) in index order as the
+    /// runs finish, on every core (--threads), and with --plot the phase
+    /// diagram of a two-axis sweep, with the paper's boundaries gamma = 1 -
+    /// alpha, gamma = 1 + alpha and |lambda| = lambda_thres for the built-in
+    /// tippe top. --shard I/N runs part I of N; `tt sweep merge` joins
     /// the parts. A run that fails is classified invalid, with its reason.
-    /// Exits with 0 when written, 2 for a bad argument, 1 if a file cannot
-    /// be written.
+    /// Exits with 0 when written, 2 for a bad argument or a body file that
+    /// cannot be used, 1 if a file cannot be written.
     Sweep(crate::sweep::args::SweepCommand),
 }
 

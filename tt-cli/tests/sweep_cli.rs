@@ -278,3 +278,249 @@ fn an_output_that_cannot_be_written_exits_with_1() {
     assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
     assert!(stderr(&output).contains("cannot be written"));
 }
+
+/// Writes the body file of the built-in `body` (from the compiled body's own
+/// description, with `tt simulate`'s defaults, as tests/body_files.rs does)
+/// to `path`.
+fn write_body_file<B: tt_model::ContactBody>(body: tt::bodies::BodyName, path: &Path) {
+    let description =
+        tt_symbolic::Description::parse(B::description()).expect("the description reads");
+    let defaults = body.default_parameters();
+    let text = tt_description::text::body_file(&description, &|name| {
+        defaults.iter().find(|(n, _)| *n == name).map(|(_, v)| *v)
+    });
+    std::fs::write(path, text).expect("write the body file");
+}
+
+/// The tippe top's body file, written for the test `test`.
+fn tippe_top_file(test: &str) -> String {
+    let path = temp_path(test, "tippe-top.body");
+    write_body_file::<tt_model::TippeTop>(tt::bodies::BodyName::TippeTop, &path);
+    path.to_str().unwrap().to_string()
+}
+
+/// The lines of a CSV after its definition line.
+fn after_definition(csv: &str) -> Vec<&str> {
+    csv.lines().skip(1).collect()
+}
+
+#[test]
+fn a_body_file_sweeps_to_the_rows_of_its_compiled_body() {
+    let file = tippe_top_file("sweep-file-same");
+    // a 2 x 3 grid, with gamma (I1 from the file's I3) and a run that makes no top
+    let grid = [
+        "--list",
+        "alpha=0.3,1.5",
+        "--grid",
+        "gamma=0.8:1.2:3",
+        "--t-end",
+        "2",
+    ];
+    let compiled = sweep(&grid, &temp_path("sweep-file-same", "compiled.csv"));
+    let mut args = vec!["--body-file", file.as_str()];
+    args.extend(grid);
+    let interpreted = sweep(&args, &temp_path("sweep-file-same", "file.csv"));
+    assert_eq!(after_definition(&interpreted), after_definition(&compiled));
+    assert_eq!(rows(&compiled).len(), 6);
+    // the runs of a top integrated, those of alpha = 1.5 (no top) refused by both
+    for row in rows(&compiled) {
+        assert_eq!(row[3] == "invalid", row[2] == "1.5", "{compiled}");
+    }
+    // the definition names the file and the hash of its content
+    let bytes = std::fs::read(&file).unwrap();
+    let hash = tt::sweep::fingerprint::hex(tt::sweep::fingerprint::fnv1a(&bytes));
+    let first = interpreted.lines().next().unwrap();
+    assert!(
+        first.starts_with(&format!(
+            "# tt sweep --body-file {file} --body-file-hash {hash} --t-end 2 "
+        )),
+        "{first}"
+    );
+    assert!(!first.contains("--body tippe-top"), "{first}");
+}
+
+#[test]
+fn bad_body_files_and_keys_exit_with_2_and_say_why() {
+    let path = temp_path("sweep-file-bad", "bad.csv");
+    let out = path.to_str().unwrap();
+    let file = tippe_top_file("sweep-file-bad");
+    let malformed = temp_path("sweep-file-bad", "malformed.body");
+    std::fs::write(
+        &malformed,
+        "parameters = (m = 1, g = 9.81, R = 0.02, I1 = 1, I3 = 1, mu = 0.3)\n\
+         shape = sphere(R) inertia = axisymmetric(I1, I3)\nfriction = viscous(mu)\n",
+    )
+    .unwrap();
+    let malformed = malformed.to_str().unwrap();
+    let no_default = temp_path("sweep-file-bad", "no-default.body");
+    std::fs::write(
+        &no_default,
+        "parameters = (m = 0.02, g = 9.81, R, I1 = 3.2e-6, I3 = 3.2e-6, mu = 0.3)\n\
+         shape = sphere(R)\ninertia = axisymmetric(I1, I3)\nfriction = viscous(mu)\n",
+    )
+    .unwrap();
+    let no_default = no_default.to_str().unwrap();
+    let cylinder = temp_path("sweep-file-bad", "cylinder.body");
+    write_body_file::<tt_model::EccentricCylinder>(
+        tt::bodies::BodyName::EccentricCylinder,
+        &cylinder,
+    );
+    let cylinder = cylinder.to_str().unwrap();
+    let missing = temp_path("sweep-file-bad", "missing.body");
+    let missing = missing.to_str().unwrap();
+    let spaced = temp_path("sweep-file-bad", "a top.body");
+    std::fs::copy(&file, &spaced).unwrap();
+    let spaced = spaced.to_str().unwrap();
+    let malformed_at = format!("{malformed}:2:19");
+    for (args, expected) in [
+        (
+            vec!["--body-file", malformed, "--grid", "mu=0.1:0.3:2"],
+            malformed_at.as_str(),
+        ),
+        (
+            vec!["--body-file", missing, "--grid", "mu=0.1:0.3:2"],
+            "cannot read the body file",
+        ),
+        (
+            vec![
+                "--body",
+                "tippe-top",
+                "--body-file",
+                &file,
+                "--grid",
+                "mu=0.1:0.3:2",
+            ],
+            "cannot be used with",
+        ),
+        (
+            vec!["--body-file", &file, "--grid", "beta=0.1:0.3:2"],
+            "unknown key \"beta\" for tippe-top; expected one of m, g, R, alpha, I1, I3, mu, \
+             gamma, init.theta, init.theta_dot, init.phi_dot, init.omega3, init.nu_x, init.nu_y",
+        ),
+        (
+            vec![
+                "--body-file",
+                &file,
+                "--grid",
+                "mu=0.1:0.3:2",
+                "--param",
+                "a=1",
+            ],
+            "unknown param key \"a\"",
+        ),
+        (
+            vec!["--body-file", no_default, "--grid", "mu=0.1:0.3:2"],
+            "param R has no default for no-default; pass --param R=VALUE",
+        ),
+        (
+            vec![
+                "--body-file",
+                cylinder,
+                "--grid",
+                "mu=0.1:0.3:2",
+                "--form",
+                "vector",
+            ],
+            "--form vector: the body cylinder has only the Euler form",
+        ),
+        (
+            vec!["--body-file", spaced, "--grid", "mu=0.1:0.3:2"],
+            "cannot hold a path with white space",
+        ),
+        (
+            vec![
+                "--body-file",
+                &file,
+                "--body-file-hash",
+                "0123456789abcdef",
+                "--grid",
+                "mu=0.1:0.3:2",
+            ],
+            "not the file the sweep was defined with",
+        ),
+    ] {
+        let mut argv = vec!["sweep"];
+        argv.extend(&args);
+        argv.extend(["--t-end", "0.1", "--output", out]);
+        assert_usage_error(&tt(&argv), expected);
+        assert!(!path.exists(), "{args:?} wrote the output");
+    }
+    // a parameter without a default is fine where it is swept or given
+    for given in [
+        &["--grid", "R=0.02:0.03:2"][..],
+        &["--grid", "mu=0.1:0.3:2", "--param", "R=0.02"],
+    ] {
+        let mut args = vec!["--body-file", no_default, "--t-end", "0.1"];
+        args.extend(given);
+        assert_eq!(rows(&sweep(&args, &path)).len(), 2);
+    }
+}
+
+#[test]
+fn shards_of_a_body_file_sweep_merge_to_the_whole_and_an_edited_file_is_refused() {
+    let file = tippe_top_file("sweep-file-shards");
+    // the spin varies fastest: a thread builds a body per value of mu, not per run
+    let small = [
+        "--body-file",
+        file.as_str(),
+        "--grid",
+        "mu=0.1:0.3:2",
+        "--list",
+        "init.omega3=100,155,200",
+        "--t-end",
+        "1",
+    ];
+    let whole = sweep(&small, &temp_path("sweep-file-shards", "whole.csv"));
+    let mut single = small.to_vec();
+    single.extend(["--threads", "1"]);
+    let one = sweep(&single, &temp_path("sweep-file-shards", "one.csv"));
+    assert_eq!(one, whole, "1 and 2 threads differ");
+    let parts: Vec<String> = (1..=3)
+        .map(|i| {
+            let path = temp_path("sweep-file-shards", &format!("part{i}.csv"));
+            let shard = format!("{i}/3");
+            let mut args = small.to_vec();
+            args.extend(["--shard", &shard]);
+            sweep(&args, &path);
+            path.to_str().unwrap().to_string()
+        })
+        .collect();
+    let merged = temp_path("sweep-file-shards", "merged.csv");
+    let plot = temp_path("sweep-file-shards", "merged.svg");
+    let output = tt(&[
+        "sweep",
+        "merge",
+        &parts[1],
+        &parts[2],
+        &parts[0],
+        "--output",
+        merged.to_str().unwrap(),
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert_eq!(std::fs::read_to_string(&merged).unwrap(), whole);
+    // a body from a file has no analytic boundaries on its phase diagram
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(
+        svg.contains("<svg") && !svg.contains("γ = 1 − α"),
+        "{svg:.200}"
+    );
+    // the file edited: a part run against it is of another sweep, and the
+    // parts run before no longer merge against it
+    let original = std::fs::read_to_string(&file).unwrap();
+    std::fs::write(&file, format!("{original}# edited\n")).unwrap();
+    let edited = temp_path("sweep-file-shards", "edited.csv");
+    let mut args = small.to_vec();
+    args.extend(["--shard", "3/3"]);
+    sweep(&args, &edited);
+    let edited = edited.to_str().unwrap();
+    assert_usage_error(
+        &tt(&["sweep", "merge", edited, &parts[0], &parts[1]]),
+        "another sweep",
+    );
+    assert_usage_error(
+        &tt(&["sweep", "merge", &parts[0], &parts[1], &parts[2]]),
+        "not the file the sweep was defined with",
+    );
+}

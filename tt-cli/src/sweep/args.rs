@@ -6,6 +6,7 @@ use clap::{Args, Subcommand};
 
 use crate::bodies::BodyName;
 use crate::cli::{parse_key_value, IntegrationArgs};
+use crate::sweep::fingerprint::parse_hex;
 use crate::sweep::grid::{parse_grid, parse_list, parse_range, AxisSpec, RangeSpec};
 use crate::sweep::shard::Shard;
 
@@ -27,7 +28,8 @@ pub enum SweepAction {
     /// Join the CSV files of `tt sweep --shard I/N` into the CSV of the whole
     /// sweep (byte for byte the file the unsharded sweep writes), and draw
     /// its phase diagram. The parts must be of the same sweep (the definition
-    /// in their first line), every part 1 to N exactly once, each complete.
+    /// in their first line), every part 1 to N exactly once, each complete;
+    /// the body file of a sweep of one is read again, and must be unchanged.
     /// Exits with 2 if they are not, 1 if a file cannot be read or written.
     Merge(MergeArgs),
 }
@@ -61,6 +63,15 @@ pub struct SweepArgs {
     /// The body.
     #[arg(long, value_enum, default_value = "tippe-top")]
     pub body: BodyName,
+    /// A body described in a file instead of --body (docs/body-files.md),
+    /// read and derived when the sweep starts: its keys are its parameters
+    /// (and gamma where it has I1 and I3) and its state, its defaults the file's.
+    #[arg(long, value_name = "PATH", conflicts_with = "body")]
+    pub body_file: Option<PathBuf>,
+    /// The FNV-1a hash of the body file's content that the sweep's definition
+    /// line records: a file whose content has another hash is refused.
+    #[arg(long, value_name = "HEX", requires = "body_file", value_parser = parse_hex, hide = true)]
+    pub body_file_hash: Option<u64>,
     /// An axis: KEY=START:END:COUNT, COUNT evenly spaced values from START to
     /// END, both included (repeatable; the runs are every combination of the
     /// axes, the first axis of --grid, then --list, varying slowest). KEY is

@@ -33,10 +33,11 @@ impl Conditions {
     }
 }
 
-/// The conditions at run `index` of a tippe top's sweep; `None` for another
-/// body or parameters that make no tippe top.
+/// The conditions at run `index` of a sweep of the built-in tippe top;
+/// `None` for another body (a body from a file among them, whatever it
+/// describes) or parameters that make no tippe top.
 pub fn conditions(plan: &Plan, index: usize) -> Option<Conditions> {
-    if plan.body() != BodyName::TippeTop {
+    if plan.body().builtin() != Some(BodyName::TippeTop) {
         return None;
     }
     let point = point(plan, index).ok()?;

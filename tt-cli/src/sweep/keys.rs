@@ -11,6 +11,7 @@ use tt_model::{
 };
 
 use crate::bodies::BodyName;
+use crate::sweep::body::SweepBody;
 
 /// What a key varies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -34,7 +35,7 @@ impl Key {
     }
 }
 
-/// The parameter and state names of `body`.
+/// The parameter and state names of the built-in `body`.
 pub fn body_names(body: BodyName) -> (&'static [&'static str], &'static [&'static str]) {
     match body {
         BodyName::TippeTop => (TippeTop::PARAMETERS, TippeTop::STATE),
@@ -47,37 +48,34 @@ pub fn body_names(body: BodyName) -> (&'static [&'static str], &'static [&'stati
     }
 }
 
-/// Whether `body` has the derived key `gamma` (it has `I1` and `I3`).
-pub fn has_gamma(body: BodyName) -> bool {
-    let (params, _) = body_names(body);
-    params.contains(&"I1") && params.contains(&"I3")
-}
-
 /// Resolves `key` for `body`; a message listing the keys otherwise.
 ///
 /// ```
 /// use tt::bodies::BodyName;
+/// use tt::sweep::body::SweepBody;
 /// use tt::sweep::keys::{resolve, Key};
-/// assert_eq!(resolve(BodyName::TippeTop, "alpha"), Ok(Key::Param("alpha")));
-/// assert_eq!(resolve(BodyName::TippeTop, "omega3"), Ok(Key::Init("omega3")));
-/// assert_eq!(resolve(BodyName::TippeTop, "init.theta"), Ok(Key::Init("theta")));
-/// assert!(resolve(BodyName::TippeTop, "beta").unwrap_err().contains("unknown key"));
+/// let top = SweepBody::Builtin(BodyName::TippeTop);
+/// assert_eq!(resolve(&top, "alpha"), Ok(Key::Param("alpha")));
+/// assert_eq!(resolve(&top, "gamma"), Ok(Key::Gamma));
+/// assert_eq!(resolve(&top, "omega3"), Ok(Key::Init("omega3")));
+/// assert_eq!(resolve(&top, "init.theta"), Ok(Key::Init("theta")));
+/// assert!(resolve(&top, "beta").unwrap_err().contains("unknown key"));
 /// ```
-pub fn resolve(body: BodyName, key: &str) -> Result<Key, String> {
-    let (params, state) = body_names(body);
+pub fn resolve(body: &SweepBody, key: &str) -> Result<Key, String> {
+    let (params, state) = (body.parameter_names(), body.state_names());
     if let Some(name) = key.strip_prefix("init.") {
         if let Some(found) = state.iter().find(|s| **s == name) {
             return Ok(Key::Init(found));
         }
     } else if let Some(found) = params.iter().find(|p| **p == key) {
         return Ok(Key::Param(found));
-    } else if key == "gamma" && has_gamma(body) {
+    } else if key == "gamma" && body.has_gamma() {
         return Ok(Key::Gamma);
     } else if let Some(found) = state.iter().find(|s| **s == key) {
         return Ok(Key::Init(found));
     }
     let mut known: Vec<String> = params.iter().map(|p| p.to_string()).collect();
-    if has_gamma(body) {
+    if body.has_gamma() {
         known.push("gamma".into());
     }
     known.extend(state.iter().map(|s| format!("init.{s}")));

@@ -12,9 +12,10 @@ use std::path::{Path, PathBuf};
 use clap::Parser;
 
 use crate::sweep::args::{MergeArgs, SweepArgs};
+use crate::sweep::body::SweepBody;
 use crate::sweep::classify::Class;
 use crate::sweep::csv::{self, index_and_class, MARK};
-use crate::sweep::plan::Plan;
+use crate::sweep::plan::{definition, Plan};
 use crate::sweep::shard::Shard;
 use crate::sweep::{class_counts, create, plot_format, slot, write_plot, SweepError};
 
@@ -38,12 +39,17 @@ fn read_error(path: &Path) -> impl Fn(io::Error) -> SweepError + '_ {
     move |e| SweepError::Io(format!("{}: cannot be read: {e}", path.display()))
 }
 
-/// Opens a part and reads its definition and header.
-fn open_part(path: &Path) -> Result<(Plan, String, Part), SweepError> {
+/// A part that is not a sweep's, and why.
+fn not_a_part(path: &Path, why: &str) -> SweepError {
+    SweepError::Usage(format!("{}: not a part of a sweep ({why})", path.display()))
+}
+
+/// Opens a part and reads its definition (the arguments of the whole
+/// sweep) and header.
+fn open_part(path: &Path) -> Result<(SweepArgs, String, Part), SweepError> {
     let file = File::open(path).map_err(read_error(path))?;
     let mut lines = BufReader::new(file).lines();
-    let not_a_part =
-        |why: &str| SweepError::Usage(format!("{}: not a part of a sweep ({why})", path.display()));
+    let not_a_part = |why: &str| not_a_part(path, why);
     let first = lines
         .next()
         .transpose()
@@ -57,14 +63,13 @@ fn open_part(path: &Path) -> Result<(Plan, String, Part), SweepError> {
     let shard = parsed.args.shard.unwrap_or(Shard::WHOLE);
     let mut whole = parsed.args;
     whole.shard = None;
-    let plan = Plan::new(&whole).map_err(|e| not_a_part(&e))?;
     let header = lines
         .next()
         .transpose()
         .map_err(read_error(path))?
         .ok_or_else(|| not_a_part("no header"))?;
     Ok((
-        plan,
+        whole,
         header,
         Part {
             path: path.to_path_buf(),
@@ -72,6 +77,20 @@ fn open_part(path: &Path) -> Result<(Plan, String, Part), SweepError> {
             lines,
         },
     ))
+}
+
+/// The plan of the sweep of which the part at `path` is one: its body (a
+/// body file read again, and checked against the hash in the definition).
+fn plan_of(path: &Path, args: &SweepArgs) -> Result<Plan, SweepError> {
+    let body = SweepBody::load(args).map_err(|e| match e {
+        SweepError::BodyFile(diagnostic) => SweepError::BodyFile(format!(
+            "tt sweep merge: {} is a part of a sweep of a body file, read again to merge:\n{diagnostic}",
+            path.display()
+        )),
+        SweepError::Usage(m) => SweepError::Usage(format!("{}: {m}", path.display())),
+        other => other,
+    })?;
+    Plan::new(args, body).map_err(|e| not_a_part(path, &e))
 }
 
 /// `tt sweep merge`: checks and joins the parts; the summary.
@@ -82,15 +101,16 @@ pub fn merge_command(args: &MergeArgs) -> Result<String, SweepError> {
     for path in &args.parts {
         let (this, header, part) = open_part(path)?;
         match &plan {
-            None => plan = Some((this, header)),
+            None => plan = Some((plan_of(path, &this)?, header)),
             Some((first, first_header)) => {
-                if this.definition() != first.definition() || header != *first_header {
+                let this = definition(&this);
+                if this != first.definition() || header != *first_header {
                     return Err(SweepError::Usage(format!(
                         "{} is a part of another sweep than {}: their definitions differ\n  {}\n  {}",
                         path.display(),
                         args.parts[0].display(),
                         first.definition(),
-                        this.definition()
+                        this
                     )));
                 }
             }

@@ -1,14 +1,19 @@
-//! `tt sweep`: many runs of one body over a grid, lists or a Latin hypercube
-//! of its parameters and initial values, each classified ([`classify`]:
+//! `tt sweep`: many runs of one body (built-in or from a file, [`body`]) over
+//! a grid, lists or a Latin hypercube of its parameters and initial values,
+//! each classified ([`classify`]:
 //! inverted, tumbling, not inverted, lift-off, invalid), written as one CSV
 //! row per run in index order ([`csv`]) and drawn as a phase diagram
 //! ([`crate::plot::phase_map`]); `--shard I/N` runs one part, `tt sweep
 //! merge` joins the parts ([`merge`]).
 
 pub mod args;
+pub mod body;
 pub mod boundaries;
 pub mod classify;
 pub mod csv;
+pub mod file;
+pub mod file_run;
+pub mod fingerprint;
 pub mod grid;
 pub mod keys;
 pub mod lhs;
@@ -29,6 +34,7 @@ use crate::plot::backend::{image_format, render, ImageFormat};
 use crate::plot::phase_map::PhaseMap;
 use crate::simulate::progress::Progress;
 use args::{SweepAction, SweepArgs, SweepCommand};
+use body::SweepBody;
 use classify::Class;
 use keys::Key;
 use plan::Plan;
@@ -40,13 +46,16 @@ pub enum SweepError {
     Usage(String),
     /// A file cannot be read or written (exit status 1).
     Io(String),
+    /// A body file that cannot be used: its diagnostic, rendered as
+    /// `tt simulate --body-file` renders it (exit status 2).
+    BodyFile(String),
 }
 
 impl SweepError {
     /// The exit status.
     pub fn exit_code(&self) -> u8 {
         match self {
-            SweepError::Usage(_) => 2,
+            SweepError::Usage(_) | SweepError::BodyFile(_) => 2,
             SweepError::Io(_) => 1,
         }
     }
@@ -55,7 +64,7 @@ impl SweepError {
 impl fmt::Display for SweepError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SweepError::Usage(m) | SweepError::Io(m) => f.write_str(m),
+            SweepError::Usage(m) | SweepError::Io(m) | SweepError::BodyFile(m) => f.write_str(m),
         }
     }
 }
@@ -70,6 +79,10 @@ pub fn run_sweep_command(command: &SweepCommand) -> ExitCode {
         Ok(summary) => {
             let _ = io::stdout().lock().write_all(summary.as_bytes());
             ExitCode::SUCCESS
+        }
+        Err(SweepError::BodyFile(diagnostic)) => {
+            let _ = write!(io::stderr(), "{diagnostic}");
+            ExitCode::from(2)
         }
         Err(error) => {
             let _ = writeln!(io::stderr(), "tt sweep: {error}");
@@ -149,7 +162,8 @@ pub(crate) fn slot(class: Class) -> usize {
 
 /// `tt sweep`: runs this part of the sweep, writes its CSV (and plot); the summary.
 pub fn sweep_command(args: &SweepArgs) -> Result<String, SweepError> {
-    let plan = Plan::new(args).map_err(SweepError::Usage)?;
+    let body = SweepBody::load(args)?;
+    let plan = Plan::new(args, body).map_err(SweepError::Usage)?;
     runner::check(&plan).map_err(SweepError::Usage)?;
     let plot = args
         .plot

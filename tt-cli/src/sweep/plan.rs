@@ -3,10 +3,11 @@
 //! the definition as one canonical line (the command line that makes it), so
 //! that parts of the same sweep can be recognised.
 
-use crate::bodies::BodyName;
 use crate::cli::{FormName, MethodName};
 use crate::output::number::shortest;
 use crate::sweep::args::SweepArgs;
+use crate::sweep::body::SweepBody;
+use crate::sweep::fingerprint::hex;
 use crate::sweep::grid::AxisSpec;
 use crate::sweep::keys::{resolve, Key};
 use crate::sweep::lhs::latin_hypercube;
@@ -27,8 +28,11 @@ pub enum Design {
 /// A checked sweep.
 #[derive(Debug, Clone)]
 pub struct Plan {
-    /// The arguments it was made from.
+    /// The arguments it was made from (with `--body-file-hash` the hash of
+    /// the body file's content).
     pub args: SweepArgs,
+    /// The body.
+    pub body: SweepBody,
     /// The keys varied, in column order.
     pub keys: Vec<Key>,
     /// The values.
@@ -40,11 +44,11 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// Checks `args`: at least one axis, known keys, no key twice, not
-    /// `gamma` with `I1` (or `I3`), a key varied not also fixed by --param
-    /// or --init, a run count within [`MAX_RUNS`].
-    pub fn new(args: &SweepArgs) -> Result<Plan, String> {
-        let body = args.body;
+    /// Checks `args` against `body` (the body they name, [`SweepBody::load`]):
+    /// at least one axis, known keys, no key twice, not `gamma` with `I1` (or
+    /// `I3`), a key varied not also fixed by --param or --init, a run count
+    /// within [`MAX_RUNS`].
+    pub fn new(args: &SweepArgs, body: SweepBody) -> Result<Plan, String> {
         let (keys_written, design, runs) = if let Some(n) = args.lhs {
             if !args.grids.is_empty() || !args.lists.is_empty() {
                 return Err(
@@ -77,7 +81,7 @@ impl Plan {
         };
         let keys = keys_written
             .iter()
-            .map(|k| resolve(body, k))
+            .map(|k| resolve(&body, k))
             .collect::<Result<Vec<Key>, String>>()?;
         for (i, key) in keys.iter().enumerate() {
             if keys[..i].contains(key) {
@@ -107,12 +111,17 @@ impl Plan {
                 ));
             }
         }
+        let mut args = args.clone();
+        if let SweepBody::File(file) = &body {
+            args.body_file_hash = Some(file.hash);
+        }
         Ok(Plan {
-            args: args.clone(),
+            shard: args.shard.unwrap_or(Shard::WHOLE),
+            args,
+            body,
             keys,
             design,
             runs,
-            shard: args.shard.unwrap_or(Shard::WHOLE),
         })
     }
 
@@ -134,59 +143,13 @@ impl Plan {
     }
 
     /// The body.
-    pub fn body(&self) -> BodyName {
-        self.args.body
+    pub fn body(&self) -> &SweepBody {
+        &self.body
     }
 
-    /// The definition as a command line, without the shard: every option
-    /// that changes a run, numbers in their shortest round-trip form.
+    /// The definition as a command line, without the shard ([`definition`]).
     pub fn definition(&self) -> String {
-        let a = &self.args;
-        let i = &a.integration;
-        let text = |v: f64| shortest(v).unwrap_or_default();
-        let mut words = vec![
-            format!("--body {}", a.body.name()),
-            format!("--t-end {}", text(i.t_end)),
-            format!("--rtol {}", text(i.rtol)),
-            format!("--atol {}", text(i.atol)),
-            format!("--dt {}", text(i.dt)),
-            format!(
-                "--method {}",
-                match i.method {
-                    MethodName::Dop853 => "dop853",
-                    MethodName::Radau5 => "radau5",
-                }
-            ),
-        ];
-        if let Some(form) = i.form {
-            words.push(format!(
-                "--form {}",
-                match form {
-                    FormName::Vector => "vector",
-                    FormName::Euler => "euler",
-                }
-            ));
-        }
-        words.push(format!("--max-steps {}", i.max_steps));
-        for (key, value) in &a.params {
-            words.push(format!("--param {key}={}", text(*value)));
-        }
-        for (key, value) in &a.init {
-            words.push(format!("--init {key}={}", text(*value)));
-        }
-        for axis in &a.grids {
-            words.push(format!("--grid {}", axis.canonical()));
-        }
-        for axis in &a.lists {
-            words.push(format!("--list {}", axis.canonical()));
-        }
-        if let Some(n) = a.lhs {
-            words.push(format!("--lhs {n} --seed {}", a.seed));
-            for range in &a.ranges {
-                words.push(format!("--range {}", range.canonical()));
-            }
-        }
-        words.join(" ")
+        definition(&self.args)
     }
 
     /// The grid's axes, if the sweep is a product of exactly two.
@@ -196,4 +159,67 @@ impl Plan {
             _ => None,
         }
     }
+}
+
+/// The definition of the sweep of `args` as a command line, without the
+/// shard: every option that changes a run, numbers in their shortest
+/// round-trip form; a body file by its path and the hash of its content.
+pub fn definition(args: &SweepArgs) -> String {
+    let a = args;
+    let i = &a.integration;
+    let text = |v: f64| shortest(v).unwrap_or_default();
+    let body = match &a.body_file {
+        Some(path) => match a.body_file_hash {
+            Some(hash) => format!(
+                "--body-file {} --body-file-hash {}",
+                path.display(),
+                hex(hash)
+            ),
+            None => format!("--body-file {}", path.display()),
+        },
+        None => format!("--body {}", a.body.name()),
+    };
+    let mut words = vec![
+        body,
+        format!("--t-end {}", text(i.t_end)),
+        format!("--rtol {}", text(i.rtol)),
+        format!("--atol {}", text(i.atol)),
+        format!("--dt {}", text(i.dt)),
+        format!(
+            "--method {}",
+            match i.method {
+                MethodName::Dop853 => "dop853",
+                MethodName::Radau5 => "radau5",
+            }
+        ),
+    ];
+    if let Some(form) = i.form {
+        words.push(format!(
+            "--form {}",
+            match form {
+                FormName::Vector => "vector",
+                FormName::Euler => "euler",
+            }
+        ));
+    }
+    words.push(format!("--max-steps {}", i.max_steps));
+    for (key, value) in &a.params {
+        words.push(format!("--param {key}={}", text(*value)));
+    }
+    for (key, value) in &a.init {
+        words.push(format!("--init {key}={}", text(*value)));
+    }
+    for axis in &a.grids {
+        words.push(format!("--grid {}", axis.canonical()));
+    }
+    for axis in &a.lists {
+        words.push(format!("--list {}", axis.canonical()));
+    }
+    if let Some(n) = a.lhs {
+        words.push(format!("--lhs {n} --seed {}", a.seed));
+        for range in &a.ranges {
+            words.push(format!("--range {}", range.canonical()));
+        }
+    }
+    words.join(" ")
 }

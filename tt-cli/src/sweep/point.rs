@@ -2,8 +2,8 @@
 //! `--param` / `--init`, overridden by the run's values of the swept keys
 //! (as `tt simulate` merges them: tt-cli/src/simulate/defaults.rs).
 
-use crate::simulate::defaults::{default_initial, default_parameter, values};
-use crate::sweep::keys::{body_names, Key};
+use crate::simulate::defaults::values;
+use crate::sweep::keys::Key;
 use crate::sweep::plan::Plan;
 
 /// A run's parameters and initial state, in the body's order.
@@ -31,7 +31,7 @@ impl Point {
 /// of the sweep as a whole) for an unknown `--param`/`--init` key.
 pub fn point(plan: &Plan, index: usize) -> Result<Point, String> {
     let body = plan.body();
-    let (param_names, state_names) = body_names(body);
+    let (param_names, state_names) = (body.parameter_names(), body.state_names());
     let swept = plan.values(index);
     let mut params = plan.args.params.clone();
     let mut init = plan.args.init.clone();
@@ -43,21 +43,27 @@ pub fn point(plan: &Plan, index: usize) -> Result<Point, String> {
             Key::Gamma => gamma = Some(*value),
         }
     }
-    let defaults = |name: &str, given: &dyn Fn(&str) -> f64| default_parameter(body, name, given);
-    let mut parameters =
-        values(param_names, &params, "param", body.name(), &defaults).map_err(|e| e.to_string())?;
-    if let Some(gamma) = gamma {
-        // I3 as resolved (given or default); I1 follows it
-        let i3 = parameters
-            .iter()
-            .find(|(n, _)| *n == "I3")
-            .map_or(f64::NAN, |(_, v)| *v);
-        params.push(("I1".to_string(), gamma * i3));
-        parameters = values(param_names, &params, "param", body.name(), &defaults)
-            .map_err(|e| e.to_string())?;
-    }
+    let defaults = |name: &str, given: &dyn Fn(&str) -> f64| body.default_parameter(name, given);
+    let resolve = |params: &[(String, f64)]| {
+        values(param_names, params, "param", body.name(), &defaults).map_err(|e| e.to_string())
+    };
+    let parameters = match gamma {
+        None => resolve(&params)?,
+        Some(gamma) => {
+            // I3 as resolved (given or default; no default depends on I1,
+            // which gamma sets, so it needs none); then I1 follows it
+            let mut first = params.clone();
+            first.push(("I1".to_string(), f64::NAN));
+            let i3 = resolve(&first)?
+                .iter()
+                .find(|(n, _)| *n == "I3")
+                .map_or(f64::NAN, |(_, v)| *v);
+            params.push(("I1".to_string(), gamma * i3));
+            resolve(&params)?
+        }
+    };
     let initial = values(state_names, &init, "init", body.name(), &|name, given| {
-        Some(default_initial(body, name, given))
+        Some(body.default_initial(name, given))
     })
     .map_err(|e| e.to_string())?;
     Ok(Point {

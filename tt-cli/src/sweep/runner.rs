@@ -23,7 +23,9 @@ use tt_model::{
 
 use crate::bodies::BodyName;
 use crate::cli::FormName;
+use crate::sweep::body::SweepBody;
 use crate::sweep::classify::{classify, Record, Tracker};
+use crate::sweep::file_run::{run_file, Built};
 use crate::sweep::plan::Plan;
 use crate::sweep::point::{point, Point};
 
@@ -36,16 +38,21 @@ pub fn options(plan: &Plan) -> Options {
 }
 
 /// Checks what cannot differ between runs before any starts: the options,
-/// the `--param`/`--init` keys, the form for the body.
+/// the `--param`/`--init` keys, a default for every parameter not given,
+/// the form for the body.
 pub fn check(plan: &Plan) -> Result<(), String> {
     options(plan).validate().map_err(|e| e.to_string())?;
-    if plan.body() == BodyName::EccentricCylinder
-        && plan.args.integration.form == Some(FormName::Vector)
-    {
-        return Err(format!(
-            "--form vector: the {} has only the Euler form",
-            plan.body().name()
-        ));
+    let body = plan.body();
+    if !body.has_vector_form() && plan.args.integration.form == Some(FormName::Vector) {
+        return Err(match body {
+            SweepBody::Builtin(_) => {
+                format!("--form vector: the {} has only the Euler form", body.name())
+            }
+            SweepBody::File(_) => format!(
+                "--form vector: the body {} has only the Euler form",
+                body.name()
+            ),
+        });
     }
     if plan.runs > 0 {
         point(plan, 0)?;
@@ -54,21 +61,25 @@ pub fn check(plan: &Plan) -> Result<(), String> {
 }
 
 /// Runs and classifies run `index` of `plan`; never fails: a run that cannot
-/// start is an invalid record.
-pub fn run_one(plan: &Plan, index: usize, options: &Options) -> Record {
+/// start is an invalid record. `built` is the calling thread's interpreted
+/// body of a body file (unused for a built-in body).
+pub fn run_one(plan: &Plan, index: usize, options: &Options, built: &mut Built) -> Record {
     let point = match point(plan, index) {
         Ok(point) => point,
         Err(reason) => return Record::not_started(reason),
     };
     let euler = plan.args.integration.form == Some(FormName::Euler);
     let ran = match plan.body() {
-        BodyName::TippeTop => run_body::<TippeTop>(&point, options, euler),
-        BodyName::GlidingHst => run_body::<GlidingHst>(&point, options, euler),
-        BodyName::SpinningEgg => run_body::<SpinningEgg>(&point, options, euler),
-        BodyName::EulerDiskGliding => run_body::<EulerDiskGliding>(&point, options, euler),
-        BodyName::EulerDisk => run_body::<EulerDisk>(&point, options, euler),
-        BodyName::RollingTippeTop => run_body::<RollingTippeTop>(&point, options, euler),
-        BodyName::EccentricCylinder => run_euler::<EccentricCylinder>(&point, options),
+        SweepBody::File(file) => run_file(file, &point, options, euler, built),
+        SweepBody::Builtin(body) => match body {
+            BodyName::TippeTop => run_body::<TippeTop>(&point, options, euler),
+            BodyName::GlidingHst => run_body::<GlidingHst>(&point, options, euler),
+            BodyName::SpinningEgg => run_body::<SpinningEgg>(&point, options, euler),
+            BodyName::EulerDiskGliding => run_body::<EulerDiskGliding>(&point, options, euler),
+            BodyName::EulerDisk => run_body::<EulerDisk>(&point, options, euler),
+            BodyName::RollingTippeTop => run_body::<RollingTippeTop>(&point, options, euler),
+            BodyName::EccentricCylinder => run_euler::<EccentricCylinder>(&point, options),
+        },
     };
     match ran {
         Ok((outcome, tracker)) => classify(&outcome, &tracker),
@@ -77,7 +88,7 @@ pub fn run_one(plan: &Plan, index: usize, options: &Options) -> Record {
 }
 
 /// What a run gives the classifier, or why it could not start.
-type Ran = Result<(Outcome, Tracker), String>;
+pub(crate) type Ran = Result<(Outcome, Tracker), String>;
 
 /// A body with a vector form: that form, or the Euler form if asked.
 fn run_body<B: VectorForm>(point: &Point, options: &Options, euler: bool) -> Ran {
@@ -101,7 +112,7 @@ fn build<B: ContactBody>(point: &Point) -> Result<B, String> {
 }
 
 /// The one call of the integrator.
-fn integrate<D: Dynamics>(model: &D, y0: &[f64], options: &Options) -> Ran {
+pub(crate) fn integrate<D: Dynamics>(model: &D, y0: &[f64], options: &Options) -> Ran {
     let mut tracker = Tracker::new(options.t_end);
     let outcome = simulate_streaming(model, y0, options, &mut tracker as &mut dyn Observer)
         .map_err(|e: InputError| e.to_string())?;
@@ -123,9 +134,10 @@ pub fn run_all<E: Send>(
         Ok(pool) => pool,
         // no threads to be had: run here, one at a time
         Err(_) => {
+            let mut built = Built::default();
             for k in 0..total {
                 let index = shard.index(k);
-                write(index, run_one(plan, index, &options))?;
+                write(index, run_one(plan, index, &options, &mut built))?;
             }
             return Ok(());
         }
@@ -142,6 +154,7 @@ pub fn run_all<E: Send>(
         let work = move || {
             pool.broadcast(|_| {
                 let sender = sender.clone();
+                let mut built = Built::default();
                 loop {
                     let k = next.fetch_add(1, Ordering::Relaxed);
                     if k >= total || stop.load(Ordering::Relaxed) {
@@ -154,7 +167,10 @@ pub fn run_all<E: Send>(
                         }
                     }
                     let index = shard.index(k);
-                    if sender.send((k, run_one(plan, index, options))).is_err() {
+                    if sender
+                        .send((k, run_one(plan, index, options, &mut built)))
+                        .is_err()
+                    {
                         break;
                     }
                 }
