@@ -355,7 +355,7 @@ fn bad_body_files_and_keys_exit_with_2_and_say_why() {
     let no_default = temp_path("sweep-file-bad", "no-default.body");
     std::fs::write(
         &no_default,
-        "parameters = (m = 0.02, g = 9.81, R, I1 = 3.2e-6, I3 = 3.2e-6, mu = 0.3)\n\
+        "parameters = (m = 0.02, g = 9.81, R, I1, I3 = 3.2e-6, mu = 0.3)\n\
          shape = sphere(R)\ninertia = axisymmetric(I1, I3)\nfriction = viscous(mu)\n",
     )
     .unwrap();
@@ -445,14 +445,16 @@ fn bad_body_files_and_keys_exit_with_2_and_say_why() {
         assert_usage_error(&tt(&argv), expected);
         assert!(!path.exists(), "{args:?} wrote the output");
     }
-    // a parameter without a default is fine where it is swept or given
+    // a parameter without a default is fine where it is swept or given (I1 by gamma)
     for given in [
-        &["--grid", "R=0.02:0.03:2"][..],
-        &["--grid", "mu=0.1:0.3:2", "--param", "R=0.02"],
+        &["--grid", "R=0.02:0.03:2", "--param", "I1=3.2e-6"][..],
+        &["--list", "gamma=0.9,1.1", "--param", "R=0.02"],
     ] {
         let mut args = vec!["--body-file", no_default, "--t-end", "0.1"];
         args.extend(given);
-        assert_eq!(rows(&sweep(&args, &path)).len(), 2);
+        let rows = rows(&sweep(&args, &path));
+        assert_eq!(rows.len(), 2);
+        assert!(rows.iter().all(|r| r[2] == "not_inverted"), "{rows:?}");
     }
 }
 

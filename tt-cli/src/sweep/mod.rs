@@ -1,10 +1,9 @@
 //! `tt sweep`: many runs of one body (built-in or from a file, [`body`]) over
 //! a grid, lists or a Latin hypercube of its parameters and initial values,
-//! each classified ([`classify`]:
-//! inverted, tumbling, not inverted, lift-off, invalid), written as one CSV
-//! row per run in index order ([`csv`]) and drawn as a phase diagram
-//! ([`crate::plot::phase_map`]); `--shard I/N` runs one part, `tt sweep
-//! merge` joins the parts ([`merge`]).
+//! each classified ([`classify`]: inverted, tumbling, not inverted, lift-off,
+//! invalid), written as one CSV row per run in index order ([`csv`]) and
+//! drawn as a phase diagram ([`crate::plot::phase_map`]); `--shard I/N` runs
+//! one part, `tt sweep merge` joins the parts ([`merge`]).
 
 pub mod args;
 pub mod body;
