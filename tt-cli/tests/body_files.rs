@@ -454,3 +454,91 @@ fn eval_describe_and_equations_take_a_body_file() {
     }
     assert_eq!(answers.lines().count(), 2);
 }
+
+/// The outputs, both forms' right-hand sides and Jacobians, g_n and the
+/// domain of `body` at `y` (Euler state) as bits.
+fn fingerprint(body: &InterpretedBody, y: &[f64]) -> Vec<u64> {
+    let mut values = body.outputs_of(y);
+    let euler = body.euler();
+    let n = euler.dim();
+    let (mut rates, mut jac, mut domain) = (
+        vec![0.0; n],
+        vec![0.0; n * n],
+        vec![0.0; body.domain_conditions().len()],
+    );
+    euler.rhs(y, &mut rates);
+    euler.jacobian(y, &mut jac);
+    euler.domain(y, &mut domain);
+    values.extend(rates.iter().chain(&jac).chain(&domain));
+    values.push(euler.normal_force(y));
+    if let (Some(form), Some(v)) = (body.vector(), body.euler_to_vector(y)) {
+        let (mut rates, mut jac) = ([0.0; 8], [0.0; 64]);
+        form.rhs(&v, &mut rates);
+        form.jacobian(&v, &mut jac);
+        values.extend(rates.iter().chain(&jac).chain(&v));
+        values.extend([form.normal_force(&v), form.energy(&v)]);
+    }
+    values.iter().map(|v| v.to_bits()).collect()
+}
+
+/// `with_parameters` of a body built for other values is the body `new`
+/// builds for them, bit for bit, in both evaluations; a value a rule refuses
+/// is refused with the same error.
+fn rebinds<B: ContactBody>(body: BodyName, seed: u64) {
+    let (_, file) = file_of::<B>(body);
+    let defaults: Vec<f64> = body.default_parameters().iter().map(|(_, v)| *v).collect();
+    let mut r = StdRng::seed_from_u64(seed);
+    // every parameter moved by up to 10 % (the rules of the defaults still hold)
+    let moved: Vec<f64> = defaults
+        .iter()
+        .map(|v| v * r.random_range(0.9..1.1))
+        .collect();
+    for evaluation in [Evaluation::Native, Evaluation::Tape] {
+        let base = InterpretedBody::with_evaluation(&file.body, &defaults, evaluation).unwrap();
+        let fresh = InterpretedBody::with_evaluation(&file.body, &moved, evaluation).unwrap();
+        let rebound = base.with_parameters(&moved).expect("valid values");
+        assert_eq!(rebound.parameters(), &moved[..]);
+        assert_eq!(rebound.evaluation(), evaluation);
+        let (mut differ, mut states) = (0, 0);
+        for _ in 0..200 {
+            let y = random_state(&mut r, B::STATE);
+            let expected = fingerprint(&fresh, &y);
+            assert_eq!(
+                fingerprint(&rebound, &y),
+                expected,
+                "{} at {y:?}",
+                body.name()
+            );
+            differ += usize::from(fingerprint(&base, &y) != expected);
+            states += 1;
+        }
+        assert_eq!(
+            differ,
+            states,
+            "{}: the parameters change every state's values",
+            body.name()
+        );
+        // a mass of -1 breaks the rule m > 0 of every body
+        let m = B::PARAMETERS
+            .iter()
+            .position(|p| *p == "m")
+            .expect("a mass");
+        let mut bad = moved.clone();
+        bad[m] = -1.0;
+        assert_eq!(
+            base.with_parameters(&bad).unwrap_err().to_string(),
+            InterpretedBody::new(&file.body, &bad)
+                .unwrap_err()
+                .to_string()
+        );
+        assert!(base.with_parameters(&moved[1..]).is_err(), "a value short");
+    }
+}
+
+#[test]
+fn a_body_with_other_parameters_is_the_body_built_for_them() {
+    rebinds::<TippeTop>(BodyName::TippeTop, 11);
+    rebinds::<SpinningEgg>(BodyName::SpinningEgg, 12);
+    rebinds::<RollingTippeTop>(BodyName::RollingTippeTop, 13);
+    rebinds::<EccentricCylinder>(BodyName::EccentricCylinder, 14);
+}

@@ -124,6 +124,20 @@ pub struct Tape {
     outputs: Vec<u32>,
     /// The register file: constants filled, the rest scratch.
     regs: RefCell<Vec<f64>>,
+    /// How the registers that depend on the parameters were filled, in the
+    /// order they were: [`Tape::with_parameters`] fills them again.
+    recipes: Vec<(u32, Recipe)>,
+}
+
+/// How a constant register that depends on the parameters is computed.
+#[derive(Debug, Clone, PartialEq)]
+enum Recipe {
+    /// The parameter's value.
+    Param(std::sync::Arc<str>),
+    /// `1.0 / p` of the parameter `p`.
+    Reciprocal(std::sync::Arc<str>),
+    /// `regs[a] op regs[b]`, of registers filled before.
+    Apply(Code, u32, u32),
 }
 
 /// Why a program cannot be compiled.
@@ -211,6 +225,7 @@ fn renumber(
     inputs: Vec<(u32, Source)>,
     outputs: Vec<u32>,
     regs: Vec<f64>,
+    recipes: Vec<(u32, Recipe)>,
 ) -> Tape {
     let mut written = vec![false; regs.len()];
     for ins in &code {
@@ -251,6 +266,16 @@ fn renumber(
             .collect(),
         outputs: outputs.into_iter().map(|r| new[r as usize]).collect(),
         regs: RefCell::new(file),
+        recipes: recipes
+            .into_iter()
+            .map(|(r, recipe)| {
+                let recipe = match recipe {
+                    Recipe::Apply(op, a, b) => Recipe::Apply(op, new[a as usize], new[b as usize]),
+                    other => other,
+                };
+                (new[r as usize], recipe)
+            })
+            .collect(),
     }
 }
 
@@ -280,6 +305,7 @@ impl Tape {
         let mut regs: Vec<f64> = Vec::new();
         let mut code = Vec::new();
         let mut inputs = Vec::new();
+        let mut recipes = Vec::new();
         let theta = state.iter().position(|v| *v == Var::Theta);
         for (k, node) in nodes.iter().enumerate() {
             if !live[k] {
@@ -291,11 +317,16 @@ impl Tape {
             let constant = match node {
                 Node::Const(bits) => Some(f64::from_bits(*bits)),
                 Node::Input(Var::Param(name)) => {
+                    recipes.push((r, Recipe::Param(name.clone())));
                     Some(param(name).ok_or_else(|| TapeError::NoParameter(name.to_string()))?)
                 }
-                Node::Input(Var::Reciprocal(name)) => Some(
-                    1.0 / param(name).ok_or_else(|| TapeError::NoParameter(name.to_string()))?,
-                ),
+                Node::Input(Var::Reciprocal(name)) => {
+                    recipes.push((r, Recipe::Reciprocal(name.clone())));
+                    Some(
+                        1.0 / param(name)
+                            .ok_or_else(|| TapeError::NoParameter(name.to_string()))?,
+                    )
+                }
                 Node::Input(v) => {
                     let source = match v {
                         Var::Sin | Var::Cos | Var::Theta => {
@@ -324,6 +355,7 @@ impl Tape {
                         Op::Div => Code::Div,
                     };
                     if only[k] {
+                        recipes.push((r, Recipe::Apply(op, reg[*a], reg[*b])));
                         Some(apply(op, value(*a, &regs), value(*b, &regs)))
                     } else {
                         code.push(Ins {
@@ -342,6 +374,7 @@ impl Tape {
                         Code::InvSqrt
                     };
                     if only[k] {
+                        recipes.push((r, Recipe::Apply(op, reg[*a], reg[*a])));
                         Some(apply(op, value(*a, &regs), 0.0))
                     } else {
                         code.push(Ins {
@@ -358,7 +391,46 @@ impl Tape {
         }
         let (code, runs) = schedule(code, regs.len());
         let outputs: Vec<u32> = roots.iter().map(|&id| reg[id]).collect();
-        Ok(renumber(code, runs, inputs, outputs, regs))
+        Ok(renumber(code, runs, inputs, outputs, regs, recipes))
+    }
+
+    /// The tape compiled with the parameters' values from `param` instead:
+    /// the registers that depend on them filled again, by the operations
+    /// and in the order [`Tape::compile`] fills them, so the tape is the one
+    /// `compile` would give, bit for bit, without walking the program.
+    ///
+    /// ```
+    /// use std::collections::HashMap;
+    /// use tt_symbolic::dag::{Dag, Program};
+    /// use tt_symbolic::tape::Tape;
+    /// use tt_symbolic::{Coord, Poly, Var};
+    /// // p = (R + 1/R) * nu_x
+    /// let r = Poly::param("R");
+    /// let p = &(&r + &Poly::var(Var::Reciprocal("R".into()))) * &Poly::var(Var::State(Coord::NuX));
+    /// let mut dag = Dag::default();
+    /// let id = dag.poly(&p, &HashMap::new());
+    /// let program = Program { dag, outputs: vec![("p".into(), id)] };
+    /// let state = [Var::Theta, Var::State(Coord::NuX)];
+    /// let two = Tape::compile(&program, &["p"], &state, &|_| Some(2.0)).unwrap();
+    /// let four = two.with_parameters(&|_| Some(4.0)).unwrap();
+    /// assert_eq!(four.eval_one(&[0.0, 3.0]), (4.0 + 0.25) * 3.0);
+    /// assert_eq!(two.eval_one(&[0.0, 3.0]), (2.0 + 0.5) * 3.0);
+    /// ```
+    pub fn with_parameters(&self, param: &dyn Fn(&str) -> Option<f64>) -> Result<Tape, TapeError> {
+        let mut file = self.regs.borrow().clone();
+        let value =
+            |name: &str| param(name).ok_or_else(|| TapeError::NoParameter(name.to_string()));
+        for (r, recipe) in &self.recipes {
+            file[*r as usize] = match recipe {
+                Recipe::Param(name) => value(name)?,
+                Recipe::Reciprocal(name) => 1.0 / value(name)?,
+                Recipe::Apply(op, a, b) => apply(*op, file[*a as usize], file[*b as usize]),
+            };
+        }
+        Ok(Tape {
+            regs: RefCell::new(file),
+            ..self.clone()
+        })
     }
 
     /// The number of outputs.
@@ -520,5 +592,46 @@ mod tests {
         assert_eq!(out[1], program.dag.eval(inv, &env));
         assert!(Tape::compile(&program, &["z"], &state, &|_| Some(1.0)).is_err());
         assert!(Tape::compile(&program, &["p"], &state, &|_| None).is_err());
+    }
+
+    #[test]
+    fn with_parameters_gives_the_tape_compile_gives() {
+        // parameters, a reciprocal and products of them in and out of the state part
+        let (r, q) = (Poly::param("R"), Poly::param("Q"));
+        let inv = Poly::var(Var::Reciprocal("Q".into()));
+        let (nu, s) = (Poly::var(Var::State(Coord::NuX)), Poly::var(Var::Sin));
+        let p = &(&(&(&r * &q) - &inv) * &nu) + &(&(&r * &r) * &s);
+        let mut dag = Dag::default();
+        let id = dag.poly(&p, &HashMap::new());
+        let square = dag.mul(id, id);
+        let root = dag.inv_sqrt(square);
+        let program = Program {
+            dag,
+            outputs: vec![("p".into(), id), ("q".into(), root)],
+        };
+        let state = [Var::Theta, Var::State(Coord::NuX)];
+        let first = |n: &str| Some(if n == "R" { 0.3 } else { 1.7 });
+        let second = |n: &str| Some(if n == "R" { -2.5 } else { 0.09 });
+        let a = Tape::compile(&program, &["p", "q"], &state, &first).unwrap();
+        let b = Tape::compile(&program, &["p", "q"], &state, &second).unwrap();
+        let rebound = a.with_parameters(&second).unwrap();
+        assert_eq!(rebound.listing(), b.listing());
+        let bits = |t: &Tape| {
+            t.constants()
+                .iter()
+                .map(|v| v.to_bits())
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&rebound), bits(&b));
+        assert_ne!(bits(&a), bits(&b), "the parameters change the constants");
+        let (mut x, mut y) = ([0.0; 2], [0.0; 2]);
+        rebound.eval(&[0.4, 1.5], &mut x);
+        b.eval(&[0.4, 1.5], &mut y);
+        assert_eq!(x.map(f64::to_bits), y.map(f64::to_bits));
+        assert_eq!(
+            a.with_parameters(&|n| (n == "R").then_some(1.0))
+                .unwrap_err(),
+            TapeError::NoParameter("Q".into())
+        );
     }
 }

@@ -3,12 +3,15 @@
 //! form where the body has one (the Euler form with `--form euler`), by the
 //! integrator and classifier of the built-in bodies.
 //!
-//! Building an interpreted body compiles every tape with the parameters
-//! bound, a good part of a run's time, and is a pure function of the
-//! parameters; an interpreted body is not `Sync` (its tapes have scratch
-//! registers), so each worker thread keeps its own [`Built`]: the body of its
-//! last parameters, used again while they stay the same (a sweep over
-//! initial values builds one body per thread).
+//! Building an interpreted body from the derived body makes every program
+//! and compiles its tape, several milliseconds; an interpreted body is not
+//! `Sync` (its tapes have scratch registers), so each worker thread keeps its
+//! own [`Built`]: the body of its last parameters, used again while they
+//! stay the same (a sweep over initial values builds one body per thread),
+//! and for other parameters turned into theirs by
+//! `InterpretedBody::with_parameters` (the constants computed again, the
+//! programs and machine code kept: microseconds, and bit for bit the body
+//! `InterpretedBody::new` would build).
 
 use tt_model::interpreted::InterpretedBody;
 use tt_model::simulate::Options;
@@ -35,8 +38,11 @@ impl Built {
     ) -> Result<&InterpretedBody, String> {
         let key: Vec<u64> = values.iter().map(|v| v.to_bits()).collect();
         if !matches!(&self.last, Some((built, _)) if *built == key) {
-            let body = InterpretedBody::new(derived, values)
-                .map_err(|e| format!("bad parameters: {e}"))?;
+            let body = match &self.last {
+                Some((_, last)) => last.with_parameters(values),
+                None => InterpretedBody::new(derived, values),
+            }
+            .map_err(|e| format!("bad parameters: {e}"))?;
             self.last = Some((key, body));
         }
         match &self.last {

@@ -53,6 +53,22 @@ impl Code {
         Code { tape }
     }
 
+    /// This program with the parameter values of `value`: the tape's
+    /// constants computed again, the machine code shared.
+    pub(super) fn with_parameters(&self, value: &dyn Fn(&str) -> Option<f64>) -> Code {
+        let tape = super::rebind(&self.tape, value);
+        #[cfg(feature = "jit")]
+        {
+            let native = self
+                .native
+                .as_ref()
+                .map(|(code, _)| (std::sync::Arc::clone(code), tape.constants()));
+            Code { tape, native }
+        }
+        #[cfg(not(feature = "jit"))]
+        Code { tape }
+    }
+
     /// How this program is evaluated.
     pub(super) fn evaluation(&self) -> Evaluation {
         #[cfg(feature = "jit")]

@@ -104,6 +104,18 @@ pub struct InterpretedBody {
     domain: Code,
     jacobian: Code,
     vector: Option<VectorTapes>,
+    /// The rules on the parameter values, compiled.
+    rules: Vec<RuleCheck>,
+}
+
+/// A rule on the parameter values (`alpha < 1`): its two sides as a tape.
+#[derive(Debug)]
+struct RuleCheck {
+    sides: Tape,
+    op: CmpOp,
+    /// The parameter the rule is about, if it is one of them.
+    subject: &'static str,
+    text: &'static str,
 }
 
 /// The vector form's tapes.
@@ -153,7 +165,8 @@ impl InterpretedBody {
                 .position(|p| *p == name)
                 .map(|i| values[i])
         };
-        validate(derived, parameters, values)?;
+        let rules = rule_checks(derived, parameters, values);
+        check(parameters, values, &rules)?;
         let code = |program: &Program, names: &[&str], state: &[Var]| {
             Code::new(tape(program, names, state, &value), evaluation)
         };
@@ -329,6 +342,71 @@ impl InterpretedBody {
             domain: code(&domain_program, &domain_refs, &state_vars),
             jacobian: code(&with_jacobian, &entry_refs, &state_vars),
             vector,
+            rules,
+        })
+    }
+
+    /// This body with the parameter values `values` instead (checked as
+    /// [`InterpretedBody::new`] checks them): the same programs, their
+    /// constants computed again, their machine code shared. What `new`
+    /// gives for `values`, bit for bit, in a small part of its time, and
+    /// with nothing more made to live as long as the program (a sweep
+    /// builds one body per run this way).
+    pub fn with_parameters(&self, values: &[f64]) -> Result<InterpretedBody, ParameterError> {
+        let parameters = self.parameters;
+        if values.len() != parameters.len() {
+            return Err(ParameterError::WrongCount {
+                expected: parameters.len(),
+                got: values.len(),
+            });
+        }
+        let value = |name: &str| {
+            parameters
+                .iter()
+                .position(|p| *p == name)
+                .map(|i| values[i])
+        };
+        let rules: Vec<RuleCheck> = self
+            .rules
+            .iter()
+            .map(|r| RuleCheck {
+                sides: rebind(&r.sides, &value),
+                ..*r
+            })
+            .collect();
+        check(parameters, values, &rules)?;
+        let code = |c: &Code| c.with_parameters(&value);
+        Ok(InterpretedBody {
+            name: self.name.clone(),
+            parameters,
+            values: values.to_vec(),
+            state: self.state,
+            outputs: self.outputs,
+            quantities: self.quantities.clone(),
+            jellett: self.jellett,
+            domain_conditions: self.domain_conditions,
+            rates: code(&self.rates),
+            unknowns: code(&self.unknowns),
+            g_n: code(&self.g_n),
+            g_n_denominator: code(&self.g_n_denominator),
+            energy: code(&self.energy),
+            jellett_tape: self.jellett_tape.as_ref().map(code),
+            declared: code(&self.declared),
+            domain: code(&self.domain),
+            jacobian: code(&self.jacobian),
+            vector: self.vector.as_ref().map(|v| VectorTapes {
+                rates: code(&v.rates),
+                slots: v.slots.clone(),
+                g_n: code(&v.g_n),
+                g_n_denominator: code(&v.g_n_denominator),
+                energy: code(&v.energy),
+                jellett: code(&v.jellett),
+                back: code(&v.back),
+                to_vector: code(&v.to_vector),
+                domain: code(&v.domain),
+                jacobian: code(&v.jacobian),
+            }),
+            rules,
         })
     }
 
@@ -425,11 +503,50 @@ impl InterpretedBody {
     }
 }
 
-/// The rules on the values, as a compiled body's `validate` checks them.
-fn validate(
+/// `tape` with the parameter values of `value` (every parameter of a body has one).
+pub(crate) fn rebind(tape: &Tape, value: &dyn Fn(&str) -> Option<f64>) -> Tape {
+    tape.with_parameters(value)
+        .unwrap_or_else(|e| panic!("internal: a parameter of the body has no value: {e}"))
+}
+
+/// The rules on the values of `derived`, compiled with `values`.
+fn rule_checks(
     derived: &DerivedBody,
     parameters: &'static [&'static str],
     values: &[f64],
+) -> Vec<RuleCheck> {
+    let d = &derived.derivation;
+    let value = |name: &str| {
+        parameters
+            .iter()
+            .position(|p| *p == name)
+            .map(|i| values[i])
+    };
+    d.model
+        .rules
+        .iter()
+        .map(|rule| {
+            let program = Program::functions(d, &[("l", &rule.lhs), ("r", &rule.rhs)]);
+            RuleCheck {
+                sides: tape(&program, &["l", "r"], &[], &value),
+                op: rule.op,
+                subject: parameters
+                    .iter()
+                    .find(|p| **p == rule.subject)
+                    .copied()
+                    .unwrap_or_else(|| leak(&rule.subject)),
+                text: leak(&rule.text),
+            }
+        })
+        .collect()
+}
+
+/// The checks of a compiled body's `validate`: every value finite, every
+/// rule (compiled with `values`) holding.
+fn check(
+    parameters: &'static [&'static str],
+    values: &[f64],
+    rules: &[RuleCheck],
 ) -> Result<(), ParameterError> {
     for (name, v) in parameters.iter().zip(values) {
         if !v.is_finite() {
@@ -439,17 +556,9 @@ fn validate(
             });
         }
     }
-    let d = &derived.derivation;
-    let value = |name: &str| {
-        parameters
-            .iter()
-            .position(|p| *p == name)
-            .map(|i| values[i])
-    };
-    for rule in &d.model.rules {
-        let program = Program::functions(d, &[("l", &rule.lhs), ("r", &rule.rhs)]);
+    for rule in rules {
         let mut sides = [0.0; 2];
-        tape(&program, &["l", "r"], &[], &value).eval(&[], &mut sides);
+        rule.sides.eval(&[], &mut sides);
         let [l, r] = sides;
         let holds = match rule.op {
             CmpOp::Lt => l < r,
@@ -460,9 +569,9 @@ fn validate(
         if !holds {
             let subject = parameters.iter().position(|p| *p == rule.subject);
             return Err(ParameterError::Invalid {
-                parameter: subject.map_or_else(|| leak(&rule.subject), |i| parameters[i]),
+                parameter: rule.subject,
                 value: subject.map_or(f64::NAN, |i| values[i]),
-                rule: leak(&rule.text),
+                rule: rule.text,
             });
         }
     }
