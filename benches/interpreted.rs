@@ -92,6 +92,15 @@ fn chained<D: Dynamics + ?Sized>(model: &D, states: &[Vec<f64>]) -> f64 {
     sum
 }
 
+/// A form's name, its compiled, native and tape right-hand sides, its states.
+type Form<'a> = (
+    &'a str,
+    &'a dyn Dynamics,
+    &'a dyn Dynamics,
+    &'a dyn Dynamics,
+    &'a [Vec<f64>],
+);
+
 fn compare<B: VectorForm>(c: &mut Criterion, name: &str, values: &[f64]) {
     let body = interpreted::<B>(values, Evaluation::Native);
     let tape = interpreted::<B>(values, Evaluation::Tape);
@@ -110,13 +119,7 @@ fn compare<B: VectorForm>(c: &mut Criterion, name: &str, values: &[f64]) {
         tape.vector().expect("a vector form"),
     );
     let (body_euler, tape_euler) = (body.euler(), tape.euler());
-    let forms: [(
-        &str,
-        &dyn Dynamics,
-        &dyn Dynamics,
-        &dyn Dynamics,
-        &[Vec<f64>],
-    ); 2] = [
+    let forms: [Form; 2] = [
         ("euler", &euler, &body_euler, &tape_euler, &euler_states),
         ("vector", &vector, &form, &tape_form, &vector_states),
     ];
