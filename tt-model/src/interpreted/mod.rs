@@ -1,6 +1,7 @@
 //! Bodies derived at run time: [`InterpretedBody`], the equations the macro
-//! would have emitted as Rust, evaluated by the engine's interpreter
-//! ([`tt_symbolic::tape`]) instead.
+//! would have emitted as Rust, evaluated instead as machine code made when
+//! the body is built (the `jit` feature: `tt-jit`, through Cranelift) or by
+//! the engine's interpreter ([`tt_symbolic::tape`]); see [`Evaluation`].
 //!
 //! A body described in a file (`tt simulate --body-file egg.body`) has no
 //! struct and no generated code: the engine derives it when the program
@@ -14,14 +15,17 @@
 //! [`crate::simulate::simulate`] integrates like
 //! [`crate::simulate::EulerEquations`] and [`crate::simulate::VectorEquations`].
 //!
-//! The programs are built exactly as the macro builds them and the tapes do
-//! the same `f64` operations in the same order, so an interpreted body gives
-//! the same numbers as its compiled twin (the workspace's tests check it for
-//! every built-in body).
+//! The programs are built exactly as the macro builds them and the tapes and
+//! their machine code do the same `f64` operations on the same operands, so
+//! an interpreted body gives the same numbers as its compiled twin (the
+//! workspace's tests check it for every built-in body, in both evaluations).
+//! [`InterpretedBody::with_parameters`] makes the body of other parameter
+//! values from one built, keeping its programs and machine code.
 //!
 //! [`Dynamics`] hands out names and domain conditions as `&'static`; an
 //! interpreted body's are made once, when it is built, and live as long as
-//! the program (a few hundred bytes per body built).
+//! the program (a few hundred bytes per body `new` builds; none for one
+//! `with_parameters` makes).
 //!
 //! ```
 //! use tt_model::interpreted::InterpretedBody;
