@@ -69,20 +69,37 @@ impl BodyName {
 }
 
 impl BodyName {
+    /// The body's parameter names (its `ContactBody::PARAMETERS`).
+    pub fn parameter_names(self) -> &'static [&'static str] {
+        self.names().0
+    }
+
+    /// The names of the body's Euler-form state (its `ContactBody::STATE`).
+    pub fn state_names(self) -> &'static [&'static str] {
+        self.names().1
+    }
+
+    /// The parameter and state names.
+    fn names(self) -> (&'static [&'static str], &'static [&'static str]) {
+        use tt_model::ContactBody;
+        match self {
+            BodyName::TippeTop => (TippeTop::PARAMETERS, TippeTop::STATE),
+            BodyName::GlidingHst => (GlidingHst::PARAMETERS, GlidingHst::STATE),
+            BodyName::EccentricCylinder => {
+                (EccentricCylinder::PARAMETERS, EccentricCylinder::STATE)
+            }
+            BodyName::RollingTippeTop => (RollingTippeTop::PARAMETERS, RollingTippeTop::STATE),
+            BodyName::SpinningEgg => (SpinningEgg::PARAMETERS, SpinningEgg::STATE),
+            BodyName::EulerDisk => (EulerDisk::PARAMETERS, EulerDisk::STATE),
+            BodyName::EulerDiskGliding => (EulerDiskGliding::PARAMETERS, EulerDiskGliding::STATE),
+        }
+    }
+
     /// The default parameters of the body (those of `tt simulate`), in the
     /// order of its `ContactBody::PARAMETERS`.
     pub fn default_parameters(self) -> Vec<(&'static str, f64)> {
         use crate::simulate::defaults::{default_parameter, values};
-        use tt_model::ContactBody;
-        let names = match self {
-            BodyName::TippeTop => TippeTop::PARAMETERS,
-            BodyName::GlidingHst => GlidingHst::PARAMETERS,
-            BodyName::EccentricCylinder => EccentricCylinder::PARAMETERS,
-            BodyName::RollingTippeTop => RollingTippeTop::PARAMETERS,
-            BodyName::SpinningEgg => SpinningEgg::PARAMETERS,
-            BodyName::EulerDisk => EulerDisk::PARAMETERS,
-            BodyName::EulerDiskGliding => EulerDiskGliding::PARAMETERS,
-        };
+        let names = self.parameter_names();
         values(names, &[], "param", self.name(), &|name, given| {
             default_parameter(self, name, given)
         })

@@ -129,10 +129,7 @@ pub(crate) fn values(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use tt_model::{
-        ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
-        SpinningEgg, TippeTop,
-    };
+    use tt_model::{ContactBody, TippeTop};
 
     #[test]
     fn tippe_top_defaults_are_the_papers() {
@@ -193,15 +190,7 @@ mod tests {
     #[test]
     fn every_body_has_defaults() {
         for body in BodyName::ALL {
-            let names = match body {
-                BodyName::TippeTop => TippeTop::PARAMETERS,
-                BodyName::GlidingHst => GlidingHst::PARAMETERS,
-                BodyName::EccentricCylinder => EccentricCylinder::PARAMETERS,
-                BodyName::RollingTippeTop => RollingTippeTop::PARAMETERS,
-                BodyName::SpinningEgg => SpinningEgg::PARAMETERS,
-                BodyName::EulerDisk => EulerDisk::PARAMETERS,
-                BodyName::EulerDiskGliding => EulerDiskGliding::PARAMETERS,
-            };
+            let names = body.parameter_names();
             let parameters = values(names, &[], "param", body.name(), &|n, g| {
                 default_parameter(body, n, g)
             })

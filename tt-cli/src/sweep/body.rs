@@ -9,7 +9,6 @@ use crate::bodies::BodyName;
 use crate::simulate::defaults::{default_initial, default_parameter, generic_initial};
 use crate::sweep::args::SweepArgs;
 use crate::sweep::file::SweepFile;
-use crate::sweep::keys::body_names;
 use crate::sweep::SweepError;
 
 /// The body of a sweep.
@@ -54,7 +53,7 @@ impl SweepBody {
     /// The parameters' names, in the body's order.
     pub fn parameter_names(&self) -> &'static [&'static str] {
         match self {
-            SweepBody::Builtin(body) => body_names(*body).0,
+            SweepBody::Builtin(body) => body.parameter_names(),
             SweepBody::File(file) => file.parameters,
         }
     }
@@ -62,7 +61,7 @@ impl SweepBody {
     /// The state's names (the Euler form's coordinates), in the body's order.
     pub fn state_names(&self) -> &'static [&'static str] {
         match self {
-            SweepBody::Builtin(body) => body_names(*body).1,
+            SweepBody::Builtin(body) => body.state_names(),
             SweepBody::File(file) => file.state,
         }
     }

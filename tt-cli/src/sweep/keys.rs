@@ -5,12 +5,6 @@
 //! definition use the canonical spelling: parameters plain, `gamma`, and
 //! `init.NAME`.
 
-use tt_model::{
-    ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
-    SpinningEgg, TippeTop,
-};
-
-use crate::bodies::BodyName;
 use crate::sweep::body::SweepBody;
 
 /// What a key varies.
@@ -32,19 +26,6 @@ impl Key {
             Key::Gamma => "gamma".to_string(),
             Key::Init(name) => format!("init.{name}"),
         }
-    }
-}
-
-/// The parameter and state names of the built-in `body`.
-pub fn body_names(body: BodyName) -> (&'static [&'static str], &'static [&'static str]) {
-    match body {
-        BodyName::TippeTop => (TippeTop::PARAMETERS, TippeTop::STATE),
-        BodyName::GlidingHst => (GlidingHst::PARAMETERS, GlidingHst::STATE),
-        BodyName::EccentricCylinder => (EccentricCylinder::PARAMETERS, EccentricCylinder::STATE),
-        BodyName::RollingTippeTop => (RollingTippeTop::PARAMETERS, RollingTippeTop::STATE),
-        BodyName::SpinningEgg => (SpinningEgg::PARAMETERS, SpinningEgg::STATE),
-        BodyName::EulerDisk => (EulerDisk::PARAMETERS, EulerDisk::STATE),
-        BodyName::EulerDiskGliding => (EulerDiskGliding::PARAMETERS, EulerDiskGliding::STATE),
     }
 }
 
