@@ -205,3 +205,44 @@ fn both_forms_integrate_to_the_same_trajectory() {
 }
 
 use rand::Rng;
+
+/// What a run evaluates at every step and sample without the full Euler
+/// state (`Dynamics::theta`, `Dynamics::quantities_at`) is what the full
+/// conversion gives, bit for bit, also off the unit sphere (|e3| != 1 as the
+/// solver's error leaves it).
+#[test]
+fn the_runs_shortcuts_are_the_full_conversion() {
+    use tt_model::simulate::{Dynamics, VectorEquations};
+    let mut r = rng(0x7E7A);
+    for _ in 0..CASES {
+        let body = random_tippe_top(&mut r);
+        let form = VectorEquations::new(body);
+        let mut y = body.to_vector_state(&random_state(&mut r)).to_array();
+        let stretch = 1.0 + 1e-7 * (rand::Rng::random_range(&mut r, 0.0..1.0) - 0.5);
+        for e in &mut y[3..6] {
+            *e *= stretch;
+        }
+        let euler = form.euler_state(&y);
+        assert_eq!(form.theta(&y).to_bits(), euler.theta.to_bits());
+        let n = form.quantity_names().len();
+        assert!(n > 0);
+        let (mut full, mut at) = (vec![0.0; n], vec![0.0; n]);
+        form.quantities(&y, &mut full);
+        form.quantities_at(&y, &euler, &mut at);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&full), bits(&at));
+        // and they are the Euler form's outputs at the Euler state
+        let mut outputs = vec![0.0; TippeTop::OUTPUTS.len()];
+        body.outputs(&euler.to_array(), &mut outputs);
+        let routh = TippeTop::OUTPUTS
+            .iter()
+            .position(|o| *o == "routh")
+            .unwrap();
+        let index = form
+            .quantity_names()
+            .iter()
+            .position(|q| *q == "routh")
+            .unwrap();
+        assert_eq!(outputs[routh].to_bits(), at[index].to_bits());
+    }
+}

@@ -147,6 +147,7 @@ pub fn items(input: &DeriveInput) -> TokenStream {
 
             #[allow(unused_variables)]
             impl ::tt_model::PreparedBody for #vector_prepared {
+                const DIM: usize = 8;
                 fn rhs(&self, y: &[f64], dydt: &mut [f64]) { #never }
             }
 
@@ -193,6 +194,7 @@ pub fn items(input: &DeriveInput) -> TokenStream {
 
         #[allow(unused_variables)]
         impl ::tt_model::PreparedBody for #prepared {
+            const DIM: usize = 0;
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) { #never }
         }
 

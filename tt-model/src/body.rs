@@ -1,6 +1,7 @@
 //! The trait every generated body implements: a uniform, slice-based view of
 //! the derived equations, used by the CLI, the integrators and the benchmarks.
 
+use crate::batch::BatchError;
 use std::fmt;
 
 /// A rigid body in contact with a horizontal plane whose equations of motion
@@ -152,9 +153,39 @@ pub trait VectorForm: ContactBody {
 
 /// A body prepared for many evaluations of its right-hand side.
 pub trait PreparedBody {
+    /// The number of coordinates of the state `y` of [`PreparedBody::rhs`].
+    const DIM: usize;
+
     /// The explicit first-order right-hand side: writes `dy/dt` at `y`, the
     /// same values as [`ContactBody::rhs`].
     fn rhs(&self, y: &[f64], dydt: &mut [f64]);
+
+    /// [`PreparedBody::rhs`] at many states at once, in structure-of-arrays
+    /// layout ([`crate::batch`]): `states[i * n + k]` is coordinate `i` of
+    /// state `k`, and `rates` gets `d/dt` of it in the same place. Returns
+    /// `n`, or an error if `states` is not [`PreparedBody::DIM`] columns or
+    /// `rates` is not as long. The values are those of `rhs`, bit for bit;
+    /// the generated bodies evaluate several states per instruction where
+    /// the processor can.
+    ///
+    /// ```
+    /// use tt_model::{PreparedBody, TippeTop, VectorForm};
+    /// let top = TippeTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3.008e-6, I3: 3.2e-6, mu: 0.3 };
+    /// let prepared = top.prepare_vector();
+    /// let a = top.euler_to_vector(&[0.1, 0.0, 0.0, 155.0, 0.0, 0.0]);
+    /// let b = top.euler_to_vector(&[1.2, 0.5, 3.0, 40.0, 0.05, -0.03]);
+    /// // two states, a column per coordinate
+    /// let states: Vec<f64> = (0..8).flat_map(|i| [a[i], b[i]]).collect();
+    /// let mut rates = vec![0.0; 16];
+    /// assert_eq!(prepared.rhs_batch(&states, &mut rates)?, 2);
+    /// let mut one = [0.0; 8];
+    /// prepared.rhs(&b, &mut one);
+    /// assert!((0..8).all(|i| rates[i * 2 + 1] == one[i]));
+    /// # Ok::<(), tt_model::batch::BatchError>(())
+    /// ```
+    fn rhs_batch(&self, states: &[f64], rates: &mut [f64]) -> Result<usize, BatchError> {
+        crate::batch::one_by_one(self, Self::DIM, states, rates)
+    }
 }
 
 /// A parameter set that cannot make a body.

@@ -27,6 +27,7 @@
 extern crate self as tt_model;
 
 pub mod analysis;
+pub mod batch;
 mod bodies;
 mod body;
 pub mod interpreted;

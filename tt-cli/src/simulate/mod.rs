@@ -433,7 +433,8 @@ pub(crate) fn run_form<D: Dynamics>(
         quantities: layout.quantities.clone(),
     })?;
     let data = context.outputs.data_writer(&layout)?;
-    let mut sink = Sink::new(options, data, initial_euler, context.interrupted);
+    let plotted = context.outputs.plot.is_some();
+    let mut sink = Sink::new(options, data, plotted, initial_euler, context.interrupted);
     let outcome = simulate_streaming(model, y0, options, &mut sink)
         .map_err(|e| SimulateError::Usage(e.to_string()))?;
     sink.finish(&outcome.last);

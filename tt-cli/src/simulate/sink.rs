@@ -37,8 +37,10 @@ pub struct Sink<'a> {
     pub data: Option<DataWriter>,
     /// The first error writing it (the run goes on; the summary says so).
     pub data_error: Option<io::Error>,
-    /// The samples kept for the plot (every `stride`-th).
+    /// The samples kept for the plot (every `stride`-th); none without a plot.
     pub plot: Vec<Sample>,
+    /// Whether the run is plotted.
+    plotted: bool,
     stride: usize,
     seen: usize,
     /// The index of the next sample kept for the plot.
@@ -52,10 +54,12 @@ pub struct Sink<'a> {
 }
 
 impl<'a> Sink<'a> {
-    /// A sink for a run with `options`, writing to `data`.
+    /// A sink for a run with `options`, writing to `data`, keeping samples
+    /// for the plot if `plotted`.
     pub fn new(
         options: &Options,
         data: Option<DataWriter>,
+        plotted: bool,
         initial_euler: Vec<(usize, f64)>,
         interrupted: &'a dyn Fn() -> bool,
     ) -> Self {
@@ -63,7 +67,12 @@ impl<'a> Sink<'a> {
         Sink {
             data,
             data_error: None,
-            plot: Vec::with_capacity(count.min(PLOT_POINTS) + 2),
+            plot: Vec::with_capacity(if plotted {
+                count.min(PLOT_POINTS) + 2
+            } else {
+                0
+            }),
+            plotted,
             stride: count.div_ceil(PLOT_POINTS).max(1),
             seen: 0,
             next_kept: 0,
@@ -77,7 +86,7 @@ impl<'a> Sink<'a> {
     /// final state) for the plot if it is not kept yet.
     pub fn finish(&mut self, last: &Sample) {
         self.progress.finish();
-        if self.plot.last().is_none_or(|s| s.t < last.t) {
+        if self.plotted && self.plot.last().is_none_or(|s| s.t < last.t) {
             self.plot.push(last.clone());
         }
     }
@@ -90,7 +99,7 @@ impl<'a> Sink<'a> {
                 }
             }
         }
-        if self.seen == self.next_kept {
+        if self.plotted && self.seen == self.next_kept {
             self.plot.push(sample.clone());
             self.next_kept += self.stride;
         }

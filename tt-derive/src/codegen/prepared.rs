@@ -21,6 +21,7 @@ pub(crate) fn prepared_items(ctx: &BodyContext<'_>) -> TokenStream {
          evaluation of the rates does only the work that depends on the state."
     );
     let write_rhs = write_rhs(ctx);
+    let dim = unknown_idents.len();
     quote! {
         #[doc = #prepared_doc]
         #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,9 +50,21 @@ pub(crate) fn prepared_items(ctx: &BodyContext<'_>) -> TokenStream {
         }
 
         impl ::tt_model::PreparedBody for #prepared {
+            const DIM: usize = #dim;
+
             #[inline]
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
                 #write_rhs
+            }
+
+            fn rhs_batch(
+                &self,
+                states: &[f64],
+                rates: &mut [f64],
+            ) -> ::core::result::Result<usize, ::tt_model::batch::BatchError> {
+                ::tt_model::batch::columns::<#dim>(states, rates, |y, dydt| {
+                    ::tt_model::PreparedBody::rhs(self, y, dydt)
+                })
             }
         }
     }

@@ -56,6 +56,13 @@ pub trait Dynamics {
     /// in the vector form).
     fn euler_state(&self, y: &[f64]) -> EulerState;
 
+    /// The tilt `theta` of [`Dynamics::euler_state`] alone, which the run
+    /// checks at every step for its crossing of pi/2; a form can compute it
+    /// without the rest of the Euler state (it must give the same value).
+    fn theta(&self, y: &[f64]) -> f64 {
+        self.euler_state(y).theta
+    }
+
     /// The model's state vector at the Euler state `state`, for
     /// [`crate::simulate::simulate`] from an [`EulerState`]; by default
     /// [`InputError::NoEulerMap`]. Both forms of a generated body have it;
@@ -103,10 +110,34 @@ pub trait Dynamics {
         let _ = (y, out);
     }
 
+    /// [`Dynamics::quantities`] where the Euler state of `y` is already
+    /// known (`euler` is [`Dynamics::euler_state`] at `y`), as at every
+    /// sample: a form that computes its quantities from the Euler state
+    /// skips converting again. The values must be those of
+    /// [`Dynamics::quantities`].
+    fn quantities_at(&self, y: &[f64], euler: &EulerState, out: &mut [f64]) {
+        let _ = euler;
+        self.quantities(y, out);
+    }
+
     /// The names of the state coordinates, for messages (`"theta"`, ...);
     /// by default none, and messages say `y[i]`.
     fn state_names(&self) -> &[&str] {
         &[]
+    }
+}
+
+/// The most values [`with_buffer`] keeps on the stack.
+const STACK_VALUES: usize = 32;
+
+/// Calls `f` with `n` zeros to write into: on the stack where they fit (the
+/// outputs of every built-in body do), so that a sample allocates nothing.
+pub(crate) fn with_buffer<R>(n: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
+    if n <= STACK_VALUES {
+        let mut buffer = [0.0; STACK_VALUES];
+        f(&mut buffer[..n])
+    } else {
+        f(&mut vec![0.0; n])
     }
 }
 

@@ -1,11 +1,9 @@
 //! [`EulerEquations`]: the Euler-angle equations of any generated body as [`Dynamics`].
 
+use crate::simulate::dynamics::with_buffer;
 use crate::simulate::initial_state::{body_coordinates, euler_from_coordinates, EULER_NAMES};
 use crate::simulate::{Dynamics, InputError};
 use crate::{ContactBody, EulerState, PreparedBody};
-
-/// The most outputs evaluated on the stack; bodies with more use the heap.
-const STACK_OUTPUTS: usize = 32;
 
 /// The equations of a generated body in Euler angles (its own
 /// [`ContactBody::STATE`]), ready for integration: the right-hand side is the
@@ -65,16 +63,10 @@ impl<B: ContactBody> EulerEquations<B> {
 
     /// Calls `f` with the body's outputs at `y` ([`ContactBody::OUTPUTS`]).
     fn with_outputs<R>(&self, y: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
-        let n = B::OUTPUTS.len();
-        if n <= STACK_OUTPUTS {
-            let mut out = [0.0; STACK_OUTPUTS];
-            self.body.outputs(y, &mut out[..n]);
-            f(&out[..n])
-        } else {
-            let mut out = vec![0.0; n];
-            self.body.outputs(y, &mut out);
-            f(&out)
-        }
+        with_buffer(B::OUTPUTS.len(), |out| {
+            self.body.outputs(y, out);
+            f(out)
+        })
     }
 }
 

@@ -39,6 +39,7 @@ mod outcome;
 mod recorder;
 mod roots;
 mod run;
+mod solver_state;
 mod system;
 mod vector;
 

@@ -16,6 +16,7 @@ use crate::simulate::monitors::Monitoring;
 use crate::simulate::roots::locate;
 use crate::simulate::system::{Buffer, System};
 use crate::simulate::{Dynamics, InputError, Method, Observer, Options, Sample, StopReason};
+use crate::EulerState;
 
 /// How many points of a step before a located lift-off are checked for a
 /// dip of the g_n denominator through 0 (see [`Recorder::denominator_dip`]).
@@ -54,6 +55,8 @@ pub(crate) struct Recorder<'a, M: Dynamics + ?Sized> {
     rates: Vec<f64>,
     /// The event quantities at the last accepted step.
     previous: Events,
+    /// The sample being made (see [`Recorder::record`]).
+    scratch: Sample,
     /// The sign of the g_n denominator where the model is valid.
     denominator_positive: bool,
     pub(crate) stop: Option<StopReason>,
@@ -94,6 +97,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             system,
             options,
             observer,
+            scratch: first.clone(),
             first: first.clone(),
             next: 1,
             count: options.sample_count(),
@@ -171,20 +175,26 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         }
     }
 
-    /// Gives `sample` to the observer; false if the run must stop (a
-    /// monitored quantity is not finite).
-    fn record(&mut self, sample: Sample, previous_t: f64) -> bool {
-        if let Some(quantity) = Monitoring::non_finite(&sample) {
+    /// Gives the sample at `(t, y)` to the observer; false if the run must
+    /// stop (a monitored quantity is not finite). The sample is made in
+    /// [`Recorder::scratch`], whose vectors every sample reuses.
+    fn record(&mut self, t: f64, y: &[f64], previous_t: f64) -> bool {
+        fill_sample(self.model, t, y, &mut self.scratch);
+        let sample = &self.scratch;
+        if let Some(quantity) = Monitoring::non_finite(sample) {
             self.stop = Some(StopReason::NonFinite {
                 quantity: quantity.into(),
                 t: previous_t,
             });
             return false;
         }
-        self.monitoring.update(&sample);
-        self.observer.sample(&sample);
+        self.monitoring.update(sample);
+        self.observer.sample(sample);
         self.emitted_t = sample.t;
-        self.set_last(sample.t, &sample.y);
+        if sample.t >= self.last_t {
+            self.last_t = sample.t;
+            self.last_y.copy_from_slice(&sample.y);
+        }
         true
     }
 
@@ -391,9 +401,9 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             let sign = if previous.theta > 0.0 { 1.0 } else { -1.0 };
             let t = locate(
                 |t| {
-                    dense.at(t).map_or(f64::NAN, |y| {
-                        sign * (model.euler_state(y.as_ref()).theta - FRAC_PI_2)
-                    })
+                    dense
+                        .at(t)
+                        .map_or(f64::NAN, |y| sign * (model.theta(y.as_ref()) - FRAC_PI_2))
                 },
                 t_prev,
                 t_curr,
@@ -414,8 +424,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             let Some(state) = dense.at(t) else {
                 break;
             };
-            let sample = sample(model, t, state.as_ref());
-            if !self.record(sample, t_prev) {
+            if !self.record(t, state.as_ref(), t_prev) {
                 return ControlFlag::Terminate;
             }
             self.next += 1;
@@ -454,28 +463,43 @@ fn events<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Events {
     Events {
         g_n: model.normal_force(y),
         denominator: model.normal_force_denominator(y),
-        theta: model.euler_state(y).theta - FRAC_PI_2,
+        theta: model.theta(y) - FRAC_PI_2,
         outside: outside(model, y),
     }
 }
 
 /// The full sample of `model` at `(t, y)`.
 fn sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64]) -> Sample {
-    Sample {
+    let mut sample = Sample {
         t,
-        y: y.to_vec(),
-        euler_state: model.euler_state(y),
-        g_n: model.normal_force(y),
-        g_n_denominator: model.normal_force_denominator(y),
-        energy: model.energy(y),
-        jellett: model.jellett(y),
-        axis_norm: model.axis_norm(y),
-        quantities: {
-            let mut q = vec![0.0; model.quantity_names().len()];
-            model.quantities(y, &mut q);
-            q
-        },
-    }
+        y: Vec::with_capacity(y.len()),
+        euler_state: EulerState::default(),
+        g_n: 0.0,
+        g_n_denominator: 0.0,
+        energy: 0.0,
+        jellett: None,
+        axis_norm: None,
+        quantities: Vec::with_capacity(model.quantity_names().len()),
+    };
+    fill_sample(model, t, y, &mut sample);
+    sample
+}
+
+/// Makes `sample` the full sample of `model` at `(t, y)`, in the vectors it
+/// has (no allocation once they have their lengths).
+fn fill_sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut Sample) {
+    sample.t = t;
+    sample.y.clear();
+    sample.y.extend_from_slice(y);
+    sample.euler_state = model.euler_state(y);
+    sample.g_n = model.normal_force(y);
+    sample.g_n_denominator = model.normal_force_denominator(y);
+    sample.energy = model.energy(y);
+    sample.jellett = model.jellett(y);
+    sample.axis_norm = model.axis_norm(y);
+    sample.quantities.clear();
+    sample.quantities.resize(model.quantity_names().len(), 0.0);
+    model.quantities_at(y, &sample.euler_state, &mut sample.quantities);
 }
 
 impl<M: Dynamics + ?Sized, Y: Buffer> Solout<f64, Y> for Recorder<'_, M> {

@@ -11,6 +11,7 @@ use crate::simulate::initial_step::initial_step;
 use crate::simulate::observer::Keep;
 use crate::simulate::outcome::{Outcome, Stats, StopReason};
 use crate::simulate::recorder::Recorder;
+use crate::simulate::solver_state::SolverState;
 use crate::simulate::system::{Buffer, System};
 use crate::simulate::{Dynamics, InitialState, InputError, Method, Observer, Options};
 
@@ -104,7 +105,7 @@ pub fn simulate_streaming<M: Dynamics + ?Sized, S: InitialState>(
     macro_rules! dispatch {
         ($($n:literal)*) => {
             match dim {
-                $($n => run::<M, [f64; $n]>(model, y0, options, observer),)*
+                $($n => run::<M, SolverState<$n>>(model, y0, options, observer),)*
                 _ => Err(InputError::UnsupportedDimension { dim }),
             }
         };

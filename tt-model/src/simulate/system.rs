@@ -7,6 +7,7 @@ use differential_equations::linalg::Matrix;
 use differential_equations::ode::ODE;
 use differential_equations::traits::State;
 
+use crate::simulate::solver_state::SolverState;
 use crate::simulate::Dynamics;
 
 /// A state vector the solver can work with and we can see as a slice (the
@@ -16,11 +17,11 @@ pub(crate) trait Buffer: State<f64> + AsRef<[f64]> + AsMut<[f64]> {
     fn from_slice(y: &[f64]) -> Self;
 }
 
-impl<const N: usize> Buffer for [f64; N] {
+impl<const N: usize> Buffer for SolverState<N> {
     fn from_slice(y: &[f64]) -> Self {
         let mut buffer = [0.0; N];
         buffer.copy_from_slice(y);
-        buffer
+        SolverState(buffer)
     }
 }
 
@@ -71,10 +72,12 @@ impl<'a, M: Dynamics + ?Sized> System<'a, M> {
     fn evaluate(&self, y: &[f64], dydt: &mut [f64]) {
         self.evaluations.set(self.evaluations.get() + 1);
         self.model.rhs(y, dydt);
-        if self.non_finite.get().is_none() {
-            if let Some(i) = dydt.iter().position(|v| !v.is_finite()) {
-                self.non_finite.set(Some(i));
-            }
+        // one test over all rates without a branch per rate; which rate it
+        // was only when one was not finite
+        if !dydt.iter().fold(true, |all, v| all & v.is_finite()) && self.non_finite.get().is_none()
+        {
+            self.non_finite
+                .set(dydt.iter().position(|v| !v.is_finite()));
         }
     }
 

@@ -1,7 +1,8 @@
 //! [`VectorEquations`]: the vector form (L, e3, r') of a generated body as
 //! [`Dynamics`], the form without coordinate singularity.
 
-use crate::simulate::initial_state::body_coordinates;
+use crate::simulate::dynamics::with_buffer;
+use crate::simulate::initial_state::{body_coordinates, EULER_NAMES};
 use crate::simulate::{Dynamics, InputError};
 use crate::{EulerState, PreparedBody, VectorForm};
 
@@ -43,6 +44,9 @@ pub struct VectorEquations<B: VectorForm> {
     conserves_jellett: bool,
     /// The declared quantities: their indices in `B::OUTPUTS`, and names.
     quantities: (Vec<usize>, Vec<&'static str>),
+    /// For each coordinate of the Euler form (`B::STATE`), its slot in
+    /// [`EulerState::to_array`] (`None`: not an Euler coordinate, NaN).
+    euler_slots: Vec<Option<usize>>,
 }
 
 impl<B: VectorForm> VectorEquations<B> {
@@ -55,7 +59,28 @@ impl<B: VectorForm> VectorEquations<B> {
             prepared,
             conserves_jellett,
             quantities: crate::simulate::dynamics::declared_quantities::<B>(),
+            euler_slots: B::STATE
+                .iter()
+                .map(|name| EULER_NAMES.iter().position(|e| e == name))
+                .collect(),
         }
+    }
+
+    /// The declared quantities at the Euler state `euler`: the Euler form's
+    /// outputs at its coordinates.
+    fn quantities_of_euler(&self, euler: &EulerState, out: &mut [f64]) {
+        let euler = euler.to_array();
+        with_buffer(self.euler_slots.len(), |state| {
+            for (s, slot) in state.iter_mut().zip(&self.euler_slots) {
+                *s = slot.map_or(f64::NAN, |i| euler[i]);
+            }
+            with_buffer(B::OUTPUTS.len(), |outputs| {
+                self.body.outputs(state, outputs);
+                for (o, &i) in out.iter_mut().zip(&self.quantities.0) {
+                    *o = outputs[i];
+                }
+            });
+        });
     }
 
     /// The body.
@@ -126,6 +151,11 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
         EulerState::from_array(euler)
     }
 
+    /// `atan2(sqrt(e3_x^2 + e3_y^2), e3_z)`, as `to_euler_state` computes it.
+    fn theta(&self, y: &[f64]) -> f64 {
+        (y[3] * y[3] + y[4] * y[4]).sqrt().atan2(y[5])
+    }
+
     /// The vector state of the body at `state` (the generated
     /// `euler_to_vector` of its own coordinates: a rolling body's `nu_x`,
     /// `nu_y` must be 0).
@@ -154,24 +184,14 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
     /// The declared quantities of the Euler form at the Euler state of `y`
     /// (NaN where that is not defined: on the symmetry axis).
     fn quantities(&self, y: &[f64], out: &mut [f64]) {
-        if self.quantities.0.is_empty() {
-            return;
+        if !self.quantities.0.is_empty() {
+            self.quantities_of_euler(&self.euler_state(y), out);
         }
-        const EULER: [&str; 6] = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
-        let euler = self.euler_state(y).to_array();
-        let state: Vec<f64> = B::STATE
-            .iter()
-            .map(|name| {
-                EULER
-                    .iter()
-                    .position(|e| e == name)
-                    .map_or(f64::NAN, |i| euler[i])
-            })
-            .collect();
-        let mut outputs = vec![0.0; B::OUTPUTS.len()];
-        self.body.outputs(&state, &mut outputs);
-        for (o, &i) in out.iter_mut().zip(&self.quantities.0) {
-            *o = outputs[i];
+    }
+
+    fn quantities_at(&self, _y: &[f64], euler: &EulerState, out: &mut [f64]) {
+        if !self.quantities.0.is_empty() {
+            self.quantities_of_euler(euler, out);
         }
     }
 

@@ -15,6 +15,8 @@ pub(super) struct Toy {
 }
 
 impl tt_model::PreparedBody for Toy {
+    const DIM: usize = <Self as ContactBody>::STATE.len();
+
     fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
         ContactBody::rhs(self, y, dydt)
     }
@@ -74,6 +76,8 @@ pub(super) struct Other {
 }
 
 impl tt_model::PreparedBody for Other {
+    const DIM: usize = <Self as ContactBody>::STATE.len();
+
     fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
         ContactBody::rhs(self, y, dydt)
     }

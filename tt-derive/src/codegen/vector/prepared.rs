@@ -54,10 +54,22 @@ pub(crate) fn prepared_items(ctx: &VectorContext<'_>, h: &Hoisted) -> TokenStrea
         }
 
         impl ::tt_model::PreparedBody for #prepared {
+            const DIM: usize = 8;
+
             #[inline]
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
                 let r = self.vector_rates(&::tt_model::VectorState::from_slice(y));
                 dydt.copy_from_slice(&r.to_array());
+            }
+
+            fn rhs_batch(
+                &self,
+                states: &[f64],
+                rates: &mut [f64],
+            ) -> ::core::result::Result<usize, ::tt_model::batch::BatchError> {
+                ::tt_model::batch::columns::<8>(states, rates, |y, dydt| {
+                    *dydt = self.vector_rates(&::tt_model::VectorState::from_slice(y)).to_array();
+                })
             }
         }
     }
