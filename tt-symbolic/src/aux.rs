@@ -180,7 +180,7 @@ pub fn simplify(p: &Poly, list: &[Aux]) -> Poly {
             let (i, j) = (i - cancel, j - cancel);
             let rest = m.with_degree(&w, i % 2).with_degree(&u, j);
             let term = Poly::from_term(rest, c.clone());
-            out = &out + &(&term * &def.base.pow(i / 2));
+            out += &(&term * &def.base.pow(i / 2));
         }
         p = out;
     }
@@ -206,7 +206,7 @@ pub fn reduce(p: &Poly, list: &[Aux]) -> Poly {
                 }
                 let mut out = Poly::zero();
                 for (j, coeff) in p.collect_in(&v) {
-                    out = &out + &(&coeff * &def.base.pow(big - j));
+                    out += &(&coeff * &def.base.pow(big - j));
                 }
                 p = out;
             }
@@ -217,12 +217,12 @@ pub fn reduce(p: &Poly, list: &[Aux]) -> Poly {
                 let mut out = Poly::zero();
                 for (j, coeff) in p.collect_in(&v) {
                     let w_j = Poly::var(w.clone()).pow(j);
-                    out = &out + &(&(&coeff * &w_j) * &def.base.pow(big - j));
+                    out += &(&(&coeff * &w_j) * &def.base.pow(big - j));
                 }
                 let mut reduced = Poly::zero();
                 for (n, coeff) in out.collect_in(&w) {
                     let w_n = Poly::var(w.clone()).pow(n % 2);
-                    reduced = &reduced + &(&(&coeff * &w_n) * &def.base.pow(n / 2));
+                    reduced += &(&(&coeff * &w_n) * &def.base.pow(n / 2));
                 }
                 p = reduced;
                 k -= 1;
@@ -237,7 +237,7 @@ pub fn reduce(p: &Poly, list: &[Aux]) -> Poly {
                 let mut out = Poly::zero();
                 for (j, coeff) in p.collect_in(&v) {
                     let u_j = Poly::var(v.clone()).pow(j % 2);
-                    out = &out + &(&(&coeff * &u_j) * &def.base.pow(m - j / 2));
+                    out += &(&(&coeff * &u_j) * &def.base.pow(m - j / 2));
                 }
                 p = out;
             }
@@ -246,7 +246,7 @@ pub fn reduce(p: &Poly, list: &[Aux]) -> Poly {
                 let mut reduced = Poly::zero();
                 for (n, coeff) in p.collect_in(&v) {
                     let w_n = Poly::var(v.clone()).pow(n % 2);
-                    reduced = &reduced + &(&(&coeff * &w_n) * &def.base.pow(n / 2));
+                    reduced += &(&(&coeff * &w_n) * &def.base.pow(n / 2));
                 }
                 p = reduced;
             }
@@ -287,7 +287,7 @@ pub fn chain_rule(
             AuxKind::InvSqrt => &(&a.pow(3) * &base_rate) * &Poly::constant(ratio(-1, 2)),
             AuxKind::Inverse => &(&a.pow(2) * &base_rate) * &Poly::int(-1),
         };
-        out = &out + &(&p.partial(&v) * &rate);
+        out += &(&p.partial(&v) * &rate);
     }
     Ok(simplify(&out, list))
 }

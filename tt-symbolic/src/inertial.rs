@@ -68,7 +68,7 @@ impl Converter<'_> {
                 };
                 term = &term * &image.pow(*e);
             }
-            out = &out + &term;
+            out += &term;
         }
         Some(aux::simplify(&out, &self.out))
     }
@@ -118,7 +118,7 @@ pub fn vertical_on_unit_axis(p: &Poly) -> Poly {
     let rest = &Poly::one() - &sin_base();
     let mut out = Poly::zero();
     for (k, coeff) in p.collect_in(&z) {
-        out = &out + &(&(&coeff * &Poly::var(z.clone()).pow(k % 2)) * &rest.pow(k / 2));
+        out += &(&(&coeff * &Poly::var(z.clone()).pow(k % 2)) * &rest.pow(k / 2));
     }
     out
 }
@@ -131,7 +131,7 @@ pub fn on_unit_axis(p: &Poly) -> Poly {
         - &(&var(VecCoord::E3Z) * &var(VecCoord::E3Z));
     let mut out = Poly::zero();
     for (k, coeff) in p.collect_in(&x) {
-        out = &out + &(&(&coeff * &Poly::var(x.clone()).pow(k % 2)) * &rest.pow(k / 2));
+        out += &(&(&coeff * &Poly::var(x.clone()).pow(k % 2)) * &rest.pow(k / 2));
     }
     out
 }

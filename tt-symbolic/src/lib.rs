@@ -34,6 +34,7 @@
 
 pub mod aux;
 pub mod body;
+pub mod coeff;
 pub mod dag;
 pub mod description;
 pub mod error;

@@ -14,7 +14,7 @@ use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
 
 /// An exact rational coefficient.
 pub type Coeff = BigRational;
@@ -250,7 +250,7 @@ impl Poly {
                 e.insert(c);
             }
             std::collections::btree_map::Entry::Occupied(mut e) => {
-                let sum = e.get() + &c;
+                let sum = crate::coeff::add(e.get(), &c);
                 if sum.is_zero() {
                     e.remove();
                 } else {
@@ -266,7 +266,11 @@ impl Poly {
             return Poly::zero();
         }
         Poly {
-            terms: self.terms.iter().map(|(m, k)| (m.clone(), k * c)).collect(),
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, k)| (m.clone(), crate::coeff::mul(k, c)))
+                .collect(),
         }
     }
 
@@ -324,7 +328,7 @@ impl Poly {
                 powers.push(next);
             }
             let rest = Poly::from_term(m.with_degree(v, 0), c.clone());
-            out = &out + &(&rest * &powers[e]);
+            out += &(&rest * &powers[e]);
         }
         out
     }
@@ -445,22 +449,92 @@ pub fn coeff_to_f64(c: &Coeff) -> f64 {
 impl Add for &Poly {
     type Output = Poly;
     fn add(self, rhs: &Poly) -> Poly {
-        let mut out = self.clone();
-        for (m, c) in &rhs.terms {
-            out.add_term(m.clone(), c.clone());
-        }
-        out
+        merge(self, rhs, crate::coeff::add)
     }
 }
 
 impl Sub for &Poly {
     type Output = Poly;
     fn sub(self, rhs: &Poly) -> Poly {
-        let mut out = self.clone();
+        merge(self, rhs, crate::coeff::sub)
+    }
+}
+
+impl AddAssign<&Poly> for Poly {
+    /// Adds `rhs` in place, touching only the monomials `rhs` has: a sum
+    /// built term by term costs the terms added, not the whole sum each time.
+    fn add_assign(&mut self, rhs: &Poly) {
+        self.combine(rhs, crate::coeff::add);
+    }
+}
+
+impl SubAssign<&Poly> for Poly {
+    /// Subtracts `rhs` in place (see `+=`).
+    fn sub_assign(&mut self, rhs: &Poly) {
+        self.combine(rhs, crate::coeff::sub);
+    }
+}
+
+impl Poly {
+    /// `self = op(self, rhs)` monomial by monomial, for `op` a sum or a
+    /// difference. Both are in normal form, so no term needs rewriting.
+    fn combine(&mut self, rhs: &Poly, op: fn(&Coeff, &Coeff) -> Coeff) {
+        let zero = int(0);
         for (m, c) in &rhs.terms {
-            out.add_term(m.clone(), -c.clone());
+            match self.terms.get_mut(m) {
+                Some(k) => {
+                    let sum = op(k, c);
+                    if sum.is_zero() {
+                        self.terms.remove(m);
+                    } else {
+                        *k = sum;
+                    }
+                }
+                None => {
+                    self.terms.insert(m.clone(), op(&zero, c));
+                }
+            }
         }
-        out
+    }
+}
+
+/// `a + b` or `a - b` (`op` combining the coefficients of a monomial both
+/// have), by one pass over their sorted terms. Both are in normal form, so
+/// each term of the result is too: there is nothing to rewrite, only equal
+/// monomials to combine and cancelled terms to drop.
+fn merge(a: &Poly, b: &Poly, op: fn(&Coeff, &Coeff) -> Coeff) -> Poly {
+    use std::cmp::Ordering;
+    let zero = int(0);
+    let mut out: Vec<(Monomial, Coeff)> = Vec::with_capacity(a.len() + b.len());
+    let (mut ia, mut ib) = (a.terms.iter().peekable(), b.terms.iter().peekable());
+    loop {
+        let order = match (ia.peek(), ib.peek()) {
+            (Some((ma, _)), Some((mb, _))) => ma.cmp(mb),
+            (Some(_), None) => Ordering::Less,
+            (None, Some(_)) => Ordering::Greater,
+            (None, None) => break,
+        };
+        match order {
+            Ordering::Less => {
+                let (m, c) = ia.next().expect("peeked");
+                out.push((m.clone(), c.clone()));
+            }
+            Ordering::Greater => {
+                let (m, c) = ib.next().expect("peeked");
+                out.push((m.clone(), op(&zero, c)));
+            }
+            Ordering::Equal => {
+                let ((m, ca), (_, cb)) = (ia.next().expect("peeked"), ib.next().expect("peeked"));
+                let c = op(ca, cb);
+                if !c.is_zero() {
+                    out.push((m.clone(), c));
+                }
+            }
+        }
+    }
+    // sorted and without repeated monomials: the map is built in one pass
+    Poly {
+        terms: out.into_iter().collect(),
     }
 }
 
@@ -484,7 +558,7 @@ impl Mul for &Poly {
         let mut out = Poly::zero();
         for (m1, c1) in &self.terms {
             for (m2, c2) in &rhs.terms {
-                out.add_term(m1.mul(m2), c1 * c2);
+                out.add_term(m1.mul(m2), crate::coeff::mul(c1, c2));
             }
         }
         out

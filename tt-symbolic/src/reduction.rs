@@ -468,7 +468,7 @@ fn substitute(p: &Poly, map: &dyn Fn(&Var) -> Option<RationalFn>) -> RationalFn 
                 term = &term * &value.den.pow(power[&i] - e);
             }
         }
-        num = &num + &term;
+        num += &term;
     }
     RationalFn::new(num, den)
 }

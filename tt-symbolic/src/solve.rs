@@ -77,7 +77,7 @@ impl Solution {
             for (j, &u) in block.unknowns.iter().enumerate() {
                 let mut num = Poly::zero();
                 for (i, r) in rhs.iter().enumerate() {
-                    num = &num + &(&block.cofactors[i][j] * r);
+                    num += &(&block.cofactors[i][j] * r);
                 }
                 nums[u] = num;
             }
@@ -94,7 +94,7 @@ impl Solution {
         let mut acc = &rest * den;
         for (c, num) in coeffs.iter().zip(nums) {
             if !c.is_zero() {
-                acc = &acc + &(c * num);
+                acc += &(c * num);
             }
         }
         Some(acc)
@@ -277,7 +277,7 @@ pub fn solve(equations: &[Equation], unknowns: &[Var]) -> Result<Solution, Error
                 for w in 0..n {
                     if !us.contains(&w) && !coeffs[e][w].is_zero() {
                         debug_assert!(done[w]);
-                        r = &r - &(&coeffs[e][w] * &Poly::var(unknowns[w].clone()));
+                        r -= &(&coeffs[e][w] * &Poly::var(unknowns[w].clone()));
                     }
                 }
                 r
@@ -464,7 +464,7 @@ mod tests {
             for j in 0..3 {
                 let mut s = Poly::zero();
                 for i in 0..3 {
-                    s = &s + &(&m[i][k] * &cof[i][j]);
+                    s += &(&m[i][k] * &cof[i][j]);
                 }
                 let expected = if j == k { det.clone() } else { Poly::zero() };
                 assert_eq!(s, expected);

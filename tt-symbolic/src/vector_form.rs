@@ -238,7 +238,7 @@ impl VectorForm {
                         )))
                     }
                 };
-                out = &out + &(&q.partial(&v) * &rate);
+                out += &(&q.partial(&v) * &rate);
             }
             Ok(out)
         })

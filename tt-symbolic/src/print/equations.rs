@@ -227,7 +227,7 @@ fn solved(
                     let mut num = block.rhs[i].clone();
                     for (k, &w) in block.unknowns.iter().enumerate() {
                         if k != j {
-                            num = &num - &(&block.matrix[i][k] * &unknown(&sol.unknowns[w]));
+                            num -= &(&block.matrix[i][k] * &unknown(&sol.unknowns[w]));
                         }
                     }
                     used.push(num.clone());
@@ -240,7 +240,7 @@ fn solved(
                 None => {
                     let mut num = Poly::zero();
                     for (i, r) in block.rhs.iter().enumerate() {
-                        num = &num + &(&block.cofactors[i][j] * r);
+                        num += &(&block.cofactors[i][j] * r);
                     }
                     used.push(num.clone());
                     match &det_name {

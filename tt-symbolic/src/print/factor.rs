@@ -365,7 +365,7 @@ impl Factorer {
                 let mut inner = Poly::zero();
                 for (k, coeff) in &q {
                     let m = Monomial::one().with_degree(&Var::Cos, *k);
-                    inner = &inner + &(coeff * &Poly::from_term(m, crate::poly::int(1)));
+                    inner += &(coeff * &Poly::from_term(m, crate::poly::int(1)));
                 }
                 items.push((
                     s + 2,
