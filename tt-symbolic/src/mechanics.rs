@@ -89,7 +89,7 @@ pub fn time_derivative(p: &Poly, model: &Model) -> Result<Poly, Error> {
         let mut out = &q.d_dtheta() * &Poly::var(Var::State(Coord::ThetaDot));
         for v in q.vars() {
             match &v {
-                Var::State(c) => out = &out + &(&q.partial(&v) * &Poly::var(Var::Rate(*c))),
+                Var::State(c) => out += &(&q.partial(&v) * &Poly::var(Var::Rate(*c))),
                 Var::Aux(_)
                 | Var::Param(_)
                 | Var::Reciprocal(_)
@@ -291,18 +291,26 @@ impl Derivation {
     /// function of the state (the unknowns replaced by the solution).
     pub fn rate_along_flow(&self, q: &Poly) -> Result<RationalFn, Error> {
         let rate = time_derivative(q, &self.model)?;
-        let (nums, den) = self.solution.over_common_denominator();
-        if let Some(num) = self.solution.linear_numerator(&rate, &nums, &den) {
-            return Ok(RationalFn::new(num, den));
+        Ok(self.along_flow(&rate, &self.solution.over_common_denominator()))
+    }
+
+    /// `rate`, a polynomial in the state and the unknowns, with the unknowns
+    /// replaced by the solution; `common` is the solution over its common
+    /// denominator (`Solution::over_common_denominator`), which callers with
+    /// several rates compute once.
+    fn along_flow(&self, rate: &Poly, common: &(Vec<Poly>, Poly)) -> RationalFn {
+        let (nums, den) = common;
+        if let Some(num) = self.solution.linear_numerator(rate, nums, den) {
+            return RationalFn::new(num, den.clone());
         }
         let solved = self.solution.rational();
-        Ok(RationalFn::substitute(&rate, &|v| {
+        RationalFn::substitute(rate, &|v| {
             self.solution
                 .unknowns
                 .iter()
                 .position(|w| w == v)
                 .map(|i| solved[i].clone())
-        }))
+        })
     }
 
     /// Interprets the description's declared quantities over the kinematics of
@@ -353,14 +361,17 @@ impl Derivation {
         }
         self.model.aux = roots.into_inner();
         let mut out = Vec::new();
+        let mut common = None;
         for (q, value) in values {
-            let rate = match self.rate_along_flow(&value) {
+            let rate_poly = match time_derivative(&value, &self.model) {
                 Ok(r) => r,
                 Err(e) => {
                     errors.push(e);
                     continue;
                 }
             };
+            let common = common.get_or_insert_with(|| self.solution.over_common_denominator());
+            let rate = self.along_flow(&rate_poly, common);
             if q.conserved {
                 let residue = reduce_roots(&rate.num, &self.model.aux);
                 if !residue.is_zero() {
@@ -377,7 +388,6 @@ impl Derivation {
                     continue;
                 }
             }
-            let rate_poly = time_derivative(&value, &self.model).map_err(|e| vec![e])?;
             out.push(DerivedQuantity {
                 name: q.name.clone(),
                 value,
