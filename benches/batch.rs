@@ -6,7 +6,7 @@
 //! states and output buffers are built outside the timed loop. Run with
 //! `cargo bench --bench batch`; the figures are in docs/benchmarks.md.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{Criterion, Throughput, black_box, criterion_group, criterion_main};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use tt_model::{EulerState, PreparedBody, SpinningEgg, TippeTop, VectorForm};

@@ -14,7 +14,7 @@
 //! `cargo bench --bench interpreted -- --warm-up-time 1 --measurement-time 3`;
 //! the figures are in docs/benchmarks.md.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{Criterion, Throughput, black_box, criterion_group, criterion_main};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use tt_model::interpreted::{Evaluation, InterpretedBody};

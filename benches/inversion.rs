@@ -1,10 +1,11 @@
 //! The whole default inversion: the paper's tippe top from theta = 0.1 rad,
 //! omega3 = 155 rad/s, t from 0 to 12 s at rtol 1e-10, integrated in the
 //! vector form with DOP853 and sampled every 0.01 s (the run `tt simulate`
-//! does on its defaults). Run with `cargo bench --bench inversion`.
+//! does on its defaults), and the same run sampled every 0.5 s. Run with
+//! `cargo bench --bench inversion`.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use tt_model::simulate::{simulate, EulerEquations, Options, VectorEquations};
+use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use tt_model::simulate::{EulerEquations, Options, VectorEquations, simulate};
 use tt_model::{TippeTop, VectorForm};
 
 fn paper_top() -> TippeTop {
@@ -32,6 +33,15 @@ fn inversion(c: &mut Criterion) {
     group.sample_size(30);
     group.bench_function("vector_form", |b| {
         b.iter(|| simulate(black_box(&vector), black_box(&v0), &options).map(|o| o.last.theta()))
+    });
+    // the hand-written yardstick (rust-hand) times its in-process runs with
+    // samples every 0.5 s: the same run, for comparison
+    let sparse = Options {
+        dt: 0.5,
+        ..Options::default()
+    };
+    group.bench_function("vector_form_samples_every_0.5s", |b| {
+        b.iter(|| simulate(black_box(&vector), black_box(&v0), &sparse).map(|o| o.last.theta()))
     });
     group.bench_function("euler_form", |b| {
         b.iter(|| {

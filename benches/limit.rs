@@ -4,8 +4,8 @@
 //! same run, and the numeric companion at its defaults.
 //! Run with `cargo bench --bench limit`.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use tt_model::limit::{verify, verify_numerically, NumericOptions};
+use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use tt_model::limit::{NumericOptions, verify, verify_numerically};
 use tt_model::{ContactBody, EccentricCylinder, GlidingHst, TippeTop};
 use tt_symbolic::{Derivation, Description};
 

@@ -5,7 +5,7 @@
 //! iteration; the states are built outside the timed loop. Run with
 //! `cargo bench --bench rhs`; the figures are in docs/benchmarks.md.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{Criterion, Throughput, black_box, criterion_group, criterion_main};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use tt_model::{EulerDisk, EulerDiskGliding, EulerState, PreparedBody, SpinningEgg, TippeTop};

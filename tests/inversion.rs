@@ -4,10 +4,10 @@
 
 mod support;
 
-use support::{paper_top, PAPER_START};
+use support::{PAPER_START, paper_top};
 use tt_model::simulate::{
-    simulate, Dynamics, EulerEquations, InputError, Method, Options, Outcome, StopReason,
-    VectorEquations,
+    Dynamics, EulerEquations, InputError, Method, Options, Outcome, StopReason, VectorEquations,
+    simulate,
 };
 use tt_model::{EulerState, TippeTop, VectorForm};
 
@@ -205,10 +205,12 @@ fn large_friction_in_the_valid_branch_runs_without_nan() {
         "{}",
         outcome.stop
     );
-    assert!(outcome
-        .samples
-        .iter()
-        .all(|s| s.y.iter().all(|v| v.is_finite())));
+    assert!(
+        outcome
+            .samples
+            .iter()
+            .all(|s| s.y.iter().all(|v| v.is_finite()))
+    );
     assert!(outcome.monitors.jellett_drift.unwrap() < 1e-9);
     assert!(outcome.monitors.energy_increase_relative <= 1e-12);
 }

@@ -1,7 +1,7 @@
 //! The invariant monitors of `tt_model::simulate`, through its public API:
 //! models whose monitored quantities are given functions of time.
 
-use tt_model::simulate::{simulate, Dynamics, Method, Options, StopReason};
+use tt_model::simulate::{Dynamics, Method, Options, StopReason, simulate};
 
 /// A clock, y = [t] with dy/dt = 1 (which both methods integrate exactly),
 /// whose energy is the given function of t.

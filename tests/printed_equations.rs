@@ -13,9 +13,9 @@ use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
     SpinningEgg, TippeTop, VectorForm,
 };
+use tt_symbolic::Expr;
 use tt_symbolic::expr::{BinOp, ExprKind};
 use tt_symbolic::poly::coeff_to_f64;
-use tt_symbolic::Expr;
 
 /// The value of a parsed expression, its names looked up in `env`, and its
 /// magnitude: the same evaluation with every sum's terms added in absolute

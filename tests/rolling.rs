@@ -301,8 +301,8 @@ fn the_contact_force_is_m_g_ez_plus_m_s_ddot() {
 /// 4e-12).
 #[test]
 fn the_contact_force_is_the_rate_of_momentum_along_trajectories() {
-    use tt_model::simulate::{simulate, Options, StopReason, VectorEquations};
     use tt_model::VectorForm;
+    use tt_model::simulate::{Options, StopReason, VectorEquations, simulate};
     let mut r = rng(0x207B);
     let dt = 1e-4;
     for case in 0..5 {

@@ -9,7 +9,7 @@ mod support;
 
 use rand::Rng;
 use support::*;
-use tt_model::simulate::{simulate, Options, StopReason, VectorEquations};
+use tt_model::simulate::{Options, StopReason, VectorEquations, simulate};
 use tt_model::{ContactBody, EulerDisk, EulerState, RollingState, SpinningEgg, VectorForm};
 
 /// The tippe top written with a shape instead of its contact vector.
@@ -185,7 +185,9 @@ fn newton_euler_residuals_vanish_along_an_egg_trajectory() {
             worst_euler = worst_euler.max((d(i) - torque_i).abs() / scale);
         }
     }
-    println!("egg Newton residual {worst_newton:.1e} (of m g), Euler residual {worst_euler:.1e} (of m g b)");
+    println!(
+        "egg Newton residual {worst_newton:.1e} (of m g), Euler residual {worst_euler:.1e} (of m g b)"
+    );
     assert!(worst_newton < 1e-7, "{worst_newton}");
     assert!(worst_euler < 1e-7, "{worst_euler}");
 }
@@ -456,7 +458,9 @@ fn a_fast_spun_egg_rises_and_a_slow_one_stays_on_its_side() {
         .map(|l| (l / lambda[0] - 1.0).abs())
         .fold(0.0, f64::max);
     let rise = 1.4 - last(&fast);
-    println!("-L . a drifts by at most {drift:.2e} of its initial value while theta rises by {rise:.2} rad");
+    println!(
+        "-L . a drifts by at most {drift:.2e} of its initial value while theta rises by {rise:.2} rad"
+    );
     assert!(drift < 0.05, "{drift}");
 }
 

@@ -16,9 +16,9 @@
 
 mod support;
 
-use support::{paper_top, PAPER_START};
+use support::{PAPER_START, paper_top};
 use tt_model::simulate::{
-    simulate, Dynamics, Method, Options, Outcome, StopReason, VectorEquations,
+    Dynamics, Method, Options, Outcome, StopReason, VectorEquations, simulate,
 };
 use tt_model::{TippeTop, VectorForm};
 

@@ -15,11 +15,11 @@ mod support;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
 
-use rand::rngs::StdRng;
 use rand::Rng;
+use rand::rngs::StdRng;
 use support::rng;
 use tt_model::simulate::{
-    simulate, EulerEquations, InputError, Method, Options, Outcome, StopReason, VectorEquations,
+    EulerEquations, InputError, Method, Options, Outcome, StopReason, VectorEquations, simulate,
 };
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDiskGliding, GlidingHst, SpinningEgg, TippeTop, VectorForm,

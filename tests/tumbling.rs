@@ -17,7 +17,9 @@ fn tumbling_solutions_are_equilibria_with_weight_as_normal_force() {
         body.I1 = gamma * body.I3;
         let theta = r.random_range(0.05..(std::f64::consts::PI - 0.05));
         let Some((phi_dot, omega3)) = tt_paper::tippe_top::tumbling(&paper_tt(&body), theta) else {
-            panic!("case {case}: no tumbling solution at theta = {theta} although gamma = {gamma} is inside the interval");
+            panic!(
+                "case {case}: no tumbling solution at theta = {theta} although gamma = {gamma} is inside the interval"
+            );
         };
         let state = EulerState {
             theta,

@@ -4,9 +4,9 @@
 
 mod support;
 
-use support::{paper_top, PAPER_START};
+use support::{PAPER_START, paper_top};
 use tt_model::simulate::{
-    simulate, Dynamics, EulerEquations, InputError, Options, Sample, VectorEquations,
+    Dynamics, EulerEquations, InputError, Options, Sample, VectorEquations, simulate,
 };
 use tt_model::{
     EccentricCylinder, EulerState, PlanarState, RollingState, RollingTippeTop, VectorForm,

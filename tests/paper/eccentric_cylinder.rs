@@ -117,7 +117,7 @@ pub fn exponential_solution(p: &Params, nu_x0: f64, theta_dot0: f64, t: f64) -> 
 mod tests {
     use super::*;
     use crate::test_support::{rel_err, rng, signed, uniform};
-    use crate::{tippe_top, EulerState};
+    use crate::{EulerState, tippe_top};
     use rand::rngs::StdRng;
 
     fn random_params(rng: &mut StdRng) -> Params {

@@ -274,6 +274,8 @@ mod tests {
                 "case {case}: error does not fall like R: {e1:e} -> {e2:e}"
             );
         }
-        println!("TT -> gliding HST: worst error {worst1:e} at R = 1e-7, worst ratio {worst_ratio:e} from R = 1e-7 to 1e-8");
+        println!(
+            "TT -> gliding HST: worst error {worst1:e} at R = 1e-7, worst ratio {worst_ratio:e} from R = 1e-7 to 1e-8"
+        );
     }
 }

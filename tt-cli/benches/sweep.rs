@@ -6,7 +6,7 @@
 //! speed-up is the ratio of the two lines of the same run.
 
 use clap::Parser;
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use tt::cli::{Cli, Command};
 use tt::sweep::body::SweepBody;
 use tt::sweep::plan::Plan;

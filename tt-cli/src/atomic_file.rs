@@ -88,7 +88,7 @@ impl AtomicFile {
                 return Err(io::Error::new(
                     io::ErrorKind::InvalidInput,
                     "it is not a regular file",
-                ))
+                ));
             }
             Ok(meta) => {
                 // The rename would replace a read-only file: refuse, as
@@ -311,10 +311,12 @@ mod tests {
         let mut file = AtomicFile::create(&link).unwrap();
         file.write_all(b"new").unwrap();
         file.commit().unwrap();
-        assert!(fs::symlink_metadata(&link)
-            .unwrap()
-            .file_type()
-            .is_symlink());
+        assert!(
+            fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
         assert_eq!(fs::read(&real).unwrap(), b"new");
     }
 }

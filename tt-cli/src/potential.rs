@@ -9,12 +9,12 @@ use plotters::prelude::*;
 use tt_model::analysis::{InversionEnds, TippeTopAnalysis};
 
 use crate::cli::PotentialArgs;
-use crate::figures::{self, colour, drawing, number, FigureError, Written};
-use crate::plot::backend::{image_format, render, Figure, Scale};
+use crate::figures::{self, FigureError, Written, colour, drawing, number};
+use crate::plot::backend::{Figure, Scale, image_format, render};
 use crate::plot::caption;
-use crate::plot::chart::{self, chart, Margins};
-use crate::plot::legend::{legend, Mark};
-use crate::plot::ticks::{self, data_axis, significant, Axis, Quantity};
+use crate::plot::chart::{self, Margins, chart};
+use crate::plot::legend::{Mark, legend};
+use crate::plot::ticks::{self, Axis, Quantity, data_axis, significant};
 use crate::plot::trajectory;
 
 /// The size of the picture (nominal pixels), the height of its caption and

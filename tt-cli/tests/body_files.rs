@@ -20,7 +20,7 @@ use support::{stderr, stdout, temp_path, tt};
 use tt::bodies::BodyName;
 use tt_description::file::BodyFile;
 use tt_model::interpreted::{Evaluation, InterpretedBody};
-use tt_model::simulate::{simulate, Dynamics, EulerEquations, Options, VectorEquations};
+use tt_model::simulate::{Dynamics, EulerEquations, Options, VectorEquations, simulate};
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, EulerState, GlidingHst,
     RollingTippeTop, SpinningEgg, TippeTop, VectorForm,
@@ -336,14 +336,18 @@ fn a_reserved_parameter_name_is_refused_at_the_name() {
 fn a_syntax_error_is_refused_where_it_is() {
     refused_at(
         "syntax",
-        &format!("{SPHERE}# a sphere\nshape = sphere(R) inertia = axisymmetric(I1, I3)\nfriction = viscous(mu)\n"),
+        &format!(
+            "{SPHERE}# a sphere\nshape = sphere(R) inertia = axisymmetric(I1, I3)\nfriction = viscous(mu)\n"
+        ),
         3,
         19,
         "expected `,` or a line break between entries",
     );
     refused_at(
         "syntax-operator",
-        &format!("{SPHERE}shape = sphere(R)\ninertia = axisymmetric(I1, I3)\nfriction = viscous(mu * )\n"),
+        &format!(
+            "{SPHERE}shape = sphere(R)\ninertia = axisymmetric(I1, I3)\nfriction = viscous(mu * )\n"
+        ),
         4,
         25,
         "unexpected end of input, expected an expression",
@@ -407,10 +411,12 @@ fn the_egg_example_runs_end_to_end_and_writes_csv() {
     );
     let text = std::fs::read_to_string(&csv).expect("the CSV");
     let mut lines = text.lines();
-    assert!(lines
-        .next()
-        .expect("a header")
-        .starts_with("t,theta,theta_dot,phi_dot,omega3,nu_x,nu_y,g_n,energy"));
+    assert!(
+        lines
+            .next()
+            .expect("a header")
+            .starts_with("t,theta,theta_dot,phi_dot,omega3,nu_x,nu_y,g_n,energy")
+    );
     assert_eq!(lines.count(), 51);
 }
 

@@ -174,13 +174,17 @@ fn surface_is_written_with_its_axes_and_the_inversion() {
     assert!(close(numbers[0], lambda), "{summary}");
     assert!(close(numbers[1], ends.d0), "{summary}");
     assert!(close(numbers[2], ends.d1), "{summary}");
-    assert!(texts
-        .iter()
-        .any(|t| t.content.starts_with("inversion at λ = 3.458×10⁻⁵ kg m³/s")));
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.content.starts_with("inversion at λ = 3.458×10⁻⁵ kg m³/s"))
+    );
     let threshold = analysis.lambda_threshold().unwrap();
-    assert!(texts
-        .iter()
-        .any(|t| t.content == "λ_thres = 3.458×10⁻⁶ kg m³/s (dashed)"));
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.content == "λ_thres = 3.458×10⁻⁶ kg m³/s (dashed)")
+    );
     assert!((threshold - 3.458e-6).abs() < 1e-9);
     // the heat map: at least one cell per grid point
     assert!(svg.matches("<rect").count() >= 120 * 80);

@@ -109,12 +109,16 @@ fn the_run_plot_in_svg_and_png() {
         "{texts:?}"
     );
     // the caption: body, parameters, initial state
-    assert!(texts
-        .iter()
-        .any(|t| t.starts_with("Tippe top (tippe-top): DOP853")));
-    assert!(texts
-        .iter()
-        .any(|t| t.contains("α = 0.3") && t.contains("I₁ = 3.008×10⁻⁶ kg m²")));
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.starts_with("Tippe top (tippe-top): DOP853"))
+    );
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.contains("α = 0.3") && t.contains("I₁ = 3.008×10⁻⁶ kg m²"))
+    );
     assert!(texts.iter().any(|t| t.contains("ω₃ = 155 rad/s")));
     // no tick label in e-notation
     let e_notation = |t: &String| {

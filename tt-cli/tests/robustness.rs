@@ -10,10 +10,10 @@ use serde_json::{Map, Value};
 
 use clap::Parser;
 use tt::bodies::BodyName;
-use tt::cli::{parse_key_value, parse_positive, Cli, Command};
+use tt::cli::{Cli, Command, parse_key_value, parse_positive};
 use tt::eval::eval_stream;
 use tt::simulate::simulate_command;
-use tt::transcript::{check, Answer};
+use tt::transcript::{Answer, check};
 use tt_model::simulate::StopReason;
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,

@@ -146,11 +146,12 @@ fn merged_shards_equal_the_whole_sweep_and_runs_are_deterministic() {
         let shard = format!("{i}/3");
         args.extend(["--shard", &shard]);
         let part = sweep(&args, &path);
-        assert!(part
-            .lines()
-            .next()
-            .unwrap()
-            .ends_with(&format!(" --shard {i}/3")));
+        assert!(
+            part.lines()
+                .next()
+                .unwrap()
+                .ends_with(&format!(" --shard {i}/3"))
+        );
         parts.push(path);
     }
     let merged = temp_path("sweep-shards", "merged.csv");

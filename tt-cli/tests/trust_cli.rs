@@ -64,10 +64,12 @@ fn a_run_whose_monitors_fail_exits_with_4_unless_ignored() {
     assert!(stderr(&output).contains("warning:"));
     let document: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     assert_eq!(document["outcome"]["trusted"], Value::Bool(false));
-    assert!(!document["outcome"]["warnings"]
-        .as_array()
-        .unwrap()
-        .is_empty());
+    assert!(
+        !document["outcome"]["warnings"]
+            .as_array()
+            .unwrap()
+            .is_empty()
+    );
     let output = tt(&["simulate", "--atol", "1e-4", "--ignore-monitors"]);
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
     assert!(stdout(&output).contains("warning: the Jellett integral drifted"));

@@ -12,12 +12,12 @@
 //!   `extern crate self as tt_model`, so its own bodies, doctests and examples
 //!   resolve it), or where the manifest cannot be read.
 
+use proc_macro_crate::{FoundCrate, crate_name};
 use proc_macro2::{Group, Spacing, TokenStream, TokenTree};
-use proc_macro_crate::{crate_name, FoundCrate};
-use quote::{format_ident, quote, ToTokens};
+use quote::{ToTokens, format_ident, quote};
 use syn::DeriveInput;
 
-use crate::parse::{attr_entries, AttrEntry};
+use crate::parse::{AttrEntry, attr_entries};
 
 /// The key of the override, `#[body(crate = path)]`.
 pub use tt_description::CRATE_KEY as KEY;

@@ -4,7 +4,7 @@
 
 use syn::spanned::Spanned;
 use syn::{Data, DeriveInput, Fields, Ident};
-pub use tt_description::{attr_entries, AttrEntry};
+pub use tt_description::{AttrEntry, attr_entries};
 
 /// The struct the derive is on: its parameters and its description.
 pub struct BodyInput<'a> {

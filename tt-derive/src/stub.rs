@@ -4,7 +4,7 @@
 //! errors that bury the real one. The stubs never run: the crate does not
 //! compile while the errors stand.
 
-use crate::parse::{attr_entries, AttrEntry};
+use crate::parse::{AttrEntry, attr_entries};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 use syn::{DeriveInput, Expr};

@@ -8,8 +8,8 @@
 #[test]
 fn ui() {
     let t = trybuild::TestCases::new();
+    // Only mistakes here, so that trybuild type-checks the cases (cargo
+    // check) instead of building them: the descriptions that must compile
+    // (tests/pass/) are test targets of their own (Cargo.toml).
     t.compile_fail("tests/ui/*/*.rs");
-    // registered after the glob above, which also matches them: for trybuild
-    // the later expectation of a path wins, so the cases in pass/ must compile
-    t.pass("tests/ui/pass/*.rs");
 }

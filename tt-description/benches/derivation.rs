@@ -9,7 +9,7 @@
 //! `cargo bench -p tt-description --bench derivation`, optimised; the
 //! figures, optimised and at opt-level 0, are in docs/benchmarks.md.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use syn::{Attribute, Fields, Ident, Item};
 use tt_description::AttrEntry;
 

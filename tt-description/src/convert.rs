@@ -4,7 +4,7 @@
 use proc_macro2::TokenStream;
 use quote::ToTokens;
 use tt_symbolic::error::Loc;
-use tt_symbolic::expr::{parse_decimal, BinOp, CmpOp, Expr, ExprKind};
+use tt_symbolic::expr::{BinOp, CmpOp, Expr, ExprKind, parse_decimal};
 
 /// The tokens each engine location stands for.
 #[derive(Default)]
@@ -26,7 +26,10 @@ impl Locations {
 }
 
 fn bad_number(e: &dyn ToTokens) -> syn::Error {
-    syn::Error::new_spanned(e, "this number cannot be read exactly: write it in decimal, with an exponent between e-1000 and e1000")
+    syn::Error::new_spanned(
+        e,
+        "this number cannot be read exactly: write it in decimal, with an exponent between e-1000 and e1000",
+    )
 }
 
 fn unsupported(e: &dyn ToTokens, what: &str) -> syn::Error {
@@ -85,7 +88,11 @@ pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
                         _ => CmpOp::Ge,
                     };
                     return Ok(Expr::new(
-                        ExprKind::Compare(op, Box::new(expr(&b.left, locs)?), Box::new(expr(&b.right, locs)?)),
+                        ExprKind::Compare(
+                            op,
+                            Box::new(expr(&b.left, locs)?),
+                            Box::new(expr(&b.right, locs)?),
+                        ),
                         loc,
                     ));
                 }
@@ -93,7 +100,7 @@ pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
                     return Err(syn::Error::new_spanned(
                         b.op,
                         "`^` is exclusive or in Rust and binds more loosely than `*`: write a power as R.powi(2)",
-                    ))
+                    ));
                 }
                 _ => return Err(unsupported(&b.op, "this operator")),
             };
@@ -138,7 +145,7 @@ pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
                     return Err(unsupported(
                         &m.method,
                         &format!("the method `{method}` with these arguments"),
-                    ))
+                    ));
                 }
             }
         }

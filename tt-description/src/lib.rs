@@ -40,4 +40,4 @@ pub mod file;
 pub mod text;
 
 pub use derive::{combine, derive};
-pub use entry::{attr_entries, reserved_name, AttrEntry, CRATE_KEY, RESERVED};
+pub use entry::{AttrEntry, CRATE_KEY, RESERVED, attr_entries, reserved_name};

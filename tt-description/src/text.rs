@@ -5,8 +5,8 @@
 //! descriptions the compiled bodies carry, never typed twice.
 
 use std::fmt::Write;
-use tt_symbolic::expr::{BinOp, Expr, ExprKind};
 use tt_symbolic::Description;
+use tt_symbolic::expr::{BinOp, Expr, ExprKind};
 
 /// `e` in Rust syntax, fully parenthesised.
 pub fn rust(e: &Expr) -> String {

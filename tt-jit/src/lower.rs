@@ -3,11 +3,11 @@
 //! (Cranelift allocates the machine's), the constants loaded from their
 //! array where first used, the outputs stored at the end.
 
-use cranelift_codegen::ir::{types, AbiParam, FuncRef, InstBuilder, MemFlags, Value};
+use cranelift_codegen::ir::{AbiParam, FuncRef, InstBuilder, MemFlags, Value, types};
 use cranelift_codegen::settings::{self, Configurable};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
 use cranelift_jit::{JITBuilder, JITModule};
-use cranelift_module::{default_libcall_names, Linkage, Module};
+use cranelift_module::{Linkage, Module, default_libcall_names};
 use tt_symbolic::tape::{Code, Listing, Source};
 
 use crate::native::{Entry, JitError};

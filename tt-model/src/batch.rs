@@ -50,7 +50,7 @@ impl std::error::Error for BatchError {}
 
 /// The number of states in a batch of `dim` columns, checking the lengths.
 pub fn batch_len(dim: usize, states: usize, rates: usize) -> Result<usize, BatchError> {
-    if dim == 0 || !states.is_multiple_of(dim) {
+    if dim == 0 || states % dim != 0 {
         return Err(BatchError::NotColumns { len: states, dim });
     }
     if rates != states {

@@ -2,8 +2,8 @@
 //! run gives, checked key by key through `serde_json`.
 #![cfg(feature = "serde")]
 
-use serde_json::{json, Value};
-use tt_model::simulate::{simulate, Options, StopReason, VectorEquations};
+use serde_json::{Value, json};
+use tt_model::simulate::{Options, StopReason, VectorEquations, simulate};
 use tt_model::{EulerState, TippeTop, VectorState};
 
 fn top() -> TippeTop {

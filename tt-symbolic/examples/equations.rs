@@ -8,8 +8,7 @@ use std::time::Instant;
 use tt_symbolic::print::Equations;
 use tt_symbolic::{Derivation, Description, VectorForm};
 
-const TIPPE_TOP: &str =
-    "name = TippeTop; params = m, g, R, alpha, I1, I3, mu; contact = R*(alpha*e3 - ez); \
+const TIPPE_TOP: &str = "name = TippeTop; params = m, g, R, alpha, I1, I3, mu; contact = R*(alpha*e3 - ez); \
                          inertia = axisymmetric(I1, I3); friction = viscous(mu)";
 
 fn fail(errors: impl IntoIterator<Item = impl std::fmt::Display>) -> ! {

@@ -6,8 +6,7 @@
 use tt_symbolic::dag::{Node, Op, Program};
 use tt_symbolic::{Derivation, Description};
 
-const TIPPE_TOP: &str =
-    "name = TippeTop; params = m, g, R, alpha, I1, I3, mu; contact = R*(alpha*e3 - ez); \
+const TIPPE_TOP: &str = "name = TippeTop; params = m, g, R, alpha, I1, I3, mu; contact = R*(alpha*e3 - ez); \
                          inertia = axisymmetric(I1, I3); friction = viscous(mu)";
 
 fn main() {

@@ -19,7 +19,7 @@
 //! as not proven.
 
 use crate::error::Error;
-use crate::poly::{ratio, Coeff, Poly};
+use crate::poly::{Coeff, Poly, ratio};
 use crate::var::Var;
 use num_traits::{Signed, Zero};
 
@@ -362,12 +362,14 @@ mod tests {
         let r = reciprocal_of(&mut list, &q, "a + cos").unwrap();
         assert!(is_zero(&(&(&r * &q) - &Poly::one()), &list));
         assert!(!is_zero(&(&r - &Poly::one()), &list));
-        assert!(reciprocal_of(
-            &mut list,
-            &(&(&(&s() * &s()) + &(&c() * &c())) - &Poly::one()),
-            "0"
-        )
-        .is_err());
+        assert!(
+            reciprocal_of(
+                &mut list,
+                &(&(&(&s() * &s()) + &(&c() * &c())) - &Poly::one()),
+                "0"
+            )
+            .is_err()
+        );
     }
 
     #[test]

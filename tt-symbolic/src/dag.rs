@@ -8,7 +8,7 @@
 
 use crate::aux::AuxKind;
 use crate::mechanics::Derivation;
-use crate::poly::{coeff_to_f64, Coeff, Monomial, Poly};
+use crate::poly::{Coeff, Monomial, Poly, coeff_to_f64};
 use crate::var::{Var, VecCoord};
 use std::collections::HashMap;
 

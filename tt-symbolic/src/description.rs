@@ -9,7 +9,7 @@
 //! contact = R*(alpha*e3 - ez); inertia = axisymmetric(I1, I3); friction = viscous(mu)
 //! ```
 
-use crate::error::{did_you_mean, Error, Loc};
+use crate::error::{Error, Loc, did_you_mean};
 use crate::expr::{Expr, ExprKind};
 use crate::poly::Poly;
 use crate::value::Scope;
@@ -158,8 +158,20 @@ impl Description {
                 }
             }
         }
-        let [contact, shape, centre_of_mass, domain, inertia, friction, motion, mass, gravity, quantities, conserved, requires] =
-            slots;
+        let [
+            contact,
+            shape,
+            centre_of_mass,
+            domain,
+            inertia,
+            friction,
+            motion,
+            mass,
+            gravity,
+            quantities,
+            conserved,
+            requires,
+        ] = slots;
         let list = |e: Option<Expr>| match e {
             Some(Expr {
                 kind: ExprKind::List(items),
@@ -556,7 +568,11 @@ impl Description {
                     inertia.i3.clone(),
                     CmpOp::Le,
                     inertia.i1.scale(&crate::poly::int(2)),
-                    format!("{} <= 2*{} (the moments of inertia of a rigid body obey the triangle inequality)", args[args.len() - 1], args[0]),
+                    format!(
+                        "{} <= 2*{} (the moments of inertia of a rigid body obey the triangle inequality)",
+                        args[args.len() - 1],
+                        args[0]
+                    ),
                 );
             }
         }

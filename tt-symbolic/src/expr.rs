@@ -2,7 +2,7 @@
 //! parser and a printer whose output the parser reads back.
 
 use crate::error::{Error, Loc};
-use crate::poly::{int, Coeff};
+use crate::poly::{Coeff, int};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};

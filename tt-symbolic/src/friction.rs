@@ -2,7 +2,7 @@
 //! their sum, or `none`.
 
 use crate::aux::{Aux, AuxKind};
-use crate::error::{did_you_mean, Error};
+use crate::error::{Error, did_you_mean};
 use crate::expr::{BinOp, Expr, ExprKind};
 use crate::model::FrictionTerm;
 use crate::poly::Poly;
@@ -78,12 +78,16 @@ fn collect(
             };
             let mu_c = scope.scalar(coef, "the Coulomb friction coefficient");
             let eps = match &reg.kind {
-                ExprKind::Named(k, v) if k == "smooth" => scope.scalar(v, "the regularisation speed eps"),
+                ExprKind::Named(k, v) if k == "smooth" => {
+                    scope.scalar(v, "the regularisation speed eps")
+                }
                 ExprKind::Named(k, _) => Err(Error::at(
                     reg.loc,
                     format!(
                         "unknown regularisation `{k}`: write smooth = eps, for v_A / sqrt(|v_A|^2 + eps^2){}",
-                        did_you_mean(k, ["smooth"]).map(|s| format!("; did you mean `{s}`?")).unwrap_or_default()
+                        did_you_mean(k, ["smooth"])
+                            .map(|s| format!("; did you mean `{s}`?"))
+                            .unwrap_or_default()
                     ),
                 )),
                 _ => Err(Error::at(

@@ -1,7 +1,7 @@
 //! Reading the inertia entry: `axisymmetric(I1, I3)`, `planar(I)`, or the
 //! refused `diagonal(I1, I2, I3)` with I1 != I2.
 
-use crate::error::{did_you_mean, Error};
+use crate::error::{Error, did_you_mean};
 use crate::expr::{Expr, ExprKind};
 use crate::model::{Inertia, Motion};
 use crate::poly::Poly;
@@ -36,7 +36,9 @@ pub fn interpret(scope: &Scope<'_>, e: &Expr, motion: Motion) -> Result<Inertia,
         {
             return Err(Error::at(
                 a.loc,
-                format!("{what} about the centre of mass is a constant of the body: it may not depend on theta"),
+                format!(
+                    "{what} about the centre of mass is a constant of the body: it may not depend on theta"
+                ),
             ));
         }
         if let Some(c) = p.as_constant() {

@@ -23,7 +23,7 @@ use crate::aux;
 use crate::error::Error;
 use crate::expr::{CmpOp, Expr, ExprKind};
 use crate::model::{Condition, Model, Rule};
-use crate::poly::{ratio, Poly};
+use crate::poly::{Poly, ratio};
 use crate::sample;
 use crate::value::Scope;
 use crate::var::Var;

@@ -16,9 +16,9 @@
 
 use crate::description::{Description, FrictionTerm, Model, Motion};
 use crate::error::Error;
-use crate::poly::{ratio, Poly};
+use crate::poly::{Poly, ratio};
 use crate::rational::RationalFn;
-use crate::solve::{solve, Equation, Solution};
+use crate::solve::{Equation, Solution, solve};
 use crate::var::{Coord, Var};
 use crate::vector::Vec3;
 
@@ -103,7 +103,7 @@ pub fn time_derivative(p: &Poly, model: &Model) -> Result<Poly, Error> {
                 | Var::Vector(_) => {
                     return Err(Error::whole(format!(
                         "internal: cannot differentiate the unknown {v} in time"
-                    )))
+                    )));
                 }
             }
         }
@@ -139,7 +139,7 @@ impl Derivation {
                 return Err(Error::at(
                     model.friction_loc,
                     "rolling planar motion is not supported yet: a planar body glides (viscous, coulomb or none)",
-                ))
+                ));
             }
             // rolling: v_A = 0, no gliding coordinates
             (false, true) => vec![Coord::ThetaDot, Coord::PhiDot, Coord::Omega3],

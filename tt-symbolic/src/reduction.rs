@@ -730,7 +730,7 @@ fn compare_one(
                     return Err(ReductionError::Diverges {
                         output: name.to_string(),
                         order: k,
-                    })
+                    });
                 }
             };
             let order = leading(&replaced.sub(expected), r).map(|(k, _)| k);

@@ -16,7 +16,7 @@
 //! | `support(H)` | H, any expression of theta and the parameters | |
 
 use crate::aux::{self, Aux};
-use crate::error::{did_you_mean, Error};
+use crate::error::{Error, did_you_mean};
 use crate::expr::{CmpOp, Expr, ExprKind};
 use crate::poly::Poly;
 use crate::value::Scope;
@@ -187,7 +187,9 @@ pub fn interpret(
                 .unwrap_or_default();
             return Err(vec![Error::at(
                 shape.loc,
-                format!("unknown shape `{other}`: write sphere(R), spheroid(a, b), disk(R), torus(R, r) or support(H){hint}"),
+                format!(
+                    "unknown shape `{other}`: write sphere(R), spheroid(a, b), disk(R), torus(R, r) or support(H){hint}"
+                ),
             )]);
         }
     };

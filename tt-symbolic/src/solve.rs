@@ -187,11 +187,7 @@ pub fn cofactors(m: &[Vec<Poly>]) -> Vec<Vec<Poly>> {
             (0..n)
                 .map(|j| {
                     let d = determinant(&minor(m, i, j));
-                    if (i + j) % 2 == 0 {
-                        d
-                    } else {
-                        -&d
-                    }
+                    if (i + j) % 2 == 0 { d } else { -&d }
                 })
                 .collect()
         })

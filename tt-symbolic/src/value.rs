@@ -1,7 +1,7 @@
 //! Typed evaluation of description expressions: every expression is a scalar
 //! (a polynomial) or a vector in the frame (e1, e2, e3).
 
-use crate::error::{did_you_mean, Error};
+use crate::error::{Error, did_you_mean};
 use crate::expr::{BinOp, Expr, ExprKind};
 use crate::poly::Poly;
 use crate::var::Var;
@@ -93,7 +93,9 @@ impl Scope<'_> {
             )),
             ExprKind::Named(k, _) => Err(Error::at(
                 e.loc,
-                format!("`{k} = ...` is an option, not a value; it belongs inside a friction law such as coulomb(mu_c, smooth = eps)"),
+                format!(
+                    "`{k} = ...` is an option, not a value; it belongs inside a friction law such as coulomb(mu_c, smooth = eps)"
+                ),
             )),
         }
     }
@@ -152,7 +154,9 @@ impl Scope<'_> {
             if n > MAX_EXPONENT {
                 return Err(Error::at(
                     b.loc,
-                    format!("the exponent {n} is too large: a description's powers go up to {MAX_EXPONENT}"),
+                    format!(
+                        "the exponent {n} is too large: a description's powers go up to {MAX_EXPONENT}"
+                    ),
                 ));
             }
             return Ok(Value::Scalar(base.pow(n)));
@@ -308,7 +312,9 @@ impl Scope<'_> {
                     .unwrap_or_default();
                 Err(Error::at(
                     e.loc,
-                    format!("unknown function `{name}`: expressions may use sin(theta), cos(theta), sqrt(x), dot(u, v) and cross(u, v){hint}"),
+                    format!(
+                        "unknown function `{name}`: expressions may use sin(theta), cos(theta), sqrt(x), dot(u, v) and cross(u, v){hint}"
+                    ),
                 ))
             }
         }

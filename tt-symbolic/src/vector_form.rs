@@ -17,8 +17,8 @@
 use crate::aux::{Aux, AuxKind};
 use crate::error::Error;
 use crate::model::{FrictionTerm, Model, Motion};
-use crate::poly::{ratio, Poly};
-use crate::solve::{solve, Equation, Solution};
+use crate::poly::{Poly, ratio};
+use crate::solve::{Equation, Solution, solve};
 use crate::var::{Coord, Var, VecCoord};
 use crate::vector::Vec3;
 
@@ -235,7 +235,7 @@ impl VectorForm {
                     other => {
                         return Err(Error::whole(format!(
                             "internal: {other} is not a coordinate of the vector form"
-                        )))
+                        )));
                     }
                 };
                 out += &(&q.partial(&v) * &rate);

@@ -104,10 +104,11 @@ fn a_disk_lands_flat_and_the_gliding_top_stops_when_its_centre_of_mass_reaches_t
     let disk = model("shape = disk(R)").unwrap();
     assert!(disk.domain.iter().any(|c| c.failure.contains("lands flat")));
     let top = model("contact = -l*e3").unwrap();
-    assert!(top
-        .domain
-        .iter()
-        .any(|c| c.failure.contains("centre of mass")));
+    assert!(
+        top.domain
+            .iter()
+            .any(|c| c.failure.contains("centre of mass"))
+    );
     assert!(!top.domain.iter().any(|c| c.failure.contains("lands flat")));
     let tt = model("contact = R*(alpha*e3 - ez)").unwrap();
     assert!(!tt.domain.iter().any(|c| c.failure.contains("lands flat")));

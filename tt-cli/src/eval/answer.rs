@@ -3,7 +3,7 @@
 use serde_json::Value;
 use tt_model::ContactBody;
 
-use super::request::{parse_fields, Request};
+use super::request::{Request, parse_fields};
 use super::text::quoted;
 
 /// Answers `request` for the body `B`: the output object with the names of

@@ -53,7 +53,7 @@ use std::io::{self, BufRead, Write};
 
 pub use answer::{answer, output_object};
 pub use lines::MAX_LINE_BYTES;
-pub use request::{parse_fields, parse_line, parse_request, parse_values, Request};
+pub use request::{Request, parse_fields, parse_line, parse_request, parse_values};
 pub use writer::Flush;
 
 use lines::{Line, LineReader};
@@ -91,11 +91,7 @@ pub struct EvalSummary {
 impl EvalSummary {
     /// The process exit status for this run: 2 if any line was bad, else 0.
     pub fn exit_code(&self) -> u8 {
-        if self.bad > 0 {
-            2
-        } else {
-            0
-        }
+        if self.bad > 0 { 2 } else { 0 }
     }
 }
 

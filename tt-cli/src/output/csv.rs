@@ -6,7 +6,7 @@ use std::io::{self, Write};
 use tt_model::simulate::Sample;
 
 use crate::output::number::shortest;
-use crate::output::{columns, Column, Layout};
+use crate::output::{Column, Layout, columns};
 
 /// Writes a header row, then one row per sample (SI units, radians; an
 /// empty field where a quantity does not exist at that sample, numbers in

@@ -16,7 +16,7 @@ use tt_model::simulate::{Options, Sample, StopReason};
 
 use crate::output::number::Shortest;
 use crate::output::spill::{Spill, SpilledColumn};
-use crate::output::{columns, Column, Layout};
+use crate::output::{Column, Layout, columns};
 use crate::simulation::Simulation;
 
 /// Writes the samples of a run column by column into temporary files, and

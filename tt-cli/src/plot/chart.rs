@@ -2,11 +2,11 @@
 //! plotting area only; tick marks and labels outside it; a frame around it;
 //! the axis labels (the y label turned upright).
 
-use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::FontTransform;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::plot::backend::Scale;
 use crate::plot::ticks::Axis;

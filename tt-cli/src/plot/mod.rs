@@ -17,9 +17,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::plot::backend::{Figure, ImageFormat, Scale};
-use crate::plot::chart::{chart, Margins};
+use crate::plot::chart::{Margins, chart};
 use crate::plot::panels::Panel;
-use crate::plot::ticks::{angle, data_axis, linear, Axis, Quantity};
+use crate::plot::ticks::{Axis, Quantity, angle, data_axis, linear};
 use crate::simulation::Simulation;
 
 /// The width of the plot (nominal pixels).

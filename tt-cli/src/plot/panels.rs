@@ -218,7 +218,12 @@ mod tests {
     fn unknown_or_unavailable_names_are_refused() {
         let error = top().choose(Some(&["omega".to_string()])).unwrap_err();
         assert!(error.contains("\"omega\""), "{error}");
-        assert!(error.contains("theta, theta_dot, energy, jellett, g_n, omega3, phi_dot, nu, rolling_energy, routh"), "{error}");
+        assert!(
+            error.contains(
+                "theta, theta_dot, energy, jellett, g_n, omega3, phi_dot, nu, rolling_energy, routh"
+            ),
+            "{error}"
+        );
         let error = cylinder()
             .choose(Some(&["omega3".to_string()]))
             .unwrap_err();

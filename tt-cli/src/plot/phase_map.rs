@@ -10,10 +10,10 @@ use plotters::prelude::*;
 
 use crate::plot::backend::{Figure, Scale};
 use crate::plot::caption;
-use crate::plot::chart::{self, chart, Margins};
+use crate::plot::chart::{self, Margins, chart};
 use crate::plot::contour::zero_contour;
-use crate::plot::legend::{legend, Mark};
-use crate::plot::ticks::{linear, Quantity};
+use crate::plot::legend::{Mark, legend};
+use crate::plot::ticks::{Quantity, linear};
 use crate::sweep::boundaries::conditions;
 use crate::sweep::classify::Class;
 use crate::sweep::keys::Key;

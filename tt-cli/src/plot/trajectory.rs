@@ -13,8 +13,8 @@
 
 use std::path::Path;
 
-use tt_model::analysis::TippeTopAnalysis;
 use tt_model::EulerState;
+use tt_model::analysis::TippeTopAnalysis;
 
 /// One row of a run: the time, theta, D and lambda.
 #[derive(Debug, Clone, Copy, PartialEq)]

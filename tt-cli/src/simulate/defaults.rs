@@ -1,7 +1,7 @@
 //! The defaults of `tt simulate`: each body's parameters and initial state,
 //! and the merging of the `--param` / `--init` values with them.
 
-use tt_model::analysis::{TippeTopAnalysis, PAPER_I1_FRACTION, PAPER_I3_FRACTION};
+use tt_model::analysis::{PAPER_I1_FRACTION, PAPER_I3_FRACTION, TippeTopAnalysis};
 
 use crate::bodies::BodyName;
 use crate::simulate::SimulateError;

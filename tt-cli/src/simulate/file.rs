@@ -8,7 +8,7 @@ use std::path::Path;
 use tt_model::interpreted::InterpretedBody;
 
 use super::defaults::{generic_initial, values};
-use super::{run_form, Context, SimulateError, EULER_NAMES};
+use super::{Context, EULER_NAMES, SimulateError, run_form};
 use crate::body_file::{default_of, load};
 use crate::cli::{FormName, SimulateArgs};
 use crate::simulation::Simulation;
@@ -51,7 +51,7 @@ pub(super) fn simulate_file(
         (Some(FormName::Vector), None) => {
             return Err(SimulateError::Usage(format!(
                 "--form vector: the body {name} has only the Euler form"
-            )))
+            )));
         }
         (Some(FormName::Euler), _) | (None, None) => {
             run_form(&body.euler(), &y0, Vec::new(), &options, context)?

@@ -17,8 +17,8 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use tt_model::simulate::{
-    simulate_streaming, Dynamics, EulerEquations, Options, Outcome, Sample, StopReason,
-    VectorEquations,
+    Dynamics, EulerEquations, Options, Outcome, Sample, StopReason, VectorEquations,
+    simulate_streaming,
 };
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
@@ -32,7 +32,7 @@ use crate::output::csv::CsvWriter;
 use crate::output::json::JsonWriter;
 use crate::output::{self, Format, Layout};
 use crate::plot;
-use crate::plot::backend::{image_format, ImageFormat};
+use crate::plot::backend::{ImageFormat, image_format};
 use crate::plot::panels::{Offer, Panel};
 pub use crate::simulation::Simulation;
 use defaults::{default_initial, default_parameter, values};
@@ -140,7 +140,7 @@ fn print_summary(simulation: &Simulation) -> Result<(), SimulateError> {
         .and_then(|()| stdout.flush())
     {
         Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
-            return Err(SimulateError::Io(format!("stdout: {e}")))
+            return Err(SimulateError::Io(format!("stdout: {e}")));
         }
         _ => {}
     }

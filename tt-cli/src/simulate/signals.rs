@@ -2,8 +2,8 @@
 //! stop at its next step (what was computed is written, the summary says
 //! "interrupted at t = ..."); a second one ends the process at once.
 
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Once;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use signal_hook::consts::{SIGINT, SIGTERM};
 

@@ -5,9 +5,9 @@ use std::path::PathBuf;
 use clap::{Args, Subcommand};
 
 use crate::bodies::BodyName;
-use crate::cli::{parse_key_value, IntegrationArgs};
+use crate::cli::{IntegrationArgs, parse_key_value};
 use crate::sweep::fingerprint::parse_hex;
-use crate::sweep::grid::{parse_grid, parse_list, parse_range, AxisSpec, RangeSpec};
+use crate::sweep::grid::{AxisSpec, RangeSpec, parse_grid, parse_list, parse_range};
 use crate::sweep::shard::Shard;
 
 /// `tt sweep [RUN OPTIONS]` or `tt sweep merge PARTS...`.

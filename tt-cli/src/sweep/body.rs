@@ -7,9 +7,9 @@ use std::sync::Arc;
 
 use crate::bodies::BodyName;
 use crate::simulate::defaults::{default_initial, default_parameter, generic_initial};
+use crate::sweep::SweepError;
 use crate::sweep::args::SweepArgs;
 use crate::sweep::file::SweepFile;
-use crate::sweep::SweepError;
 
 /// The body of a sweep.
 #[derive(Debug, Clone)]

@@ -12,8 +12,8 @@ use std::path::Path;
 use tt_description::file::{self, Diagnostic};
 use tt_symbolic::DerivedBody;
 
-use crate::sweep::fingerprint::{fnv1a, hex};
 use crate::sweep::SweepError;
+use crate::sweep::fingerprint::{fnv1a, hex};
 
 /// A body file as a sweep uses it.
 pub struct SweepFile {

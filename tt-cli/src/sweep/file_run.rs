@@ -19,7 +19,7 @@ use tt_symbolic::DerivedBody;
 
 use crate::sweep::file::SweepFile;
 use crate::sweep::point::Point;
-use crate::sweep::runner::{integrate, Ran};
+use crate::sweep::runner::{Ran, integrate};
 
 /// A worker's interpreted body, with the parameters it was built for (their bits).
 #[derive(Debug, Default)]

@@ -14,10 +14,10 @@ use clap::Parser;
 use crate::sweep::args::{MergeArgs, SweepArgs};
 use crate::sweep::body::SweepBody;
 use crate::sweep::classify::Class;
-use crate::sweep::csv::{self, index_and_class, MARK};
-use crate::sweep::plan::{definition, Plan};
+use crate::sweep::csv::{self, MARK, index_and_class};
+use crate::sweep::plan::{Plan, definition};
 use crate::sweep::shard::Shard;
-use crate::sweep::{class_counts, create, plot_format, slot, write_plot, SweepError};
+use crate::sweep::{SweepError, class_counts, create, plot_format, slot, write_plot};
 
 /// The definition line read back as arguments.
 #[derive(Debug, Parser)]

@@ -29,7 +29,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use crate::atomic_file::AtomicFile;
-use crate::plot::backend::{image_format, render, ImageFormat};
+use crate::plot::backend::{ImageFormat, image_format, render};
 use crate::plot::phase_map::PhaseMap;
 use crate::simulate::progress::Progress;
 use args::{SweepAction, SweepArgs, SweepCommand};

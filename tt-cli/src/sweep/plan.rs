@@ -9,7 +9,7 @@ use crate::sweep::args::SweepArgs;
 use crate::sweep::body::SweepBody;
 use crate::sweep::fingerprint::hex;
 use crate::sweep::grid::AxisSpec;
-use crate::sweep::keys::{resolve, Key};
+use crate::sweep::keys::{Key, resolve};
 use crate::sweep::lhs::latin_hypercube;
 use crate::sweep::shard::Shard;
 

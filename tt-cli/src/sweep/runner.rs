@@ -13,8 +13,8 @@ use std::sync::mpsc;
 use std::sync::{Condvar, Mutex};
 
 use tt_model::simulate::{
-    simulate_streaming, Dynamics, EulerEquations, InputError, Observer, Options, Outcome,
-    VectorEquations,
+    Dynamics, EulerEquations, InputError, Observer, Options, Outcome, VectorEquations,
+    simulate_streaming,
 };
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
@@ -24,10 +24,10 @@ use tt_model::{
 use crate::bodies::BodyName;
 use crate::cli::FormName;
 use crate::sweep::body::SweepBody;
-use crate::sweep::classify::{classify, Record, Tracker};
-use crate::sweep::file_run::{run_file, Built};
+use crate::sweep::classify::{Record, Tracker, classify};
+use crate::sweep::file_run::{Built, run_file};
 use crate::sweep::plan::Plan;
-use crate::sweep::point::{point, Point};
+use crate::sweep::point::{Point, point};
 
 /// The most records waiting for an earlier run to finish.
 pub const WINDOW: usize = 4096;

@@ -3,8 +3,8 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::HashMap;
-use tt_symbolic::dag::{Node, NodeId, Op, Program};
 use tt_symbolic::Var;
+use tt_symbolic::dag::{Node, NodeId, Op, Program};
 
 /// Emits straight-line Rust for parts of a program.
 pub(crate) struct Emitter<'a> {

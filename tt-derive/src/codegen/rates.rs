@@ -2,7 +2,7 @@
 //! `g_n` and `g_n_denominator`, and the first-order right-hand side built on `rates`.
 
 use super::context::BodyContext;
-use super::emitter::{jacobian, Emitter};
+use super::emitter::{Emitter, jacobian};
 use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote};
 use tt_symbolic::Var;

@@ -5,9 +5,9 @@ use super::context::BodyContext;
 use super::emitter::Emitter;
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
+use tt_symbolic::Poly;
 use tt_symbolic::dag::Program;
 use tt_symbolic::expr::CmpOp;
-use tt_symbolic::Poly;
 
 /// One block per rule of the model: its two sides computed from the
 /// parameters, and a `ParameterError::Invalid` return where it does not hold.

@@ -40,11 +40,7 @@ pub fn minimize(
     }
     let value = |x: f64| {
         let v = f(x);
-        if v.is_finite() {
-            v
-        } else {
-            f64::INFINITY
-        }
+        if v.is_finite() { v } else { f64::INFINITY }
     };
     let at = |k: usize| low + (high - low) * k as f64 / grid as f64;
     let (best_k, best_v) = (0..=grid)

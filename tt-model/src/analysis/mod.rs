@@ -41,7 +41,7 @@ mod tumbling;
 
 pub use error::AnalysisError;
 pub use inversion::InversionEnds;
-pub use params::{TippeTopAnalysis, PAPER_I1_FRACTION, PAPER_I3_FRACTION};
+pub use params::{PAPER_I1_FRACTION, PAPER_I3_FRACTION, TippeTopAnalysis};
 pub use stability::Minimum;
 pub use surface::{SpinningLines, SurfacePoint};
 pub use tumbling::Tumbling;

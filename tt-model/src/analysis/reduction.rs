@@ -1,8 +1,8 @@
 //! The Jellett integral, the Routh function and the rolling energy of a state,
 //! and the recovery of `omega3` and `phi_dot` from `(lambda, D)` (TT_reduction).
 
-use super::main_equation::closed;
 use super::TippeTopAnalysis;
+use super::main_equation::closed;
 use crate::EulerState;
 
 impl TippeTopAnalysis {

@@ -3,9 +3,9 @@
 
 use std::f64::consts::PI;
 
+use super::TippeTopAnalysis;
 use super::minimize::minimize;
 use super::stability::TOLERANCE;
-use super::TippeTopAnalysis;
 
 /// The grid of the minimisation over theta: `V` has a single well in
 /// `(0, pi)`, so a modest grid brackets it.

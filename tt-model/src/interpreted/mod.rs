@@ -48,8 +48,8 @@
 //! assert_eq!(run.stop, StopReason::Completed);
 //! ```
 
-use crate::simulate::initial_state::{coordinates, euler_from_coordinates, EULER_NAMES};
-use crate::simulate::{Dynamics, InputError, AXIS_VERTICAL_SIN_THETA};
+use crate::simulate::initial_state::{EULER_NAMES, coordinates, euler_from_coordinates};
+use crate::simulate::{AXIS_VERTICAL_SIN_THETA, Dynamics, InputError};
 use crate::{DomainCondition, EulerState, ParameterError};
 use tt_symbolic::dag::Program;
 use tt_symbolic::expr::CmpOp;

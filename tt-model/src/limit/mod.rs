@@ -33,7 +33,7 @@
 
 mod numeric;
 
-pub use numeric::{verify_numerically, NumericComparison, NumericOptions, NumericReport};
+pub use numeric::{NumericComparison, NumericOptions, NumericReport, verify_numerically};
 pub use tt_symbolic::reduction::{Comparison, ReductionError, Report, Statement};
 
 use tt_symbolic::mechanics::DerivedQuantity;

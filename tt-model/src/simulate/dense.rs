@@ -3,8 +3,8 @@
 use differential_equations::interpolate::Interpolation;
 use differential_equations::ode::ODE;
 
-use crate::simulate::system::{Buffer, System};
 use crate::simulate::Dynamics;
+use crate::simulate::system::{Buffer, System};
 
 /// The dense output over one accepted step `[t_prev, t_curr]`.
 ///

@@ -1,7 +1,7 @@
 //! [`Dynamics`]: what an integrator needs from a model.
 
-use crate::simulate::InputError;
 use crate::EulerState;
+use crate::simulate::InputError;
 
 /// A first-order system `dy/dt = f(y)` (autonomous: the generated bodies do
 /// not depend on time) together with the quantities monitored along a run.

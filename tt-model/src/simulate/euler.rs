@@ -1,7 +1,7 @@
 //! [`EulerEquations`]: the Euler-angle equations of any generated body as [`Dynamics`].
 
 use crate::simulate::dynamics::with_buffer;
-use crate::simulate::initial_state::{body_coordinates, euler_from_coordinates, EULER_NAMES};
+use crate::simulate::initial_state::{EULER_NAMES, body_coordinates, euler_from_coordinates};
 use crate::simulate::{Dynamics, InputError};
 use crate::{ContactBody, EulerState, PreparedBody};
 

@@ -59,11 +59,7 @@ pub(crate) fn initial_step<M: Dynamics + ?Sized>(
         (0.01 / largest).powf(1.0 / f64::from(order))
     };
     let h = (100.0 * h).min(h1).min(t_end);
-    if h.is_finite() && h > floor {
-        h
-    } else {
-        floor
-    }
+    if h.is_finite() && h > floor { h } else { floor }
 }
 
 #[cfg(test)]

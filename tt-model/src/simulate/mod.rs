@@ -47,11 +47,11 @@ pub use dynamics::Dynamics;
 pub use euler::EulerEquations;
 pub use initial_state::InitialState;
 pub use monitors::{
-    MonitorWarning, Monitors, AXIS_NORM_LIMIT, AXIS_NORM_PER_RTOL, ENERGY_INCREASE_PER_RTOL,
-    JELLETT_DRIFT_PER_RTOL,
+    AXIS_NORM_LIMIT, AXIS_NORM_PER_RTOL, ENERGY_INCREASE_PER_RTOL, JELLETT_DRIFT_PER_RTOL,
+    MonitorWarning, Monitors,
 };
 pub use observer::Observer;
-pub use options::{InputError, Method, Options, MAX_SAMPLES, MIN_RTOL};
+pub use options::{InputError, MAX_SAMPLES, MIN_RTOL, Method, Options};
 pub use outcome::{Outcome, Sample, Stats, StopReason};
 pub use run::{simulate, simulate_streaming};
-pub use vector::{VectorEquations, AXIS_VERTICAL_SIN_THETA};
+pub use vector::{AXIS_VERTICAL_SIN_THETA, VectorEquations};

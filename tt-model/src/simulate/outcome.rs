@@ -3,8 +3,8 @@
 
 use std::fmt;
 
-use crate::simulate::Monitors;
 use crate::EulerState;
+use crate::simulate::Monitors;
 
 /// The state and the monitored quantities at one time.
 ///
@@ -354,9 +354,11 @@ mod tests {
             t: 0.25,
             state: vec![],
         };
-        assert!(invalid
-            .to_string()
-            .starts_with("the model is not defined past t = 0.250000000 s: the denominator"));
+        assert!(
+            invalid
+                .to_string()
+                .starts_with("the model is not defined past t = 0.250000000 s: the denominator")
+        );
         assert_eq!(invalid.kind(), "invalid_model");
         assert_eq!(invalid.time(), Some(0.25));
         let early = StopReason::MaxSteps { t: 2.5e-9 };

@@ -9,6 +9,7 @@ use differential_equations::interpolate::Interpolation;
 use differential_equations::solout::Solout;
 use differential_equations::solution::Solution;
 
+use crate::EulerState;
 use crate::simulate::dense::Dense;
 use crate::simulate::domain::{condition_value, left_domain, outside};
 use crate::simulate::dynamics::state_name;
@@ -16,7 +17,6 @@ use crate::simulate::monitors::Monitoring;
 use crate::simulate::roots::locate;
 use crate::simulate::system::{Buffer, System};
 use crate::simulate::{Dynamics, InputError, Method, Observer, Options, Sample, StopReason};
-use crate::EulerState;
 
 /// How many points of a step before a located lift-off are checked for a
 /// dip of the g_n denominator through 0 (see [`Recorder::denominator_dip`]).

@@ -413,10 +413,12 @@ mod tests {
         assert_eq!(outcome.samples.len(), 7);
         assert!((outcome.last.t - 0.55).abs() < 1e-12);
         assert_eq!(outcome.samples.last(), Some(&outcome.last));
-        assert!(outcome
-            .stop
-            .to_string()
-            .starts_with("the body leaves the plane at t = 0.55"));
+        assert!(
+            outcome
+                .stop
+                .to_string()
+                .starts_with("the body leaves the plane at t = 0.55")
+        );
     }
 
     #[test]
@@ -435,10 +437,12 @@ mod tests {
         assert!((t - 0.35).abs() < 1e-12, "{t}");
         // 0, 0.1, 0.2, 0.3 and the state at 0.35
         assert_eq!(outcome.samples.len(), 5);
-        assert!(outcome
-            .stop
-            .to_string()
-            .contains("denominator of g_n vanishes"));
+        assert!(
+            outcome
+                .stop
+                .to_string()
+                .contains("denominator of g_n vanishes")
+        );
     }
 
     #[test]

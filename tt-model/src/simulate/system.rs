@@ -7,8 +7,8 @@ use differential_equations::linalg::Matrix;
 use differential_equations::ode::ODE;
 use differential_equations::traits::State;
 
-use crate::simulate::solver_state::SolverState;
 use crate::simulate::Dynamics;
+use crate::simulate::solver_state::SolverState;
 
 /// A state vector the solver can work with and we can see as a slice (the
 /// fixed-size arrays).

@@ -2,7 +2,7 @@
 //! [`Dynamics`], the form without coordinate singularity.
 
 use crate::simulate::dynamics::with_buffer;
-use crate::simulate::initial_state::{body_coordinates, EULER_NAMES};
+use crate::simulate::initial_state::{EULER_NAMES, body_coordinates};
 use crate::simulate::{Dynamics, InputError};
 use crate::{EulerState, PreparedBody, VectorForm};
 

@@ -3,7 +3,7 @@
 
 use num_traits::Zero;
 
-use super::factor::{content, divide_out, Factorer};
+use super::factor::{Factorer, content, divide_out};
 use super::names::{aux_symbol, latex_name, var_symbol, vector_rate_symbol};
 use super::tree::{Symbol, Tree};
 use crate::aux::{Aux, AuxKind};

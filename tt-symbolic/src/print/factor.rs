@@ -125,11 +125,7 @@ impl Factorer {
             }
         }
         let tree = Tree::quotient(Tree::product(num), Tree::product(den));
-        if c.is_negative() {
-            tree.neg()
-        } else {
-            tree
-        }
+        if c.is_negative() { tree.neg() } else { tree }
     }
 
     /// The polynomial as a tree of the same value.

@@ -96,11 +96,7 @@ impl Tree {
             1 => out.pop().unwrap_or_else(Tree::one),
             _ => Tree::Product(out),
         };
-        if negative {
-            tree.neg()
-        } else {
-            tree
-        }
+        if negative { tree.neg() } else { tree }
     }
 
     /// The sum of `terms` (one term is itself; none is zero).
@@ -147,11 +143,7 @@ impl Tree {
         } else {
             Tree::Quotient(Box::new(numerator), Box::new(denominator))
         };
-        if negative {
-            tree.neg()
-        } else {
-            tree
-        }
+        if negative { tree.neg() } else { tree }
     }
 
     /// `self^e` (itself for `e = 1`, one for `e = 0`).

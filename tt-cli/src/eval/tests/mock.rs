@@ -3,7 +3,7 @@
 
 use tt_model::{ContactBody, ParameterError};
 
-use crate::eval::{answer, BodySet, Request};
+use crate::eval::{BodySet, Request, answer};
 
 /// A toy body: parameters `a, b`, state `x, v`; outputs `z_sum = a x + b v`
 /// and `a_ratio = a / x` (not finite at x = 0). The output names are not

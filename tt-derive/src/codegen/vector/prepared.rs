@@ -2,7 +2,7 @@
 //! its own `vector_rates` and `impl PreparedBody`.
 
 use super::VectorContext;
-use crate::codegen::emitter::{hoist, Hoisted};
+use crate::codegen::emitter::{Hoisted, hoist};
 use proc_macro2::TokenStream;
 use quote::quote;
 

@@ -2,7 +2,7 @@
 //! `vector_g_n` and `vector_g_n_denominator`.
 
 use super::VectorContext;
-use crate::codegen::emitter::{jacobian, Emitter};
+use crate::codegen::emitter::{Emitter, jacobian};
 use proc_macro2::TokenStream;
 use quote::quote;
 use tt_symbolic::{Var, VecCoord};

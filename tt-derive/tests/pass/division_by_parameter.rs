@@ -4,6 +4,14 @@ use tt_model::ContactBody;
 
 #[derive(ContactBody)]
 #[body(contact = -R / alpha * e3, inertia = axisymmetric(I1, I3), friction = viscous(mu))]
-pub struct Top { pub m: f64, pub g: f64, pub R: f64, pub alpha: f64, pub I1: f64, pub I3: f64, pub mu: f64 }
+pub struct Top {
+    pub m: f64,
+    pub g: f64,
+    pub R: f64,
+    pub alpha: f64,
+    pub I1: f64,
+    pub I3: f64,
+    pub mu: f64,
+}
 
 fn main() {}

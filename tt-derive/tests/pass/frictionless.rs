@@ -8,18 +8,46 @@ use tt_model::{ContactBody, EulerState};
     inertia = axisymmetric(I1, I3),
     friction = none,
 )]
-pub struct SmoothTop { pub m: f64, pub g: f64, pub R: f64, pub alpha: f64, pub I1: f64, pub I3: f64 }
+pub struct SmoothTop {
+    pub m: f64,
+    pub g: f64,
+    pub R: f64,
+    pub alpha: f64,
+    pub I1: f64,
+    pub I3: f64,
+}
 
 fn main() {
-    let top = SmoothTop { m: 0.02, g: 9.81, R: 0.02, alpha: 0.3, I1: 3e-6, I3: 3.2e-6 };
+    let top = SmoothTop {
+        m: 0.02,
+        g: 9.81,
+        R: 0.02,
+        alpha: 0.3,
+        I1: 3e-6,
+        I3: 3.2e-6,
+    };
     let y = [0.4, 0.5, 1.0, 155.0, 0.01, -0.02];
     let state = EulerState::from_slice(&y);
     let r = top.rates(&state);
-    for x in [r.theta_ddot, r.phi_ddot, r.omega3_dot, r.nu_x_dot, r.nu_y_dot, r.g_n] {
+    for x in [
+        r.theta_ddot,
+        r.phi_ddot,
+        r.omega3_dot,
+        r.nu_x_dot,
+        r.nu_y_dot,
+        r.g_n,
+    ] {
         assert!(x.is_finite());
     }
     // without friction dE/dt = grad E . f(y) vanishes: check it by a central difference
-    let f = [state.theta_dot, r.theta_ddot, r.phi_ddot, r.omega3_dot, r.nu_x_dot, r.nu_y_dot];
+    let f = [
+        state.theta_dot,
+        r.theta_ddot,
+        r.phi_ddot,
+        r.omega3_dot,
+        r.nu_x_dot,
+        r.nu_y_dot,
+    ];
     let h = 1e-6;
     let plus: Vec<f64> = y.iter().zip(&f).map(|(a, b)| a + h * b).collect();
     let minus: Vec<f64> = y.iter().zip(&f).map(|(a, b)| a - h * b).collect();
