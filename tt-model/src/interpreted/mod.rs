@@ -820,10 +820,17 @@ impl Dynamics for InterpretedVector<'_> {
 
     /// The declared quantities of the Euler form at the Euler state of `y`.
     fn quantities(&self, y: &[f64], out: &mut [f64]) {
+        if !self.body.quantities.0.is_empty() {
+            self.quantities_at(y, &self.euler_state(y), out);
+        }
+    }
+
+    /// As for a compiled body: the sample's Euler state, not converted again.
+    fn quantities_at(&self, _y: &[f64], euler: &EulerState, out: &mut [f64]) {
         if self.body.quantities.0.is_empty() {
             return;
         }
-        let euler = self.euler_state(y).to_array();
+        let euler = euler.to_array();
         let state: Vec<f64> = self
             .body
             .state
