@@ -79,19 +79,31 @@ impl BodyName {
         self.names().1
     }
 
-    /// The parameter and state names.
-    fn names(self) -> (&'static [&'static str], &'static [&'static str]) {
+    /// The parameter, state and output names.
+    #[allow(clippy::type_complexity)]
+    fn names(
+        self,
+    ) -> (
+        &'static [&'static str],
+        &'static [&'static str],
+        &'static [&'static str],
+    ) {
         use tt_model::ContactBody;
+        fn of<B: ContactBody>() -> (
+            &'static [&'static str],
+            &'static [&'static str],
+            &'static [&'static str],
+        ) {
+            (B::PARAMETERS, B::STATE, B::OUTPUTS)
+        }
         match self {
-            BodyName::TippeTop => (TippeTop::PARAMETERS, TippeTop::STATE),
-            BodyName::GlidingHst => (GlidingHst::PARAMETERS, GlidingHst::STATE),
-            BodyName::EccentricCylinder => {
-                (EccentricCylinder::PARAMETERS, EccentricCylinder::STATE)
-            }
-            BodyName::RollingTippeTop => (RollingTippeTop::PARAMETERS, RollingTippeTop::STATE),
-            BodyName::SpinningEgg => (SpinningEgg::PARAMETERS, SpinningEgg::STATE),
-            BodyName::EulerDisk => (EulerDisk::PARAMETERS, EulerDisk::STATE),
-            BodyName::EulerDiskGliding => (EulerDiskGliding::PARAMETERS, EulerDiskGliding::STATE),
+            BodyName::TippeTop => of::<TippeTop>(),
+            BodyName::GlidingHst => of::<GlidingHst>(),
+            BodyName::EccentricCylinder => of::<EccentricCylinder>(),
+            BodyName::RollingTippeTop => of::<RollingTippeTop>(),
+            BodyName::SpinningEgg => of::<SpinningEgg>(),
+            BodyName::EulerDisk => of::<EulerDisk>(),
+            BodyName::EulerDiskGliding => of::<EulerDiskGliding>(),
         }
     }
 
@@ -105,6 +117,54 @@ impl BodyName {
         })
         .unwrap_or_default()
     }
+}
+
+impl BodyName {
+    /// The body's outputs ([`ContactBody::OUTPUTS`]) at every row of `states`
+    /// (row-major, [`ContactBody::STATE`] in order), the body made from
+    /// `params` and the defaults of `tt simulate` for the others (see
+    /// [`crate::eval::table`]). An error is the message of the CLI.
+    ///
+    /// [`ContactBody::OUTPUTS`]: tt_model::ContactBody::OUTPUTS
+    /// [`ContactBody::STATE`]: tt_model::ContactBody::STATE
+    pub fn outputs_table(
+        self,
+        params: &[(String, f64)],
+        states: &[f64],
+    ) -> Result<Vec<f64>, String> {
+        match self {
+            BodyName::TippeTop => table_of::<TippeTop>(self, params, states),
+            BodyName::GlidingHst => table_of::<GlidingHst>(self, params, states),
+            BodyName::EccentricCylinder => table_of::<EccentricCylinder>(self, params, states),
+            BodyName::RollingTippeTop => table_of::<RollingTippeTop>(self, params, states),
+            BodyName::SpinningEgg => table_of::<SpinningEgg>(self, params, states),
+            BodyName::EulerDisk => table_of::<EulerDisk>(self, params, states),
+            BodyName::EulerDiskGliding => table_of::<EulerDiskGliding>(self, params, states),
+        }
+    }
+
+    /// The body's outputs' names ([`ContactBody::OUTPUTS`]).
+    ///
+    /// [`ContactBody::OUTPUTS`]: tt_model::ContactBody::OUTPUTS
+    pub fn output_names(self) -> &'static [&'static str] {
+        self.names().2
+    }
+}
+
+/// [`BodyName::outputs_table`] for the body type `B`.
+fn table_of<B: tt_model::ContactBody + Sync>(
+    name: BodyName,
+    params: &[(String, f64)],
+    states: &[f64],
+) -> Result<Vec<f64>, String> {
+    use crate::simulate::defaults::{default_parameter, values};
+    let parameters = values(B::PARAMETERS, params, "param", name.name(), &|n, given| {
+        default_parameter(name, n, given)
+    })
+    .map_err(|e| e.to_string())?;
+    let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
+    let body = B::from_parameters(&numbers).map_err(|e| format!("bad parameters: {e}"))?;
+    eval::table(&body, states)
 }
 
 impl BodySet for BodyName {

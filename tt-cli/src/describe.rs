@@ -39,43 +39,94 @@ pub fn bodies() -> String {
     text
 }
 
-/// `tt describe --body NAME`.
-pub fn describe(body: BodyName) -> String {
+/// What `tt describe` says of a built-in body, as data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyInfo {
+    /// The body's name (`--body`).
+    pub name: &'static str,
+    /// The one-line description.
+    pub summary: String,
+    /// Each parameter: its name, its default (`None` if it has none) and its SI unit.
+    pub parameters: Vec<(&'static str, Option<f64>, &'static str)>,
+    /// The state coordinates (rad, rad/s, m/s) with their default initial values.
+    pub state: Vec<(&'static str, f64)>,
+    /// The outputs of `tt eval`, in order.
+    pub outputs: &'static [&'static str],
+    /// The quantities the engine proves conserved, or why they were not derived.
+    pub conserved: Result<Vec<String>, String>,
+    /// The description the body was derived from, its entries separated by `; `.
+    pub description: &'static str,
+}
+
+/// What `tt describe --body NAME` shows, as data.
+///
+/// ```
+/// use tt::bodies::BodyName;
+/// let info = tt::describe::body_info(BodyName::TippeTop);
+/// assert_eq!(info.parameters[0], ("m", Some(0.02), "kg"));
+/// assert_eq!(info.state[0], ("theta", 0.1));
+/// ```
+pub fn body_info(body: BodyName) -> BodyInfo {
     match body {
-        BodyName::TippeTop => describe_body::<tt_model::TippeTop>(body),
-        BodyName::GlidingHst => describe_body::<tt_model::GlidingHst>(body),
-        BodyName::EccentricCylinder => describe_body::<tt_model::EccentricCylinder>(body),
-        BodyName::RollingTippeTop => describe_body::<tt_model::RollingTippeTop>(body),
-        BodyName::SpinningEgg => describe_body::<tt_model::SpinningEgg>(body),
-        BodyName::EulerDisk => describe_body::<tt_model::EulerDisk>(body),
-        BodyName::EulerDiskGliding => describe_body::<tt_model::EulerDiskGliding>(body),
+        BodyName::TippeTop => info_of::<tt_model::TippeTop>(body),
+        BodyName::GlidingHst => info_of::<tt_model::GlidingHst>(body),
+        BodyName::EccentricCylinder => info_of::<tt_model::EccentricCylinder>(body),
+        BodyName::RollingTippeTop => info_of::<tt_model::RollingTippeTop>(body),
+        BodyName::SpinningEgg => info_of::<tt_model::SpinningEgg>(body),
+        BodyName::EulerDisk => info_of::<tt_model::EulerDisk>(body),
+        BodyName::EulerDiskGliding => info_of::<tt_model::EulerDiskGliding>(body),
     }
 }
 
-/// The description of the body `B` named `body`.
-fn describe_body<B: ContactBody>(body: BodyName) -> String {
-    let mut lines = vec![format!("{}: {}", body.name(), summary(body))];
-    lines.push(String::new());
-    lines.push("parameters (--param KEY=VALUE; the default, the unit):".into());
+/// The information of the body `B` named `body`.
+fn info_of<B: ContactBody>(body: BodyName) -> BodyInfo {
     let defaults = values(B::PARAMETERS, &[], "param", body.name(), &|name, given| {
         default_parameter(body, name, given)
     })
     .unwrap_or_default();
-    let width = B::PARAMETERS.iter().map(|p| p.len()).max().unwrap_or(1);
-    for name in B::PARAMETERS {
-        let default = defaults
-            .iter()
-            .find(|(n, _)| n == name)
-            .and_then(|(_, v)| shortest(*v))
-            .unwrap_or_else(|| "-".into());
-        lines.push(format!("  {name:width$}  {default:12}  {}", unit(name)));
-    }
-    lines.push(String::new());
-    let initial = values(B::STATE, &[], "init", body.name(), &|name, given| {
+    let parameters = B::PARAMETERS
+        .iter()
+        .map(|name| {
+            let default = defaults.iter().find(|(n, _)| n == name).map(|(_, v)| *v);
+            (*name, default, unit(name))
+        })
+        .collect();
+    let state = values(B::STATE, &[], "init", body.name(), &|name, given| {
         Some(default_initial(body, name, given))
     })
     .unwrap_or_default();
-    let state: Vec<String> = initial
+    BodyInfo {
+        name: body.name(),
+        summary: summary(body),
+        parameters,
+        state,
+        outputs: B::OUTPUTS,
+        conserved: tt_model::limit::conserved_quantities::<B>()
+            .map(|names| names.into_iter().map(|n| n.to_string()).collect())
+            .map_err(|e| e.to_string()),
+        description: B::description(),
+    }
+}
+
+/// `tt describe --body NAME`.
+pub fn describe(body: BodyName) -> String {
+    let info = body_info(body);
+    let mut lines = vec![format!("{}: {}", info.name, info.summary)];
+    lines.push(String::new());
+    lines.push("parameters (--param KEY=VALUE; the default, the unit):".into());
+    let width = info
+        .parameters
+        .iter()
+        .map(|(p, _, _)| p.len())
+        .max()
+        .unwrap_or(1);
+    for (name, default, unit) in &info.parameters {
+        let default = default.and_then(shortest).unwrap_or_else(|| "-".into());
+        lines.push(format!("  {name:width$}  {default:12}  {unit}"));
+    }
+    lines.push(String::new());
+    let state: Vec<String> = info
+        .state
         .iter()
         .map(|(n, v)| format!("{n} = {}", shortest(*v).unwrap_or_default()))
         .collect();
@@ -85,9 +136,9 @@ fn describe_body<B: ContactBody>(body: BodyName) -> String {
     ));
     lines.push(format!(
         "outputs (tt eval, the CSV/JSON of tt simulate): {}",
-        B::OUTPUTS.join(", ")
+        info.outputs.join(", ")
     ));
-    lines.push(match tt_model::limit::conserved_quantities::<B>() {
+    lines.push(match &info.conserved {
         Ok(names) if names.is_empty() => "proven conserved: none".into(),
         Ok(names) => format!(
             "proven conserved (by the engine, exactly): {}",
@@ -97,7 +148,7 @@ fn describe_body<B: ContactBody>(body: BodyName) -> String {
     });
     lines.push(String::new());
     lines.push("description (#[body(...)], as the engine read it):".into());
-    for entry in B::description().split("; ") {
+    for entry in info.description.split("; ") {
         lines.push(format!("  {entry}"));
     }
     let mut text = lines.join("\n");

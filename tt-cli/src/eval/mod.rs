@@ -43,6 +43,7 @@ mod answer;
 mod fields;
 mod lines;
 mod request;
+mod table;
 mod text;
 mod writer;
 
@@ -54,6 +55,7 @@ use std::io::{self, BufRead, Write};
 pub use answer::{answer, output_object};
 pub use lines::MAX_LINE_BYTES;
 pub use request::{Request, parse_fields, parse_line, parse_request, parse_values};
+pub use table::table;
 pub use writer::Flush;
 
 use lines::{Line, LineReader};

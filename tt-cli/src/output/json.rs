@@ -57,7 +57,7 @@ impl JsonWriter {
             parameters: Numbers(&simulation.parameters),
             initial_state: Numbers(&simulation.initial),
             options: &simulation.options,
-            samples: Columns(&samples),
+            samples: Some(Columns(&samples)),
             outcome: Ending::of(simulation),
             summary: Summary::of(simulation),
         };
@@ -70,6 +70,27 @@ impl JsonWriter {
     }
 }
 
+/// The document of `simulation` without its `samples`: `body`,
+/// `parameters`, `initial_state`, `options`, `outcome` and `summary`, as in
+/// the JSON output (the Python package's run takes them from it).
+pub fn run_document(simulation: &Simulation) -> String {
+    let document = Document {
+        body: simulation.body,
+        parameters: Numbers(&simulation.parameters),
+        initial_state: Numbers(&simulation.initial),
+        options: &simulation.options,
+        samples: None,
+        outcome: Ending::of(simulation),
+        summary: Summary::of(simulation),
+    };
+    let mut out = Vec::new();
+    let mut serializer = serde_json::Serializer::with_formatter(&mut out, Shortest);
+    match document.serialize(&mut serializer) {
+        Ok(()) => String::from_utf8(out).unwrap_or_default(),
+        Err(e) => serde_json::json!({ "error": e.to_string() }).to_string(),
+    }
+}
+
 /// The document, its fields in the documented order.
 #[derive(Serialize)]
 struct Document<'a> {
@@ -77,7 +98,8 @@ struct Document<'a> {
     parameters: Numbers<'a>,
     initial_state: Numbers<'a>,
     options: &'a Options,
-    samples: Columns<'a>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    samples: Option<Columns<'a>>,
     outcome: Ending,
     summary: Summary,
 }

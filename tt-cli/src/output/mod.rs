@@ -6,6 +6,7 @@
 //! without one, `phi_dot` on the symmetry axis, `g_n` where its denominator
 //! vanishes) is an empty CSV field and a JSON `null`, never NaN.
 
+pub mod columns;
 pub mod csv;
 pub mod json;
 pub mod number;

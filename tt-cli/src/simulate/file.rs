@@ -9,6 +9,8 @@ use tt_model::interpreted::InterpretedBody;
 
 use super::defaults::{generic_initial, values};
 use super::{Context, EULER_NAMES, SimulateError, run_form};
+use tt_description::file::BodyFile;
+
 use crate::body_file::{default_of, load};
 use crate::cli::{FormName, SimulateArgs};
 use crate::simulation::Simulation;
@@ -26,6 +28,15 @@ pub(super) fn simulate_file(
     context: &mut Context<'_>,
 ) -> Result<Simulation, SimulateError> {
     let file = load(path).map_err(|d| SimulateError::BodyFile(d.to_string()))?;
+    simulate_loaded(args, &file, context)
+}
+
+/// Runs the body of a file already read and derived.
+pub(super) fn simulate_loaded(
+    args: &SimulateArgs,
+    file: &BodyFile,
+    context: &mut Context<'_>,
+) -> Result<Simulation, SimulateError> {
     let name = leak(&file.name);
     let names: &'static [&'static str] = Box::leak(
         file.parameters
@@ -34,7 +45,7 @@ pub(super) fn simulate_file(
             .collect::<Vec<_>>()
             .into_boxed_slice(),
     );
-    let default = default_of(&file);
+    let default = default_of(file);
     let parameters = values(names, &args.params, "param", name, &|n, _| default(n))?;
     let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
     let body = InterpretedBody::new(&file.body, &numbers)

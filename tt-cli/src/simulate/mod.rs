@@ -16,6 +16,7 @@ use std::io::{self, Write};
 use std::path::Path;
 use std::process::ExitCode;
 
+use tt_description::file::BodyFile;
 use tt_model::simulate::{
     Dynamics, EulerEquations, Options, Outcome, Sample, StopReason, VectorEquations,
     simulate_streaming,
@@ -28,6 +29,7 @@ use tt_model::{
 use crate::atomic_file::AtomicFile;
 use crate::bodies::BodyName;
 use crate::cli::{FormName, SimulateArgs};
+use crate::output::columns::ColumnStore;
 use crate::output::csv::CsvWriter;
 use crate::output::json::JsonWriter;
 use crate::output::{self, Format, Layout};
@@ -166,6 +168,8 @@ fn print_summary(simulation: &Simulation) -> Result<(), SimulateError> {
 /// The output files, created before the run.
 struct Outputs {
     data: Option<(Format, AtomicFile)>,
+    /// The samples go to columns in memory (instead of a file).
+    columns: bool,
     plot: Option<PlotOutput>,
 }
 
@@ -209,7 +213,11 @@ impl Outputs {
             }),
             _ => None,
         };
-        Ok(Outputs { data, plot })
+        Ok(Outputs {
+            data,
+            columns: false,
+            plot,
+        })
     }
 
     /// Chooses the plot's panels for a body offering `offer`: a usage error
@@ -225,6 +233,9 @@ impl Outputs {
 
     /// The writer of the data file for a run with columns `layout`.
     fn data_writer(&mut self, layout: &Layout) -> Result<Option<DataWriter>, SimulateError> {
+        if std::mem::take(&mut self.columns) {
+            return Ok(Some(DataWriter::Columns(ColumnStore::new(layout))));
+        }
         let Some((format, file)) = self.data.take() else {
             return Ok(None);
         };
@@ -259,7 +270,39 @@ pub fn simulate_interruptible(
     args: &SimulateArgs,
     interrupted: &dyn Fn() -> bool,
 ) -> Result<Simulation, SimulateError> {
+    let outputs = Outputs::create(args)?;
+    simulate_with(args, None, outputs, interrupted).map(|(simulation, _)| simulation)
+}
+
+/// Columns by name, in the CSV's order.
+pub type NamedColumns = Vec<(String, Vec<f64>)>;
+
+/// The run of `args` (of `body_file` instead of `args.body` and
+/// `args.body_file` if given), its samples kept as columns in memory, named as
+/// the CSV's columns, in their order ([`ColumnStore`]); `--output` and
+/// `--plot` are written too if given. Stops at the next step once
+/// `interrupted()`.
+pub fn simulate_to_columns(
+    args: &SimulateArgs,
+    body_file: Option<&BodyFile>,
+    interrupted: &dyn Fn() -> bool,
+) -> Result<(Simulation, NamedColumns), SimulateError> {
     let mut outputs = Outputs::create(args)?;
+    outputs.columns = true;
+    let (simulation, columns) = simulate_with(args, body_file, outputs, interrupted)?;
+    Ok((
+        simulation,
+        columns.map(ColumnStore::into_named).unwrap_or_default(),
+    ))
+}
+
+/// The run: the body chosen, its outputs finished.
+fn simulate_with(
+    args: &SimulateArgs,
+    body_file: Option<&BodyFile>,
+    mut outputs: Outputs,
+    interrupted: &dyn Fn() -> bool,
+) -> Result<(Simulation, Option<ColumnStore>), SimulateError> {
     let mut context = Context {
         outputs: &mut outputs,
         interrupted,
@@ -268,6 +311,10 @@ pub fn simulate_interruptible(
         data: None,
     };
     let mut simulation = match args.body {
+        _ if body_file.is_some() => {
+            let loaded = body_file.ok_or_else(|| SimulateError::Usage("no body file".into()))?;
+            file::simulate_loaded(args, loaded, &mut context)?
+        }
         _ if args.body_file.is_some() => {
             let path = args.body_file.as_deref().unwrap_or(Path::new(""));
             file::simulate_file(args, path, &mut context)?
@@ -297,19 +344,24 @@ pub fn simulate_interruptible(
         }
     };
     let data = context.data.take();
-    finish_outputs(&mut simulation, data, outputs.plot.take());
-    Ok(simulation)
+    let columns = finish_outputs(&mut simulation, data, outputs.plot.take());
+    Ok((simulation, columns))
 }
 
 /// Completes the data file and the plot, and commits them; what fails goes
-/// to [`Simulation::output_errors`].
+/// to [`Simulation::output_errors`]. Gives the columns kept in memory, if any.
 fn finish_outputs(
     simulation: &mut Simulation,
     data: Option<(DataWriter, Option<io::Error>)>,
     plot: Option<PlotOutput>,
-) {
+) -> Option<ColumnStore> {
+    let mut columns = None;
     if let Some((writer, error)) = data {
         let (path, result) = match writer {
+            DataWriter::Columns(store) => {
+                columns = Some(store);
+                (std::path::PathBuf::new(), Ok(()))
+            }
             DataWriter::Csv(csv) => {
                 let path = csv.get_ref().path().to_path_buf();
                 let result = match error {
@@ -356,6 +408,7 @@ fn finish_outputs(
                 .push(format!("--plot {}: cannot be written: {e}", path.display()));
         }
     }
+    columns
 }
 
 /// What a run needs besides the body: where its samples go.

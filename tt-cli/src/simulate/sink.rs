@@ -6,6 +6,7 @@ use std::io;
 use tt_model::simulate::{Observer, Options, Sample};
 
 use crate::atomic_file::AtomicFile;
+use crate::output::columns::ColumnStore;
 use crate::output::csv::CsvWriter;
 use crate::output::json::JsonWriter;
 use crate::simulate::progress::Progress;
@@ -20,6 +21,8 @@ pub enum DataWriter {
     Csv(CsvWriter<AtomicFile>),
     /// JSON columns, spilled until the document is assembled into the file.
     Json(JsonWriter, AtomicFile),
+    /// Columns in memory, for the caller of [`crate::simulate::simulate_to_columns`].
+    Columns(ColumnStore),
 }
 
 impl DataWriter {
@@ -27,6 +30,10 @@ impl DataWriter {
         match self {
             DataWriter::Csv(csv) => csv.row(sample),
             DataWriter::Json(json, _) => json.row(sample),
+            DataWriter::Columns(store) => {
+                store.row(sample);
+                Ok(())
+            }
         }
     }
 }

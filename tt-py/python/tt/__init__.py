@@ -1,0 +1,312 @@
+"""tt: rigid bodies touching a plane, from Python.
+
+The tippe top, the gliding heavy symmetric top, the eccentric cylinder, the
+spinning egg, Euler's disk and bodies you describe yourself: their equations
+of motion are derived by tt's engine, integrated and evaluated in Rust, and
+come back as NumPy arrays. The numbers are those of the ``tt`` command:
+``tt.simulate()`` gives the columns of ``tt simulate --output run.csv``, bit
+for bit, and ``tt.eval()`` the outputs of ``tt eval``.
+
+>>> import tt
+>>> run = tt.simulate(t_end=0.5)
+>>> run.names[:3]
+['t', 'theta', 'theta_dot']
+>>> float(run.theta[0])
+0.1
+
+Errors are exceptions with the command's messages: ``ValueError`` for bad
+input (an unknown parameter, a tolerance out of range, NaN in an array),
+:class:`BodyFileError` (a ``ValueError``) for a description that cannot be
+used, :class:`SimulationStopped` for a run that ended before ``t_end`` and
+:class:`UntrustedResult` for one whose monitors show it cannot be trusted;
+both carry what was computed as ``.run``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import numbers
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _native
+from ._native import BodyFileError
+
+__all__ = [
+    "Body",
+    "BodyFileError",
+    "Run",
+    "SimulationStopped",
+    "UntrustedResult",
+    "bodies",
+    "describe",
+    "eval",
+    "simulate",
+]
+
+
+class SimulationStopped(RuntimeError):
+    """The run ended before ``t_end``: lift-off (g_n <= 0), the model's
+    equations not defined (their denominator vanishing), the body leaving the
+    domain of its description, a non-finite value, or the step size or step
+    count running out. ``.run`` holds every sample computed before, and
+    ``.run.outcome`` says why and where."""
+
+    def __init__(self, message: str, run: "Run") -> None:
+        super().__init__(message)
+        self.run = run
+
+
+class UntrustedResult(RuntimeError):
+    """The run reached ``t_end``, but its monitors (the energy rising, the
+    Jellett integral drifting, |e3| leaving 1) show that the result cannot be
+    trusted at the tolerances asked for. ``.run`` holds the run;
+    ``.run.outcome["warnings"]`` says what the monitors saw."""
+
+    def __init__(self, message: str, run: "Run") -> None:
+        super().__init__(message)
+        self.run = run
+
+
+class Body:
+    """A body described in the language of body files (docs/body-files.md),
+    derived by the engine when it is made. Pass it to :func:`simulate` as
+    ``body``.
+
+    >>> egg = Body.from_description(open("examples/bodies/egg.body").read(), name="egg")  # doctest: +SKIP
+    >>> run = simulate(egg, init={"theta": 1.4, "phi_dot": 80, "omega3": 13.6})  # doctest: +SKIP
+    """
+
+    def __init__(self, text: str, name: str, parameters: Dict[str, Optional[float]]) -> None:
+        self.text = text
+        self.name = name
+        #: Each parameter's default (``None`` where the description gives none).
+        self.parameters = parameters
+
+    @classmethod
+    def from_description(cls, text: str, name: str = "body") -> "Body":
+        """Reads and derives ``text``, a body description; raises
+        :class:`BodyFileError` with the engine's diagnostic (line, column, a
+        caret under the offending token) if it cannot be used."""
+        if not isinstance(text, str):
+            raise TypeError(f"text must be a str, not {type(text).__name__}")
+        if not isinstance(name, str):
+            raise TypeError(f"name must be a str, not {type(name).__name__}")
+        info = _native.load_description(text, name)
+        return cls(text, info["name"], dict(info["parameters"]))
+
+    def __repr__(self) -> str:
+        return f"Body.from_description(<{len(self.text)} characters>, name={self.name!r})"
+
+
+class Run:
+    """One run: every column of ``tt simulate``'s CSV as a NumPy array
+    (``run.t``, ``run.theta``, ``run["g_n"]``; ``run.names`` in order), and
+    how it went. A value that does not exist at a sample (``phi_dot`` on the
+    symmetry axis, the Jellett integral of a body without one) is NaN, as
+    pandas reads the CSV's empty field.
+
+    Attributes:
+        names: the columns, in the CSV's order.
+        columns: the arrays by name (read-only).
+        body: the body's name.
+        parameters, initial_state: the numbers the run was made from.
+        options: the integration options.
+        outcome: how the run ended (``stop``, ``completed``, ``message``,
+            ``t_stop``, ``state_at_stop``, ``trusted``, ``warnings``).
+        summary: the final state, the events, the monitors and the work done.
+        report: the summary ``tt simulate`` prints.
+    """
+
+    def __init__(self, columns: Sequence[tuple], document: str, report: str, status: int) -> None:
+        self.names: List[str] = [name for name, _ in columns]
+        self.columns: Dict[str, np.ndarray] = dict(columns)
+        meta = json.loads(document)
+        self.body: str = meta["body"]
+        self.parameters: Dict[str, float] = meta["parameters"]
+        self.initial_state: Dict[str, float] = meta["initial_state"]
+        self.options: Dict[str, Any] = meta["options"]
+        self.outcome: Dict[str, Any] = meta["outcome"]
+        self.summary: Dict[str, Any] = meta["summary"]
+        self.report: str = report
+        self._status = status
+
+    @property
+    def stop(self) -> str:
+        """Why the run ended: ``completed``, ``lift_off``, ``invalid_model``, ..."""
+        return self.outcome["stop"]
+
+    @property
+    def completed(self) -> bool:
+        """Whether the run reached ``t_end``."""
+        return bool(self.outcome["completed"])
+
+    @property
+    def trusted(self) -> bool:
+        """Whether the monitors found nothing wrong."""
+        return bool(self.outcome["trusted"])
+
+    @property
+    def events(self) -> Dict[str, Optional[float]]:
+        """The times of the run's events (``None`` where it did not happen):
+        ``theta_crosses_half_pi``, and ``stop`` where the run ended early."""
+        return {
+            "theta_crosses_half_pi": self.summary["theta_crosses_half_pi"],
+            "stop": None if self.completed else self.outcome["t_stop"],
+        }
+
+    @property
+    def monitors(self) -> Dict[str, Optional[float]]:
+        """What the invariant monitors measured over the run."""
+        keys = ("energy_increase", "energy_increase_relative", "jellett_drift", "axis_norm_deviation")
+        return {key: self.summary[key] for key in keys}
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.columns[name]
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        columns = self.__dict__.get("columns", {})
+        if name in columns:
+            return columns[name]
+        raise AttributeError(f"a run of the {self.__dict__.get('body', 'body')} has no column {name!r}")
+
+    def __len__(self) -> int:
+        return len(self.columns["t"]) if "t" in self.columns else 0
+
+    def __repr__(self) -> str:
+        return f"<tt.Run {self.body}: {len(self)} samples, {self.stop}>"
+
+    def to_pandas(self) -> "Any":
+        """The columns as a ``pandas.DataFrame`` (needs pandas)."""
+        try:
+            import pandas
+        except ImportError as error:  # pragma: no cover - depends on the environment
+            raise ImportError("Run.to_pandas() needs pandas: pip install pandas") from error
+        return pandas.DataFrame({name: self.columns[name] for name in self.names})
+
+
+def bodies() -> List[str]:
+    """The names of the built-in bodies (``tt bodies``)."""
+    return list(_native.bodies())
+
+
+def describe(name: str) -> Dict[str, Any]:
+    """What ``tt describe --body NAME`` shows: ``summary``, ``parameters``
+    (each with its ``default`` and ``unit``), ``state`` (each with its default
+    initial value), ``outputs`` (of :func:`eval`), ``conserved`` (what the
+    engine proves conserved) and ``description``."""
+    _require_str(name, "name")
+    return _native.describe(name)
+
+
+def simulate(
+    body: Union[str, Body] = "tippe-top",
+    params: Optional[Mapping[str, float]] = None,
+    init: Optional[Mapping[str, float]] = None,
+    t_end: float = 12.0,
+    dt: float = 0.01,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    method: str = "dop853",
+    form: Optional[str] = None,
+    max_steps: int = 10_000_000,
+    check: bool = True,
+) -> Run:
+    """Integrates ``body`` from ``init`` (``tt simulate``): the defaults are
+    the command's (the paper's tippe top at theta = 0.1 spinning at 155 rad/s,
+    12 s, samples every 0.01 s, rtol 1e-10, atol 1e-12, DOP853, the vector
+    form where the body has one). ``params`` and ``init`` name only what
+    differs from the body's defaults (``tt.describe(body)``).
+
+    The GIL is released while the run integrates, so threads run in parallel.
+
+    With ``check`` (the default), a run that ended before ``t_end`` raises
+    :class:`SimulationStopped` and one that the monitors cannot trust raises
+    :class:`UntrustedResult`, as the command exits with 3 and 4; the
+    exception's ``.run`` holds what was computed. With ``check=False`` the
+    run is returned and ``run.completed``, ``run.trusted`` and
+    ``run.outcome`` say how it went.
+    """
+    if isinstance(body, Body):
+        name, description = None, (body.text, body.name)
+    elif isinstance(body, str):
+        name, description = body, None
+    else:
+        raise TypeError(f"body must be a body's name (str) or a tt.Body, not {type(body).__name__}")
+    for value, what in ((method, "method"),):
+        _require_str(value, what)
+    if form is not None:
+        _require_str(form, "form")
+    if isinstance(max_steps, bool) or not isinstance(max_steps, numbers.Integral) or max_steps < 1:
+        raise ValueError(f"max_steps must be a positive integer, got {max_steps!r}")
+    columns, document, report, status = _native.simulate(
+        name,
+        description,
+        _named(params, "params"),
+        _named(init, "init"),
+        _number(t_end, "t_end"),
+        _number(dt, "dt"),
+        _number(rtol, "rtol"),
+        _number(atol, "atol"),
+        method,
+        form,
+        int(max_steps),
+    )
+    run = Run(columns, document, report, status)
+    if check and status == 3:
+        raise SimulationStopped(f"stopped early: {run.outcome['message']}", run)
+    if check and status == 4:
+        warnings = "; ".join(run.outcome["warnings"])
+        raise UntrustedResult(f"the result cannot be trusted: {warnings}", run)
+    return run
+
+
+def eval(body: str, params: Optional[Mapping[str, float]], states: Any) -> np.ndarray:
+    """The outputs of ``body`` (``tt.describe(body)["outputs"]``, in order)
+    at every row of ``states``, a 2-D array with the body's state coordinates
+    (``tt.describe(body)["state"]``, in order) as columns: a 2-D float array,
+    a row per state, computed in Rust. ``params`` names what differs from the
+    body's defaults. A state holding NaN or infinity, or one where the model is
+    not defined (an output not finite), raises ``ValueError`` naming its row."""
+    _require_str(body, "body")
+    array = np.asarray(states)
+    if array.dtype == object or not (
+        np.issubdtype(array.dtype, np.floating) or np.issubdtype(array.dtype, np.integer)
+    ):
+        raise TypeError(f"states must be an array of numbers, not of {array.dtype}")
+    if array.ndim == 1:
+        raise ValueError("states must be 2-D, a row per state (for one state: states[None, :])")
+    if array.ndim != 2:
+        raise ValueError(f"states must be 2-D, a row per state; got {array.ndim} dimensions")
+    array = np.ascontiguousarray(array, dtype=np.float64)
+    return _native.eval(body, _named(params, "params"), array)
+
+
+def _require_str(value: Any, what: str) -> None:
+    if not isinstance(value, str):
+        raise TypeError(f"{what} must be a str, not {type(value).__name__}")
+
+
+def _number(value: Any, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{what} must be a number, not {type(value).__name__}")
+    return float(value)
+
+
+def _named(values: Optional[Mapping[str, float]], what: str) -> List[tuple]:
+    if values is None:
+        return []
+    if not isinstance(values, Mapping):
+        raise TypeError(f"{what} must be a dict of names to numbers, not {type(values).__name__}")
+    named = []
+    for key, value in values.items():
+        if not isinstance(key, str):
+            raise TypeError(f"{what}: the keys must be names (str), not {type(key).__name__}")
+        if isinstance(value, bool) or not isinstance(value, numbers.Real):
+            raise TypeError(f"{what}[{key!r}] must be a number, not {type(value).__name__}")
+        if not math.isfinite(float(value)):
+            raise ValueError(f"{what}: the value of {key} is not finite (got {float(value)})")
+        named.append((key, float(value)))
+    return named

@@ -1,0 +1,31 @@
+"""The extension module of tt (Rust, PyO3): use the functions of ``tt``."""
+
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+class BodyFileError(ValueError):
+    """A body description that cannot be used (the engine's diagnostic)."""
+
+def bodies() -> List[str]: ...
+def describe(name: str) -> Dict[str, Any]: ...
+def load_description(text: str, name: str) -> Dict[str, Any]: ...
+def simulate(
+    body: Optional[str],
+    description: Optional[Tuple[str, str]],
+    params: List[Tuple[str, float]],
+    init: List[Tuple[str, float]],
+    t_end: float,
+    dt: float,
+    rtol: float,
+    atol: float,
+    method: str,
+    form: Optional[str],
+    max_steps: int,
+) -> Tuple[List[Tuple[str, npt.NDArray[np.float64]]], str, str, int]: ...
+def eval(
+    body: str,
+    params: List[Tuple[str, float]],
+    states: npt.NDArray[np.float64],
+) -> npt.NDArray[np.float64]: ...

@@ -1,0 +1,71 @@
+//! `tt.bodies()`, `tt.describe(name)` and the check of a body description
+//! (`tt.Body.from_description`).
+
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use tt::bodies::BodyName;
+use tt::describe::body_info;
+
+use crate::BodyFileError;
+use crate::inputs;
+
+/// The names of the built-in bodies.
+#[pyfunction]
+pub(crate) fn bodies() -> Vec<&'static str> {
+    BodyName::ALL.iter().map(|b| b.name()).collect()
+}
+
+/// What `tt describe --body NAME` shows, as a dict.
+#[pyfunction]
+pub(crate) fn describe<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyDict>> {
+    let info = body_info(inputs::body(name)?);
+    let out = PyDict::new(py);
+    out.set_item("name", info.name)?;
+    out.set_item("summary", info.summary)?;
+    let parameters = PyDict::new(py);
+    for (name, default, unit) in info.parameters {
+        let entry = PyDict::new(py);
+        entry.set_item("default", default)?;
+        entry.set_item("unit", unit)?;
+        parameters.set_item(name, entry)?;
+    }
+    out.set_item("parameters", parameters)?;
+    let state = PyDict::new(py);
+    for (name, default) in info.state {
+        state.set_item(name, default)?;
+    }
+    out.set_item("state", state)?;
+    out.set_item("outputs", info.outputs.to_vec())?;
+    match info.conserved {
+        Ok(names) => out.set_item("conserved", names)?,
+        Err(_) => out.set_item("conserved", Vec::<String>::new())?,
+    }
+    out.set_item("description", info.description)?;
+    Ok(out)
+}
+
+/// Reads and derives a body description (the text of a body file): its
+/// name and parameters (with their defaults, `None` where it has none), or
+/// `BodyFileError` with the engine's diagnostic.
+#[pyfunction]
+pub(crate) fn load_description<'py>(
+    py: Python<'py>,
+    text: &str,
+    name: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let file = parse(text, name)?;
+    let out = PyDict::new(py);
+    out.set_item("name", &file.name)?;
+    let parameters = PyDict::new(py);
+    for p in &file.parameters {
+        parameters.set_item(&p.name, p.default)?;
+    }
+    out.set_item("parameters", parameters)?;
+    Ok(out)
+}
+
+/// The body file of `text`, named `name` (a diagnostic names `<name>`).
+pub(crate) fn parse(text: &str, name: &str) -> PyResult<tt_description::file::BodyFile> {
+    tt_description::file::parse(text, &format!("<{name}>"), name)
+        .map_err(|d| BodyFileError::new_err(d.to_string()))
+}

@@ -1,0 +1,31 @@
+//! `tt._native`: the extension module of the Python package `tt`. The
+//! package's Python layer (python/tt/__init__.py) checks the arguments' types
+//! and wraps what these functions give in its `Run`; everything that
+//! computes is the `tt` command's own code ([`tt`]), so the package and the
+//! command give the same numbers and the same messages.
+
+mod describe;
+mod eval;
+mod inputs;
+mod simulate;
+
+use pyo3::prelude::*;
+
+pyo3::create_exception!(
+    _native,
+    BodyFileError,
+    pyo3::exceptions::PyValueError,
+    "A body description that cannot be used: the message is the engine's diagnostic, with the line and a caret under the offending token."
+);
+
+/// The module: its functions and its exception.
+#[pymodule]
+fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
+    module.add_function(wrap_pyfunction!(describe::bodies, module)?)?;
+    module.add_function(wrap_pyfunction!(describe::describe, module)?)?;
+    module.add_function(wrap_pyfunction!(describe::load_description, module)?)?;
+    module.add_function(wrap_pyfunction!(simulate::simulate, module)?)?;
+    module.add_function(wrap_pyfunction!(eval::eval, module)?)?;
+    module.add("BodyFileError", module.py().get_type::<BodyFileError>())?;
+    Ok(())
+}

@@ -1,0 +1,116 @@
+//! `tt.simulate(...)`: one run of the command's `tt simulate`, its samples
+//! as NumPy arrays, integrated with the GIL released.
+
+use std::cell::{Cell, RefCell};
+use std::time::{Duration, Instant};
+
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::exceptions::{PyOSError, PyValueError};
+use pyo3::prelude::*;
+use tt::bodies::BodyName;
+use tt::cli::{IntegrationArgs, SimulateArgs};
+use tt::simulate::{SimulateError, exit_code, simulate_to_columns};
+
+use crate::describe::parse;
+use crate::{BodyFileError, inputs};
+
+/// How often the main thread looks for a pending KeyboardInterrupt during a run.
+const SIGNAL_CHECK: Duration = Duration::from_millis(100);
+
+/// What a run gives the Python layer: the columns (name, array) in the CSV's
+/// order, the JSON document of the run without its samples, the summary the
+/// command prints, and the command's exit status for the run (0 trusted and
+/// complete, 3 stopped early, 4 untrusted).
+type Ran<'py> = (Vec<(String, Bound<'py, PyArray1<f64>>)>, String, String, u8);
+
+/// Runs a built-in body (`body`) or a described one (`description`, with
+/// its name): the arguments of `tt simulate`, already checked for their types.
+#[pyfunction]
+#[pyo3(signature = (body, description, params, init, t_end, dt, rtol, atol, method, form, max_steps))]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn simulate<'py>(
+    py: Python<'py>,
+    body: Option<&str>,
+    description: Option<(String, String)>,
+    params: Vec<(String, f64)>,
+    init: Vec<(String, f64)>,
+    t_end: f64,
+    dt: f64,
+    rtol: f64,
+    atol: f64,
+    method: &str,
+    form: Option<&str>,
+    max_steps: usize,
+) -> PyResult<Ran<'py>> {
+    let file = description
+        .as_ref()
+        .map(|(text, name)| parse(text, name))
+        .transpose()?;
+    let body = match (body, &file) {
+        (_, Some(_)) => BodyName::TippeTop,
+        (Some(name), None) => inputs::body(name)?,
+        (None, None) => return Err(PyValueError::new_err("no body given")),
+    };
+    let args = SimulateArgs {
+        body,
+        body_file: None,
+        params: inputs::named(params, "params")?,
+        init: inputs::named(init, "init")?,
+        integration: IntegrationArgs {
+            t_end: inputs::positive(t_end, "t_end")?,
+            rtol: inputs::positive(rtol, "rtol")?,
+            atol: inputs::positive(atol, "atol")?,
+            dt: inputs::positive(dt, "dt")?,
+            method: inputs::method(method)?,
+            form: inputs::form(form)?,
+            max_steps,
+        },
+        output: None,
+        plot: None,
+        panels: None,
+        degrees: false,
+        ignore_monitors: false,
+    };
+    let (ran, pending) = py.detach(|| {
+        let pending: RefCell<Option<PyErr>> = RefCell::new(None);
+        let main = std::thread::current().name() == Some("main");
+        let last = Cell::new(Instant::now());
+        let interrupted = || {
+            if !main || last.get().elapsed() < SIGNAL_CHECK {
+                return false;
+            }
+            last.set(Instant::now());
+            match Python::attach(|py| py.check_signals()) {
+                Ok(()) => false,
+                Err(error) => {
+                    *pending.borrow_mut() = Some(error);
+                    true
+                }
+            }
+        };
+        let ran = simulate_to_columns(&args, file.as_ref(), &interrupted);
+        (ran, pending.into_inner())
+    });
+    if let Some(error) = pending {
+        return Err(error);
+    }
+    let (simulation, columns) = ran.map_err(|error| match error {
+        SimulateError::Usage(message) => PyValueError::new_err(message),
+        SimulateError::BodyFile(message) => BodyFileError::new_err(message),
+        SimulateError::Io(message) => PyOSError::new_err(message),
+    })?;
+    let arrays = columns
+        .into_iter()
+        .map(|(name, values)| (name, PyArray1::from_vec(py, values)))
+        .collect();
+    for array in &arrays {
+        let (_, array): &(String, Bound<'py, PyArray1<f64>>) = array;
+        array.readwrite().make_nonwriteable();
+    }
+    Ok((
+        arrays,
+        tt::output::json::run_document(&simulation),
+        tt::output::summary(&simulation),
+        exit_code(&simulation, false),
+    ))
+}
