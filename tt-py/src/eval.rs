@@ -29,6 +29,8 @@ pub(crate) fn eval<'py>(
             body.state_names().join(", ")
         )));
     }
+    // Copied while the GIL is held: once it is released, another thread could
+    // write to the array while the rows are read.
     let flat: Vec<f64> = match states.as_slice() {
         Ok(slice) => slice.to_vec(),
         Err(_) => states.as_array().iter().copied().collect(),

@@ -4,6 +4,7 @@
 //! computes is the `tt` command's own code ([`tt`]), so the package and the
 //! command give the same numbers and the same messages.
 
+mod bench;
 mod describe;
 mod eval;
 mod inputs;
@@ -26,6 +27,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(describe::load_description, module)?)?;
     module.add_function(wrap_pyfunction!(simulate::simulate, module)?)?;
     module.add_function(wrap_pyfunction!(eval::eval, module)?)?;
+    module.add_function(wrap_pyfunction!(bench::time_default_run, module)?)?;
     module.add("BodyFileError", module.py().get_type::<BodyFileError>())?;
     Ok(())
 }

@@ -29,3 +29,7 @@ def eval(
     params: List[Tuple[str, float]],
     states: npt.NDArray[np.float64],
 ) -> npt.NDArray[np.float64]: ...
+def time_default_run(repeats: int) -> List[float]:
+    """The wall time (s) of each of `repeats` default runs made inside the
+    extension, with no Python object: the baseline of the binding's overhead."""
+    ...
