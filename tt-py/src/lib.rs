@@ -9,6 +9,7 @@ mod describe;
 mod eval;
 mod inputs;
 mod simulate;
+mod sweep;
 
 use pyo3::prelude::*;
 
@@ -27,6 +28,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(describe::load_description, module)?)?;
     module.add_function(wrap_pyfunction!(simulate::simulate, module)?)?;
     module.add_function(wrap_pyfunction!(eval::eval, module)?)?;
+    module.add_function(wrap_pyfunction!(sweep::sweep, module)?)?;
     module.add_function(wrap_pyfunction!(bench::time_default_run, module)?)?;
     module.add("BodyFileError", module.py().get_type::<BodyFileError>())?;
     Ok(())

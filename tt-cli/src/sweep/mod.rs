@@ -21,6 +21,7 @@ pub mod plan;
 pub mod point;
 pub mod runner;
 pub mod shard;
+pub mod table;
 
 use std::fmt;
 use std::io::{self, BufWriter, Write};

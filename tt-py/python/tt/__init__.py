@@ -27,6 +27,8 @@ from __future__ import annotations
 import json
 import math
 import numbers
+import os
+import tempfile
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 import numpy as np
@@ -44,6 +46,8 @@ __all__ = [
     "describe",
     "eval",
     "simulate",
+    "sweep",
+    "Sweep",
 ]
 
 
@@ -187,6 +191,64 @@ class Run:
         return pandas.DataFrame({name: self.columns[name] for name in self.names})
 
 
+class Sweep:
+    """The runs of a sweep, a row each, as ``tt sweep`` writes them to its
+    CSV: ``index``, the swept keys, ``class`` (inverted, tumbling,
+    not_inverted, lift_off, invalid), ``t_half_pi``, ``t_stop``,
+    ``theta_final``, ``omega3_final``, ``theta_spread``, ``jellett_drift``,
+    ``energy_increase``, ``stop`` and ``reason``. Numbers are NumPy arrays (NaN
+    where the CSV has an empty field), the words arrays of str.
+
+    Attributes:
+        names: the columns, in the CSV's order.
+        columns: the arrays by name.
+        keys: the swept keys.
+        threads: the threads the runs were spread over.
+    """
+
+    def __init__(self, columns: Dict[str, Any], keys: List[str], threads: int) -> None:
+        self.keys: List[str] = list(keys)
+        self.names: List[str] = list(columns)
+        self.columns: Dict[str, np.ndarray] = {
+            name: value if isinstance(value, np.ndarray) else np.array(value, dtype=str)
+            for name, value in columns.items()
+        }
+        for value in self.columns.values():
+            value.flags.writeable = False
+        self.threads: int = threads
+
+    @property
+    def counts(self) -> Dict[str, int]:
+        """How many runs fell in each class."""
+        classes = ("inverted", "tumbling", "not_inverted", "lift_off", "invalid")
+        found = self.columns["class"]
+        return {name: int(np.count_nonzero(found == name)) for name in classes}
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.columns[name]
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        columns = self.__dict__.get("columns", {})
+        if name in columns:
+            return columns[name]
+        raise AttributeError(f"a sweep has no column {name!r}")
+
+    def __len__(self) -> int:
+        return len(self.columns["index"])
+
+    def __repr__(self) -> str:
+        counts = ", ".join(f"{name} {count}" for name, count in self.counts.items() if count)
+        return f"<tt.Sweep over {', '.join(self.keys)}: {len(self)} runs ({counts})>"
+
+    def to_pandas(self) -> "Any":
+        """The rows as a ``pandas.DataFrame`` (needs pandas)."""
+        try:
+            import pandas
+        except ImportError as error:  # pragma: no cover - depends on the environment
+            raise ImportError("Sweep.to_pandas() needs pandas: pip install pandas") from error
+        return pandas.DataFrame({name: self.columns[name] for name in self.names})
+
+
 def bodies() -> List[str]:
     """The names of the built-in bodies (``tt bodies``)."""
     return list(_native.bodies())
@@ -310,3 +372,102 @@ def _named(values: Optional[Mapping[str, float]], what: str) -> List[tuple]:
             raise ValueError(f"{what}: the value of {key} is not finite (got {float(value)})")
         named.append((key, float(value)))
     return named
+
+
+def sweep(
+    body: Union[str, Body] = "tippe-top",
+    grid: Optional[Mapping[str, Sequence[float]]] = None,
+    lists: Optional[Mapping[str, Sequence[float]]] = None,
+    lhs: Optional[int] = None,
+    ranges: Optional[Mapping[str, Sequence[float]]] = None,
+    seed: int = 0,
+    params: Optional[Mapping[str, float]] = None,
+    init: Optional[Mapping[str, float]] = None,
+    t_end: float = 12.0,
+    dt: float = 0.01,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    method: str = "dop853",
+    form: Optional[str] = None,
+    max_steps: int = 10_000_000,
+    threads: Optional[int] = None,
+) -> Sweep:
+    """Runs ``body`` over a grid, lists or a Latin hypercube of its
+    parameters and initial values and classifies each run (``tt sweep``,
+    docs/sweeps.md), on every core (or ``threads``) with the GIL released.
+
+    ``grid={"alpha": (0.05, 0.6, 20)}`` is ``--grid alpha=0.05:0.6:20`` (start,
+    end, count); ``lists={"mu": [0.1, 0.3]}`` is ``--list mu=0.1,0.3``;
+    ``lhs=100, ranges={"alpha": (0.1, 0.5)}`` is ``--lhs 100 --range
+    alpha=0.1:0.5`` with ``seed``. Keys are parameters, ``gamma`` (I1/I3 of a
+    tippe top) or ``init.NAME`` for an initial value. The runs' options are
+    those of :func:`simulate`; ``dt`` is the interval at which the classifier
+    looks at a run. Rows come in index order, as in the command's CSV.
+    """
+    words = ["tt", "sweep"]
+    with tempfile.TemporaryDirectory() as folder:
+        if isinstance(body, Body):
+            path = os.path.join(folder, f"{body.name}.body")
+            with open(path, "w", encoding="utf-8") as handle:
+                handle.write(body.text)
+            words += ["--body-file", path]
+        elif isinstance(body, str):
+            words += ["--body", body]
+        else:
+            raise TypeError(f"body must be a body's name (str) or a tt.Body, not {type(body).__name__}")
+        for flag, axes, size in (("--grid", grid, 3), ("--list", lists, None), ("--range", ranges, 2)):
+            for key, spec in _axes(axes, flag[2:]):
+                if size is not None and len(spec) != size:
+                    shape = "(start, end, count)" if size == 3 else "(low, high)"
+                    raise ValueError(f"{flag[2:]}[{key!r}] must be {shape}, got {spec!r}")
+                if flag == "--grid":
+                    start, end, count = spec
+                    text = f"{_text(start, key)}:{_text(end, key)}:{_count(count, f'grid[{key!r}]: the count')}"
+                else:
+                    text = (":" if flag == "--range" else ",").join(_text(v, key) for v in spec)
+                words += [flag, f"{key}={text}"]
+        if lhs is not None:
+            words += ["--lhs", str(_count(lhs, "lhs")), "--seed", str(_count(seed, "seed", low=0))]
+        for flag, values in (("--param", params), ("--init", init)):
+            for key, value in _named(values, flag[2:]):
+                words += [flag, f"{key}={value!r}"]
+        for flag, value in (("--t-end", t_end), ("--dt", dt), ("--rtol", rtol), ("--atol", atol)):
+            words += [flag, repr(_number(value, flag[2:].replace("-", "_")))]
+        _require_str(method, "method")
+        words += ["--method", method, "--max-steps", str(_count(max_steps, "max_steps"))]
+        if form is not None:
+            _require_str(form, "form")
+            words += ["--form", form]
+        if threads is not None:
+            words += ["--threads", str(_count(threads, "threads"))]
+        words += ["--output", os.path.join(folder, "unused.csv")]
+        columns, keys, used = _native.sweep(words)
+    return Sweep(columns, keys, used)
+
+
+def _axes(axes: Optional[Mapping[str, Sequence[float]]], what: str) -> List[tuple]:
+    if axes is None:
+        return []
+    if not isinstance(axes, Mapping):
+        raise TypeError(f"{what} must be a dict of keys to values, not {type(axes).__name__}")
+    found = []
+    for key, spec in axes.items():
+        if not isinstance(key, str):
+            raise TypeError(f"{what}: the keys must be names (str), not {type(key).__name__}")
+        if isinstance(spec, (str, bytes)) or not isinstance(spec, Sequence) and not isinstance(spec, np.ndarray):
+            raise TypeError(f"{what}[{key!r}] must be a sequence of numbers, not {type(spec).__name__}")
+        found.append((key, list(spec)))
+    return found
+
+
+def _text(value: Any, what: str) -> str:
+    number = _number(value, what)
+    if not math.isfinite(number):
+        raise ValueError(f"{what}: the value {number} is not finite")
+    return repr(number)
+
+
+def _count(value: Any, what: str, low: int = 1) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < low:
+        raise ValueError(f"{what} must be an integer >= {low}, got {value!r}")
+    return int(value)
