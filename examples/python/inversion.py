@@ -105,3 +105,28 @@ rng = np.random.default_rng(1)
 states = y0 + rng.uniform(-0.05, 0.05, size=(1_000_000, 6)) * np.array([1, 1, 1, 100, 0.1, 0.1])
 per_call = median_time(lambda: tt.eval("tippe-top", params, states), repeats=5)
 print(f"tt.eval on 1e6 states:         {per_call * 1e3:8.2f} ms ({1e6 / per_call / 1e6:.1f} M states/s)")
+
+# The GIL is released: 8 default runs on each of two threads against the
+# same 16 runs one after another, through tt.simulate() and, as the
+# machine's own limit, made inside the extension with no Python at all.
+import threading
+
+
+def on_threads(work, count):
+    threads = [threading.Thread(target=work) for _ in range(count)]
+    start = time.perf_counter()
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return time.perf_counter() - start
+
+
+for label, work in (
+    ("tt.simulate()", lambda: [tt.simulate() for _ in range(8)]),
+    ("inside Rust", lambda: tt._native.time_default_run(8)),
+):
+    alone = statistics.median(on_threads(work, 1) * 2 for _ in range(5))
+    two = statistics.median(on_threads(work, 2) for _ in range(5))
+    print(f"16 runs, {label:13}  one thread {alone * 1e3:7.1f} ms, two threads {two * 1e3:7.1f} ms "
+          f"({alone / two:.2f}x)")
