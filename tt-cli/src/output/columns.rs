@@ -5,7 +5,7 @@ use tt_model::simulate::Sample;
 
 use crate::output::{Column, Layout, columns};
 
-/// The columns of [`crate::output::columns`], filled a sample at a time.
+/// The columns of [`crate::output::columns()`], filled a sample at a time.
 /// A value that does not exist at a sample (an empty CSV field, a JSON
 /// `null`) is `NaN` here, the missing-value marker of NumPy and pandas.
 ///
