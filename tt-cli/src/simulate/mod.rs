@@ -279,9 +279,9 @@ pub type NamedColumns = Vec<(String, Vec<f64>)>;
 
 /// The run of `args` (of `body_file` instead of `args.body` and
 /// `args.body_file` if given), its samples kept as columns in memory, named as
-/// the CSV's columns, in their order ([`ColumnStore`]); `--output` and
-/// `--plot` are written too if given. Stops at the next step once
-/// `interrupted()`.
+/// the CSV's columns, in their order ([`ColumnStore`]), in place of the
+/// `--output` file (which is not written); `--plot` is written if given.
+/// Stops at the next step once `interrupted()`.
 pub fn simulate_to_columns(
     args: &SimulateArgs,
     body_file: Option<&BodyFile>,
@@ -310,30 +310,31 @@ fn simulate_with(
         planar: false,
         data: None,
     };
-    let mut simulation = match args.body {
-        _ if body_file.is_some() => {
-            let loaded = body_file.ok_or_else(|| SimulateError::Usage("no body file".into()))?;
-            file::simulate_loaded(args, loaded, &mut context)?
-        }
+    let mut simulation = match (body_file, args.body) {
+        (Some(loaded), _) => file::simulate_loaded(args, loaded, &mut context)?,
         _ if args.body_file.is_some() => {
             let path = args.body_file.as_deref().unwrap_or(Path::new(""));
             file::simulate_file(args, path, &mut context)?
         }
-        BodyName::TippeTop => simulate_body(args, vector_runner::<TippeTop>(args), &mut context)?,
-        BodyName::GlidingHst => {
+        (None, BodyName::TippeTop) => {
+            simulate_body(args, vector_runner::<TippeTop>(args), &mut context)?
+        }
+        (None, BodyName::GlidingHst) => {
             simulate_body(args, vector_runner::<GlidingHst>(args), &mut context)?
         }
-        BodyName::SpinningEgg => {
+        (None, BodyName::SpinningEgg) => {
             simulate_body(args, vector_runner::<SpinningEgg>(args), &mut context)?
         }
-        BodyName::EulerDiskGliding => {
+        (None, BodyName::EulerDiskGliding) => {
             simulate_body(args, vector_runner::<EulerDiskGliding>(args), &mut context)?
         }
-        BodyName::EulerDisk => simulate_body(args, vector_runner::<EulerDisk>(args), &mut context)?,
-        BodyName::RollingTippeTop => {
+        (None, BodyName::EulerDisk) => {
+            simulate_body(args, vector_runner::<EulerDisk>(args), &mut context)?
+        }
+        (None, BodyName::RollingTippeTop) => {
             simulate_body(args, vector_runner::<RollingTippeTop>(args), &mut context)?
         }
-        BodyName::EccentricCylinder => {
+        (None, BodyName::EccentricCylinder) => {
             if args.integration.form == Some(FormName::Vector) {
                 return Err(SimulateError::Usage(format!(
                     "--form vector: the {} has only the Euler form",
