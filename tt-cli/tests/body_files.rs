@@ -548,3 +548,25 @@ fn a_body_with_other_parameters_is_the_body_built_for_them() {
     rebinds::<RollingTippeTop>(BodyName::RollingTippeTop, 13);
     rebinds::<EccentricCylinder>(BodyName::EccentricCylinder, 14);
 }
+
+#[test]
+fn bodies_made_again_from_one_description_reuse_its_names() {
+    // A loop of runs over one description (a notebook, a map over
+    // parameters) must not take memory per body for its names.
+    let (_, file) = file_of::<TippeTop>(BodyName::TippeTop);
+    let values: Vec<f64> = BodyName::TippeTop
+        .default_parameters()
+        .iter()
+        .map(|(_, v)| *v)
+        .collect();
+    let first = InterpretedBody::new(&file.body, &values).expect("valid");
+    let mut heavier = values.clone();
+    heavier[0] *= 2.0;
+    let second = InterpretedBody::new(&file.body, &heavier).expect("valid");
+    assert!(std::ptr::eq(first.state_names(), second.state_names()));
+    assert!(std::ptr::eq(first.output_names(), second.output_names()));
+    assert_eq!(first.output_names(), TippeTop::OUTPUTS);
+    // and a different list is its own
+    let other = tt_model::interned::list(vec!["theta", "omega3"]);
+    assert!(!std::ptr::eq(other, first.state_names()));
+}

@@ -87,7 +87,7 @@ pub trait ContactBody: Sized {
 }
 
 /// A condition of validity of a body's description, checked along a run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct DomainCondition {
     /// The condition as a physicist reads it (`-a . ez > 0`).
     pub text: &'static str,

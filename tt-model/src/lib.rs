@@ -30,6 +30,7 @@ pub mod analysis;
 pub mod batch;
 mod bodies;
 mod body;
+pub mod interned;
 pub mod interpreted;
 pub mod limit;
 pub mod simulate;

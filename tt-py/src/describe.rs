@@ -44,24 +44,41 @@ pub(crate) fn describe<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, 
     Ok(out)
 }
 
-/// Reads and derives a body description (the text of a body file): its
-/// name and parameters (with their defaults, `None` where it has none), or
-/// `BodyFileError` with the engine's diagnostic.
-#[pyfunction]
-pub(crate) fn load_description<'py>(
-    py: Python<'py>,
-    text: &str,
-    name: &str,
-) -> PyResult<Bound<'py, PyDict>> {
-    let file = parse(text, name)?;
-    let out = PyDict::new(py);
-    out.set_item("name", &file.name)?;
-    let parameters = PyDict::new(py);
-    for p in &file.parameters {
-        parameters.set_item(&p.name, p.default)?;
+/// A body description read and derived once (the text of a body file), kept
+/// for every run of it: `tt.Body` holds one.
+#[pyclass(frozen, module = "tt._native")]
+pub(crate) struct Description {
+    /// The file as the engine read and derived it, with the body of its
+    /// first run (the next runs take its machine code with their parameters).
+    pub(crate) file: tt::simulate::LoadedFile,
+}
+
+#[pymethods]
+impl Description {
+    /// Reads and derives `text`, named `name`; `BodyFileError` with the
+    /// engine's diagnostic if it cannot be used.
+    #[new]
+    fn new(text: &str, name: &str) -> PyResult<Self> {
+        Ok(Description {
+            file: tt::simulate::LoadedFile::new(parse(text, name)?),
+        })
     }
-    out.set_item("parameters", parameters)?;
-    Ok(out)
+
+    /// The body's name.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.file.file.name
+    }
+
+    /// Each parameter's default (`None` where the description gives none), in order.
+    #[getter]
+    fn parameters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let parameters = PyDict::new(py);
+        for p in &self.file.file.parameters {
+            parameters.set_item(&p.name, p.default)?;
+        }
+        Ok(parameters)
+    }
 }
 
 /// The body file of `text`, named `name` (a diagnostic names `<name>`).

@@ -25,7 +25,7 @@ pyo3::create_exception!(
 fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(describe::bodies, module)?)?;
     module.add_function(wrap_pyfunction!(describe::describe, module)?)?;
-    module.add_function(wrap_pyfunction!(describe::load_description, module)?)?;
+    module.add_class::<describe::Description>()?;
     module.add_function(wrap_pyfunction!(simulate::simulate, module)?)?;
     module.add_function(wrap_pyfunction!(eval::eval, module)?)?;
     module.add_function(wrap_pyfunction!(sweep::sweep, module)?)?;

@@ -11,7 +11,7 @@ use tt::bodies::BodyName;
 use tt::cli::{IntegrationArgs, SimulateArgs};
 use tt::simulate::{SimulateError, exit_code, simulate_to_columns};
 
-use crate::describe::parse;
+use crate::describe::Description;
 use crate::{BodyFileError, inputs};
 
 /// How often the main thread looks for a pending KeyboardInterrupt during a run.
@@ -23,15 +23,15 @@ const SIGNAL_CHECK: Duration = Duration::from_millis(100);
 /// complete, 3 stopped early, 4 untrusted).
 type Ran<'py> = (Vec<(String, Bound<'py, PyArray1<f64>>)>, String, String, u8);
 
-/// Runs a built-in body (`body`) or a described one (`description`, with
-/// its name): the arguments of `tt simulate`, already checked for their types.
+/// Runs a built-in body (`body`) or a described one (`description`): the
+/// arguments of `tt simulate`, already checked for their types.
 #[pyfunction]
 #[pyo3(signature = (body, description, params, init, t_end, dt, rtol, atol, method, form, max_steps))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn simulate<'py>(
     py: Python<'py>,
     body: Option<&str>,
-    description: Option<(String, String)>,
+    description: Option<Bound<'py, Description>>,
     params: Vec<(String, f64)>,
     init: Vec<(String, f64)>,
     t_end: f64,
@@ -42,11 +42,8 @@ pub(crate) fn simulate<'py>(
     form: Option<&str>,
     max_steps: usize,
 ) -> PyResult<Ran<'py>> {
-    let file = description
-        .as_ref()
-        .map(|(text, name)| parse(text, name))
-        .transpose()?;
-    let body = match (body, &file) {
+    let file = description.as_ref().map(|d| &d.get().file);
+    let body = match (body, file) {
         (_, Some(_)) => BodyName::TippeTop,
         (Some(name), None) => inputs::body(name)?,
         (None, None) => return Err(PyValueError::new_err("no body given")),
@@ -88,7 +85,7 @@ pub(crate) fn simulate<'py>(
                 }
             }
         };
-        let ran = simulate_to_columns(&args, file.as_ref(), &interrupted);
+        let ran = simulate_to_columns(&args, file, &interrupted);
         (ran, pending.into_inner())
     });
     if let Some(error) = pending {

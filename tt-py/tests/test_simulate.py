@@ -123,3 +123,18 @@ def test_every_body_is_described_and_runs():
         for column in ("t", "theta", "energy", "g_n"):
             assert np.isfinite(run[column][0]), (name, column)
     assert tt.describe("tippe-top")["conserved"] == ["jellett"]
+
+
+def test_runs_of_one_description_are_those_of_fresh_bodies(workspace):
+    # the first run builds the body, the next take its machine code with their
+    # own parameters: the numbers must be those of a body made for them
+    text = (workspace / "examples" / "bodies" / "egg.body").read_text()
+    egg = tt.Body.from_description(text, name="egg")
+    tt.simulate(egg, t_end=0.5, params={"mu": 0.2})
+    again = tt.simulate(egg, t_end=0.5, params={"mu": 0.4, "m": 0.06})
+    fresh = tt.simulate(tt.Body.from_description(text, name="egg"), t_end=0.5, params={"mu": 0.4, "m": 0.06})
+    assert again.parameters == fresh.parameters
+    for name in fresh.names:
+        assert_bitwise_equal(again[name], fresh[name], name)
+    with pytest.raises(ValueError, match="bad parameters"):
+        tt.simulate(egg, params={"a": -1.0})

@@ -5,6 +5,9 @@
 
 use std::path::Path;
 
+use std::sync::Mutex;
+
+use tt_model::ParameterError;
 use tt_model::interpreted::InterpretedBody;
 
 use super::defaults::{generic_initial, values};
@@ -15,10 +18,11 @@ use crate::body_file::{default_of, load};
 use crate::cli::{FormName, SimulateArgs};
 use crate::simulation::Simulation;
 
-/// A name made to live as long as the process (a run names its body and
-/// parameters by `&'static str`, as the built-in bodies' are).
+/// A name made to live as long as the process, once per distinct name (a
+/// run names its body and parameters by `&'static str`, as the built-in
+/// bodies' are).
 fn leak(s: &str) -> &'static str {
-    Box::leak(s.to_string().into_boxed_str())
+    tt_model::interned::name(s)
 }
 
 /// Runs the body of the file `path`.
@@ -28,27 +32,65 @@ pub(super) fn simulate_file(
     context: &mut Context<'_>,
 ) -> Result<Simulation, SimulateError> {
     let file = load(path).map_err(|d| SimulateError::BodyFile(d.to_string()))?;
-    simulate_loaded(args, &file, context)
+    simulate_loaded(args, &LoadedFile::new(file), context)
+}
+
+/// A body file read and derived once, for many runs: the first run builds
+/// its body ([`InterpretedBody::new`], the programs compiled to machine
+/// code), the others take it with their parameter values
+/// ([`InterpretedBody::with_parameters`]: the same numbers, bit for bit, in a
+/// small part of the time).
+#[derive(Debug)]
+pub struct LoadedFile {
+    /// The file.
+    pub file: BodyFile,
+    /// The body of the first run.
+    first: Mutex<Option<InterpretedBody>>,
+}
+
+impl LoadedFile {
+    /// The file, before any run of it.
+    pub fn new(file: BodyFile) -> Self {
+        LoadedFile {
+            file,
+            first: Mutex::new(None),
+        }
+    }
+
+    /// The body with the parameter values `values`.
+    fn body(&self, values: &[f64]) -> Result<InterpretedBody, ParameterError> {
+        let mut first = self.first.lock().unwrap_or_else(|e| e.into_inner());
+        match first.as_ref() {
+            Some(body) => body.with_parameters(values),
+            None => {
+                let body = InterpretedBody::new(&self.file.body, values)?;
+                let again = body.with_parameters(values)?;
+                *first = Some(body);
+                Ok(again)
+            }
+        }
+    }
 }
 
 /// Runs the body of a file already read and derived.
 pub(super) fn simulate_loaded(
     args: &SimulateArgs,
-    file: &BodyFile,
+    loaded: &LoadedFile,
     context: &mut Context<'_>,
 ) -> Result<Simulation, SimulateError> {
+    let file = &loaded.file;
     let name = leak(&file.name);
-    let names: &'static [&'static str] = Box::leak(
+    let names: &'static [&'static str] = tt_model::interned::list(
         file.parameters
             .iter()
             .map(|p| leak(&p.name))
-            .collect::<Vec<_>>()
-            .into_boxed_slice(),
+            .collect::<Vec<_>>(),
     );
     let default = default_of(file);
     let parameters = values(names, &args.params, "param", name, &|n, _| default(n))?;
     let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
-    let body = InterpretedBody::new(&file.body, &numbers)
+    let body = loaded
+        .body(&numbers)
         .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
     let state = body.state_names();
     let initial = values(state, &args.init, "init", name, &|n, _| {

@@ -7,6 +7,7 @@
 
 pub(crate) mod defaults;
 mod file;
+pub use file::LoadedFile;
 pub(crate) mod progress;
 pub mod signals;
 pub mod sink;
@@ -16,7 +17,6 @@ use std::io::{self, Write};
 use std::path::Path;
 use std::process::ExitCode;
 
-use tt_description::file::BodyFile;
 use tt_model::simulate::{
     Dynamics, EulerEquations, Options, Outcome, Sample, StopReason, VectorEquations,
     simulate_streaming,
@@ -284,7 +284,7 @@ pub type NamedColumns = Vec<(String, Vec<f64>)>;
 /// Stops at the next step once `interrupted()`.
 pub fn simulate_to_columns(
     args: &SimulateArgs,
-    body_file: Option<&BodyFile>,
+    body_file: Option<&LoadedFile>,
     interrupted: &dyn Fn() -> bool,
 ) -> Result<(Simulation, NamedColumns), SimulateError> {
     let mut outputs = Outputs::create(args)?;
@@ -299,7 +299,7 @@ pub fn simulate_to_columns(
 /// The run: the body chosen, its outputs finished.
 fn simulate_with(
     args: &SimulateArgs,
-    body_file: Option<&BodyFile>,
+    body_file: Option<&LoadedFile>,
     mut outputs: Outputs,
     interrupted: &dyn Fn() -> bool,
 ) -> Result<(Simulation, Option<ColumnStore>), SimulateError> {

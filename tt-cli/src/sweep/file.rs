@@ -48,7 +48,7 @@ impl fmt::Debug for SweepFile {
 /// A name made to live as long as the process (a run names its parameters
 /// and state by `&'static str`, as the built-in bodies do); once per sweep.
 fn leak(s: &str) -> &'static str {
-    Box::leak(s.to_string().into_boxed_str())
+    tt_model::interned::name(s)
 }
 
 impl SweepFile {
@@ -103,9 +103,9 @@ impl SweepFile {
             path: shown,
             hash,
             name: leak(&file.name),
-            parameters: Box::leak(parameters.into_boxed_slice()),
+            parameters: tt_model::interned::list(parameters),
             defaults: file.parameters.iter().map(|p| p.default).collect(),
-            state: Box::leak(state.into_boxed_slice()),
+            state: tt_model::interned::list(state),
             body: file.body,
         })
     }

@@ -60,14 +60,14 @@ mod code;
 use code::Code;
 pub use code::Evaluation;
 
-/// A string made to live as long as the program.
+/// A string made to live as long as the program, once per distinct text.
 fn leak(s: &str) -> &'static str {
-    Box::leak(s.to_string().into_boxed_str())
+    crate::interned::name(s)
 }
 
-/// A list made to live as long as the program.
-fn leak_list<T>(items: Vec<T>) -> &'static [T] {
-    Box::leak(items.into_boxed_slice())
+/// A list made to live as long as the program, once per distinct list.
+fn leak_list<T: std::hash::Hash + Eq + Send + Sync + 'static>(items: Vec<T>) -> &'static [T] {
+    crate::interned::list(items)
 }
 
 /// Compiles the outputs `names` of `program`.

@@ -83,23 +83,25 @@ class Body:
     >>> run = simulate(egg, init={"theta": 1.4, "phi_dot": 80, "omega3": 13.6})  # doctest: +SKIP
     """
 
-    def __init__(self, text: str, name: str, parameters: Dict[str, Optional[float]]) -> None:
+    def __init__(self, text: str, description: "_native.Description") -> None:
         self.text = text
-        self.name = name
+        self._description = description
+        #: The body's name.
+        self.name: str = description.name
         #: Each parameter's default (``None`` where the description gives none).
-        self.parameters = parameters
+        self.parameters: Dict[str, Optional[float]] = dict(description.parameters)
 
     @classmethod
     def from_description(cls, text: str, name: str = "body") -> "Body":
-        """Reads and derives ``text``, a body description; raises
-        :class:`BodyFileError` with the engine's diagnostic (line, column, a
-        caret under the offending token) if it cannot be used."""
+        """Reads and derives ``text``, a body description, once for every run
+        of it; raises :class:`BodyFileError` with the engine's diagnostic
+        (line, column, a caret under the offending token) if it cannot be
+        used."""
         if not isinstance(text, str):
             raise TypeError(f"text must be a str, not {type(text).__name__}")
         if not isinstance(name, str):
             raise TypeError(f"name must be a str, not {type(name).__name__}")
-        info = _native.load_description(text, name)
-        return cls(text, info["name"], dict(info["parameters"]))
+        return cls(text, _native.Description(text, name))
 
     def __repr__(self) -> str:
         return f"Body.from_description(<{len(self.text)} characters>, name={self.name!r})"
@@ -292,7 +294,7 @@ def simulate(
     ``run.outcome`` say how it went.
     """
     if isinstance(body, Body):
-        name, description = None, (body.text, body.name)
+        name, description = None, body._description
     elif isinstance(body, str):
         name, description = body, None
     else:

@@ -10,10 +10,18 @@ class BodyFileError(ValueError):
 
 def bodies() -> List[str]: ...
 def describe(name: str) -> Dict[str, Any]: ...
-def load_description(text: str, name: str) -> Dict[str, Any]: ...
+class Description:
+    """A body description read and derived once."""
+
+    def __init__(self, text: str, name: str) -> None: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def parameters(self) -> Dict[str, Optional[float]]: ...
+
 def simulate(
     body: Optional[str],
-    description: Optional[Tuple[str, str]],
+    description: Optional[Description],
     params: List[Tuple[str, float]],
     init: List[Tuple[str, float]],
     t_end: float,
