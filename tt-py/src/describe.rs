@@ -36,10 +36,8 @@ pub(crate) fn describe<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, 
     }
     out.set_item("state", state)?;
     out.set_item("outputs", info.outputs.to_vec())?;
-    match info.conserved {
-        Ok(names) => out.set_item("conserved", names)?,
-        Err(_) => out.set_item("conserved", Vec::<String>::new())?,
-    }
+    // None where the engine could not derive them (not the same as none)
+    out.set_item("conserved", info.conserved.ok())?;
     out.set_item("description", info.description)?;
     Ok(out)
 }

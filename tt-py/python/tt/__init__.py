@@ -107,7 +107,38 @@ class Body:
         return f"Body.from_description(<{len(self.text)} characters>, name={self.name!r})"
 
 
-class Run:
+class _Table:
+    """Named columns of equal length, in order (``names``, ``columns``): by
+    key, by attribute, and as a ``pandas.DataFrame``."""
+
+    names: List[str]
+    columns: Dict[str, np.ndarray]
+
+    def _missing(self, name: str) -> str:
+        return f"no column {name!r}"
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.columns[name]
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        columns = self.__dict__.get("columns", {})
+        if name in columns:
+            return columns[name]
+        raise AttributeError(self._missing(name))
+
+    def __len__(self) -> int:
+        return len(self.columns[self.names[0]]) if self.names else 0
+
+    def to_pandas(self) -> "Any":
+        """The columns as a ``pandas.DataFrame``, in order (needs pandas)."""
+        try:
+            import pandas
+        except ImportError as error:  # pragma: no cover - depends on the environment
+            raise ImportError("to_pandas() needs pandas: pip install pandas") from error
+        return pandas.DataFrame({name: self.columns[name] for name in self.names})
+
+
+class Run(_Table):
     """One run: every column of ``tt simulate``'s CSV as a NumPy array
     (``run.t``, ``run.theta``, ``run["g_n"]``; ``run.names`` in order), and
     how it went. A value that does not exist at a sample (``phi_dot`` on the
@@ -169,31 +200,15 @@ class Run:
         keys = ("energy_increase", "energy_increase_relative", "jellett_drift", "axis_norm_deviation")
         return {key: self.summary[key] for key in keys}
 
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self.columns[name]
-
-    def __getattr__(self, name: str) -> np.ndarray:
-        columns = self.__dict__.get("columns", {})
-        if name in columns:
-            return columns[name]
-        raise AttributeError(f"a run of the {self.__dict__.get('body', 'body')} has no column {name!r}")
-
-    def __len__(self) -> int:
-        return len(self.columns["t"]) if "t" in self.columns else 0
+    def _missing(self, name: str) -> str:
+        return f"a run of the {self.__dict__.get('body', 'body')} has no column {name!r}"
 
     def __repr__(self) -> str:
         return f"<tt.Run {self.body}: {len(self)} samples, {self.stop}>"
 
-    def to_pandas(self) -> "Any":
-        """The columns as a ``pandas.DataFrame`` (needs pandas)."""
-        try:
-            import pandas
-        except ImportError as error:  # pragma: no cover - depends on the environment
-            raise ImportError("Run.to_pandas() needs pandas: pip install pandas") from error
-        return pandas.DataFrame({name: self.columns[name] for name in self.names})
 
 
-class Sweep:
+class Sweep(_Table):
     """The runs of a sweep, a row each, as ``tt sweep`` writes them to its
     CSV: ``index``, the swept keys, ``class`` (inverted, tumbling,
     not_inverted, lift_off, invalid), ``t_half_pi``, ``t_stop``,
@@ -226,29 +241,12 @@ class Sweep:
         found = self.columns["class"]
         return {name: int(np.count_nonzero(found == name)) for name in classes}
 
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self.columns[name]
-
-    def __getattr__(self, name: str) -> np.ndarray:
-        columns = self.__dict__.get("columns", {})
-        if name in columns:
-            return columns[name]
-        raise AttributeError(f"a sweep has no column {name!r}")
-
-    def __len__(self) -> int:
-        return len(self.columns["index"])
+    def _missing(self, name: str) -> str:
+        return f"a sweep has no column {name!r}"
 
     def __repr__(self) -> str:
         counts = ", ".join(f"{name} {count}" for name, count in self.counts.items() if count)
         return f"<tt.Sweep over {', '.join(self.keys)}: {len(self)} runs ({counts})>"
-
-    def to_pandas(self) -> "Any":
-        """The rows as a ``pandas.DataFrame`` (needs pandas)."""
-        try:
-            import pandas
-        except ImportError as error:  # pragma: no cover - depends on the environment
-            raise ImportError("Sweep.to_pandas() needs pandas: pip install pandas") from error
-        return pandas.DataFrame({name: self.columns[name] for name in self.names})
 
 
 def bodies() -> List[str]:
@@ -260,7 +258,8 @@ def describe(name: str) -> Dict[str, Any]:
     """What ``tt describe --body NAME`` shows: ``summary``, ``parameters``
     (each with its ``default`` and ``unit``), ``state`` (each with its default
     initial value), ``outputs`` (of :func:`eval`), ``conserved`` (what the
-    engine proves conserved) and ``description``."""
+    engine proves conserved; ``None`` if it could not derive them) and
+    ``description``."""
     _require_str(name, "name")
     return _native.describe(name)
 
