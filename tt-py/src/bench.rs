@@ -4,34 +4,20 @@
 
 use std::time::Instant;
 
+use clap::Parser;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
-use tt::cli::{FormName, IntegrationArgs, MethodName, SimulateArgs};
+use tt::cli::{Cli, Command};
 use tt::simulate::simulate_to_columns;
 
 /// The wall time (s) of each of `repeats` default runs (`tt simulate` without
 /// arguments), the samples kept as columns as `tt.simulate()` keeps them.
 #[pyfunction]
 pub(crate) fn time_default_run(py: Python<'_>, repeats: usize) -> PyResult<Vec<f64>> {
-    let args = SimulateArgs {
-        body: tt::bodies::BodyName::TippeTop,
-        body_file: None,
-        params: Vec::new(),
-        init: Vec::new(),
-        integration: IntegrationArgs {
-            t_end: 12.0,
-            rtol: 1e-10,
-            atol: 1e-12,
-            dt: 0.01,
-            method: MethodName::Dop853,
-            form: None::<FormName>,
-            max_steps: 10_000_000,
-        },
-        output: None,
-        plot: None,
-        panels: None,
-        degrees: false,
-        ignore_monitors: false,
+    let cli = Cli::try_parse_from(["tt", "simulate"])
+        .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    let Command::Simulate(args) = cli.command else {
+        return Err(PyRuntimeError::new_err("not a simulation"));
     };
     py.detach(|| {
         (0..repeats)

@@ -1,6 +1,7 @@
 //! The checks of the arguments that the Python layer passes on: names of
 //! bodies, methods and forms, named numbers, with the command's messages.
 
+use clap::ValueEnum;
 use pyo3::PyResult;
 use pyo3::exceptions::PyValueError;
 use tt::bodies::BodyName;
@@ -17,27 +18,29 @@ pub(crate) fn body(name: &str) -> PyResult<BodyName> {
     })
 }
 
+/// The value of the command's `what` option called `name` (its clap
+/// value enum: the same names as `--method` and `--form` take).
+fn choice<E: ValueEnum>(name: &str, what: &str) -> PyResult<E> {
+    E::from_str(name, false).map_err(|_| {
+        let names: Vec<String> = E::value_variants()
+            .iter()
+            .filter_map(|v| v.to_possible_value().map(|p| p.get_name().to_string()))
+            .collect();
+        PyValueError::new_err(format!(
+            "unknown {what} {name:?}; expected one of {}",
+            names.join(", ")
+        ))
+    })
+}
+
 /// The integration method called `name`.
 pub(crate) fn method(name: &str) -> PyResult<MethodName> {
-    match name {
-        "dop853" => Ok(MethodName::Dop853),
-        "radau5" => Ok(MethodName::Radau5),
-        _ => Err(PyValueError::new_err(format!(
-            "unknown method {name:?}; expected one of dop853, radau5"
-        ))),
-    }
+    choice(name, "method")
 }
 
 /// The form called `name`; `None` for the default (the vector form where the body has it).
 pub(crate) fn form(name: Option<&str>) -> PyResult<Option<FormName>> {
-    match name {
-        None => Ok(None),
-        Some("vector") => Ok(Some(FormName::Vector)),
-        Some("euler") => Ok(Some(FormName::Euler)),
-        Some(other) => Err(PyValueError::new_err(format!(
-            "unknown form {other:?}; expected one of vector, euler"
-        ))),
-    }
+    name.map(|name| choice(name, "form")).transpose()
 }
 
 /// Named numbers (`params`, `init`): each value finite, as the command's

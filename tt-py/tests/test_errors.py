@@ -25,7 +25,7 @@ import tt
         ({"form": "lagrange"}, ValueError, 'unknown form "lagrange"; expected one of vector, euler'),
         ({"body": "eccentric-cylinder", "form": "vector"}, ValueError,
          "--form vector: the eccentric-cylinder has only the Euler form"),
-        ({"max_steps": 0}, ValueError, "max_steps must be a positive integer"),
+        ({"max_steps": 0}, ValueError, "max_steps must be an integer >= 1"),
         ({"params": [("mu", 0.3)]}, TypeError, "params must be a dict"),
         ({"params": {"mu": "0.3"}}, TypeError, "params['mu'] must be a number, not str"),
         ({"init": {1: 0.3}}, TypeError, "the keys must be names"),

@@ -298,12 +298,9 @@ def simulate(
         name, description = body, None
     else:
         raise TypeError(f"body must be a body's name (str) or a tt.Body, not {type(body).__name__}")
-    for value, what in ((method, "method"),):
-        _require_str(value, what)
+    _require_str(method, "method")
     if form is not None:
         _require_str(form, "form")
-    if isinstance(max_steps, bool) or not isinstance(max_steps, numbers.Integral) or max_steps < 1:
-        raise ValueError(f"max_steps must be a positive integer, got {max_steps!r}")
     columns, document, report, status = _native.simulate(
         name,
         description,
@@ -315,7 +312,7 @@ def simulate(
         _number(atol, "atol"),
         method,
         form,
-        int(max_steps),
+        _count(max_steps, "max_steps"),
     )
     run = Run(columns, document, report, status)
     if check and status == 3:
