@@ -1,4 +1,5 @@
-//! Arithmetic on exact coefficients with a fast path for small ones.
+//! Exact coefficients: the rational numbers [`Coeff`], and their arithmetic
+//! with a fast path for small ones.
 //!
 //! Almost every coefficient the derivation meets has a numerator and a
 //! denominator that fit in an `i64` (`2`, `-1/2`, `3/5`, ...). For those the
@@ -7,10 +8,33 @@
 //! result is the same reduced fraction either way: a rational number has one
 //! reduced form with a positive denominator.
 
-use crate::poly::Coeff;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::ToPrimitive;
+
+/// An exact rational coefficient.
+pub type Coeff = BigRational;
+
+/// Makes an integer coefficient.
+pub fn int(n: i64) -> Coeff {
+    BigRational::from_integer(BigInt::from(n))
+}
+
+/// Makes the rational coefficient `num/den`.
+///
+/// ```
+/// use tt_symbolic::coeff::{ratio, int};
+/// assert_eq!(ratio(4, 8), ratio(1, 2));
+/// assert_eq!(ratio(6, 3), int(2));
+/// ```
+pub fn ratio(num: i64, den: i64) -> Coeff {
+    BigRational::new(BigInt::from(num), BigInt::from(den))
+}
+
+/// A coefficient as the nearest f64.
+pub fn coeff_to_f64(c: &Coeff) -> f64 {
+    c.to_f64().unwrap_or(f64::NAN)
+}
 
 /// The numerator and the (positive) denominator, if both fit in an `i64`.
 fn small(c: &Coeff) -> Option<(i64, i64)> {
@@ -37,7 +61,7 @@ fn reduced(num: i128, den: i128) -> Coeff {
 ///
 /// ```
 /// use tt_symbolic::coeff;
-/// use tt_symbolic::poly::ratio;
+/// use tt_symbolic::coeff::ratio;
 /// assert_eq!(coeff::mul(&ratio(2, 3), &ratio(-9, 4)), ratio(-3, 2));
 /// ```
 pub fn mul(a: &Coeff, b: &Coeff) -> Coeff {
@@ -54,7 +78,7 @@ pub fn mul(a: &Coeff, b: &Coeff) -> Coeff {
 ///
 /// ```
 /// use tt_symbolic::coeff;
-/// use tt_symbolic::poly::{int, ratio};
+/// use tt_symbolic::coeff::{int, ratio};
 /// assert_eq!(coeff::add(&ratio(1, 6), &ratio(1, 3)), ratio(1, 2));
 /// assert_eq!(coeff::add(&int(2), &int(-2)), int(0));
 /// ```
@@ -73,7 +97,7 @@ pub fn add(a: &Coeff, b: &Coeff) -> Coeff {
 ///
 /// ```
 /// use tt_symbolic::coeff;
-/// use tt_symbolic::poly::ratio;
+/// use tt_symbolic::coeff::ratio;
 /// assert_eq!(coeff::sub(&ratio(1, 2), &ratio(1, 3)), ratio(1, 6));
 /// ```
 pub fn sub(a: &Coeff, b: &Coeff) -> Coeff {
@@ -89,7 +113,6 @@ pub fn sub(a: &Coeff, b: &Coeff) -> Coeff {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::poly::{int, ratio};
 
     /// Small values and the edges of the fast path, with big ones beyond it.
     fn samples() -> Vec<Coeff> {

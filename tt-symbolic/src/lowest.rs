@@ -23,7 +23,7 @@ use crate::aux;
 use crate::error::Error;
 use crate::expr::{CmpOp, Expr, ExprKind};
 use crate::model::{Condition, Model, Rule};
-use crate::poly::{Poly, ratio};
+use crate::poly::{Poly, abbreviate, ratio};
 use crate::sample;
 use crate::value::Scope;
 use crate::var::Var;
@@ -53,7 +53,6 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
     let points = sample::points(&model.params, &model.rules);
     let list = model.aux.clone();
     let mut errors = Vec::new();
-    let abbreviated = crate::mechanics::abbreviate;
     if !kappa.is_zero() && sample::below_everywhere(&kappa, &list, &points) {
         errors.push(Error::at(
             at,
@@ -62,7 +61,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
                  H + H'' = {} (H = -a . ez, the height of the centre of mass) is negative at every sampled theta; \
                  down is along ez = -sin(theta) e1 + cos(theta) e3 reversed, so a sphere of radius R about the \
                  centre of mass touches at a = -R*ez",
-                abbreviated(&kappa)
+                abbreviate(&kappa)
             ),
         ));
     } else if !aux::is_zero(&a1, &list) && sample::below_everywhere(&a1, &list, &points) {
@@ -72,7 +71,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
                 "this contact point lies on the upper side of the tilted body: a . e1 = {} is negative, but the \
                  lowest point of a body tilted by theta lies towards +e1 (down, -ez = sin(theta) e1 - cos(theta) e3, \
                  leans that way); reverse the sign of the e1 term (a disk of radius R touches at a = R*e1)",
-                abbreviated(&a1)
+                abbreviate(&a1)
             ),
         ));
     } else if sample::below_everywhere(&h, &list, &points) {
@@ -81,7 +80,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
             format!(
                 "with this contact vector the centre of mass is below the plane: its height -a . ez = {} is negative \
                  at every sampled theta; a points from the centre of mass down to the contact point",
-                abbreviated(&h)
+                abbreviate(&h)
             ),
         ));
     }
@@ -105,7 +104,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
         model.domain.push(Condition {
             value: h.clone(),
             strict: true,
-            text: format!("-a . ez = {} > 0", abbreviated(&h)),
+            text: format!("-a . ez = {} > 0", abbreviate(&h)),
             failure: "the centre of mass comes down to the plane".into(),
         });
     } else {
@@ -120,7 +119,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
         model.domain.push(Condition {
             value: kappa.clone(),
             strict: false,
-            text: format!("H + H'' = {} >= 0", abbreviated(&kappa)),
+            text: format!("H + H'' = {} >= 0", abbreviate(&kappa)),
             failure: "the contact point stops being the lowest point (the profile's radius of curvature turns negative)"
                 .into(),
         });

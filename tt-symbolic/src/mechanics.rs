@@ -14,9 +14,10 @@
 //! `F = g_n ez + F_f`, are linear in `(theta'', phi'', omega3', nu_x', nu_y', g_n)`
 //! and are solved by [`crate::solve`].
 
-use crate::description::{Description, FrictionTerm, Model, Motion};
+use crate::description::Description;
 use crate::error::Error;
-use crate::poly::{Poly, ratio};
+use crate::model::{FrictionTerm, Model, Motion};
+use crate::poly::{Poly, abbreviate, ratio};
 use crate::rational::RationalFn;
 use crate::solve::{Equation, Solution, solve};
 use crate::var::{Coord, Var};
@@ -66,20 +67,6 @@ pub struct DerivedQuantity {
 /// zero exactly when `p` vanishes wherever the square roots are real.
 pub fn reduce_roots(p: &Poly, aux: &[crate::aux::Aux]) -> Poly {
     crate::aux::reduce(p, aux)
-}
-
-/// A polynomial for a message: its first terms and how many there are.
-pub(crate) fn abbreviate(p: &Poly) -> String {
-    let text = p.to_string();
-    if text.len() <= 160 {
-        return text;
-    }
-    let cut = text
-        .char_indices()
-        .nth(160)
-        .map(|(i, _)| i)
-        .unwrap_or(text.len());
-    format!("{} ... ({} terms)", &text[..cut], p.len())
 }
 
 /// The time derivative along the motion, by the chain rule over the state:

@@ -8,32 +8,14 @@
 //! circle `s^2 + c^2 = 1` exactly when their normal forms are equal, so
 //! [`Poly::is_zero`] is an exact zero test, not a heuristic.
 
+// the coefficients are `coeff`'s, and here too by the paths users know
+// (`tt_symbolic::poly::{Coeff, int, ratio}`)
+pub use crate::coeff::{Coeff, coeff_to_f64, int, ratio};
 use crate::var::Var;
-use num_bigint::BigInt;
-use num_rational::BigRational;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, Zero};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
-
-/// An exact rational coefficient.
-pub type Coeff = BigRational;
-
-/// Makes an integer coefficient.
-pub fn int(n: i64) -> Coeff {
-    BigRational::from_integer(BigInt::from(n))
-}
-
-/// Makes the rational coefficient `num/den`.
-///
-/// ```
-/// use tt_symbolic::poly::{ratio, int};
-/// assert_eq!(ratio(4, 8), ratio(1, 2));
-/// assert_eq!(ratio(6, 3), int(2));
-/// ```
-pub fn ratio(num: i64, den: i64) -> Coeff {
-    BigRational::new(BigInt::from(num), BigInt::from(den))
-}
 
 /// A product of variables with positive exponents, sorted by variable.
 #[derive(Debug, Clone, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -441,11 +423,6 @@ impl Poly {
     }
 }
 
-/// A coefficient as the nearest f64.
-pub fn coeff_to_f64(c: &Coeff) -> f64 {
-    c.to_f64().unwrap_or(f64::NAN)
-}
-
 impl Add for &Poly {
     type Output = Poly;
     fn add(self, rhs: &Poly) -> Poly {
@@ -604,6 +581,20 @@ impl fmt::Display for Poly {
         }
         Ok(())
     }
+}
+
+/// A polynomial for a message: its first terms and how many there are.
+pub(crate) fn abbreviate(p: &Poly) -> String {
+    let text = p.to_string();
+    if text.len() <= 160 {
+        return text;
+    }
+    let cut = text
+        .char_indices()
+        .nth(160)
+        .map(|(i, _)| i)
+        .unwrap_or(text.len());
+    format!("{} ... ({} terms)", &text[..cut], p.len())
 }
 
 #[cfg(test)]

@@ -5,22 +5,13 @@ use num_traits::Zero;
 
 use super::factor::{Factorer, content, divide_out};
 use super::names::{aux_symbol, latex_name, var_symbol, vector_rate_symbol};
-use super::tree::{Symbol, Tree};
+use super::tree::{Line, Symbol, Tree};
 use crate::aux::{Aux, AuxKind};
 use crate::mechanics::{Derivation, DerivedQuantity};
 use crate::poly::{Monomial, Poly};
 use crate::solve::{Block, Solution};
 use crate::var::Var;
 use crate::vector_form::VectorForm;
-
-/// One printed equation, `name = value`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Line {
-    /// The left-hand side.
-    pub name: Symbol,
-    /// The right-hand side.
-    pub value: Tree,
-}
 
 /// A body's derived equations, ready to print.
 #[derive(Debug, Clone, PartialEq)]

@@ -37,4 +37,5 @@ pub mod system;
 pub mod text;
 pub mod tree;
 
-pub use equations::{Equations, Line};
+pub use equations::Equations;
+pub use tree::Line;

@@ -3,9 +3,8 @@
 //! side named, the determinant and the unknowns written in those names
 //! (Cramer's rule with cofactors), instead of thousands of expanded terms.
 
-use super::Line;
 use super::factor::Factorer;
-use super::tree::{Symbol, Tree};
+use super::tree::{Line, Symbol, Tree};
 use crate::poly::Poly;
 use crate::solve::Block;
 use std::ops::Neg;

@@ -1,6 +1,7 @@
 //! The printable form of an expression: a small tree of sums, products,
 //! quotients and powers over named symbols, built by [`super::factor`] and
-//! written by [`super::text`] and [`super::latex`].
+//! written by [`super::text`] and [`super::latex`]; and a printed equation,
+//! a symbol named by such a tree ([`Line`]).
 
 use crate::poly::Coeff;
 use std::ops::Neg;
@@ -36,6 +37,15 @@ pub enum Tree {
     Neg(Box<Tree>),
     /// The square root.
     Sqrt(Box<Tree>),
+}
+
+/// One printed equation, `name = value`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Line {
+    /// The left-hand side.
+    pub name: Symbol,
+    /// The right-hand side.
+    pub value: Tree,
 }
 
 impl Tree {
