@@ -4,9 +4,10 @@
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
-use tt_symbolic::tape::Listing;
+use tt_symbolic::tape::{Listing, Tape};
 
-use crate::native::{JitError, Native};
+use crate::error::JitError;
+use crate::native::Native;
 
 /// Every listing compiled so far, by its full text (no hash collision can
 /// hand out the wrong code).
@@ -16,7 +17,7 @@ fn cache() -> &'static Mutex<HashMap<Listing, Arc<Native>>> {
 }
 
 /// The machine code of `listing`, compiled on first use.
-pub(crate) fn native(listing: Listing) -> Result<Arc<Native>, JitError> {
+fn native(listing: Listing) -> Result<Arc<Native>, JitError> {
     // a poisoned lock only means another thread panicked mid-insert: the
     // map itself is still whole
     let mut map = cache().lock().unwrap_or_else(|e| e.into_inner());
@@ -26,4 +27,12 @@ pub(crate) fn native(listing: Listing) -> Result<Arc<Native>, JitError> {
     let native = Arc::new(Native::compile(&listing)?);
     map.insert(listing, Arc::clone(&native));
     Ok(native)
+}
+
+impl Native {
+    /// The machine code of `tape`'s listing, compiled once per process:
+    /// the tapes of one program for different parameter values share it.
+    pub fn for_tape(tape: &Tape) -> Result<Arc<Native>, JitError> {
+        native(tape.listing())
+    }
 }

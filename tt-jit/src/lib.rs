@@ -40,7 +40,9 @@
 #![warn(missing_docs)]
 
 mod cache;
+mod error;
 mod lower;
 mod native;
 
-pub use native::{JitError, Native};
+pub use error::JitError;
+pub use native::Native;

@@ -10,7 +10,11 @@ use cranelift_jit::{JITBuilder, JITModule};
 use cranelift_module::{Linkage, Module, default_libcall_names};
 use tt_symbolic::tape::{Code, Listing, Source};
 
-use crate::native::{Entry, JitError};
+use crate::error::JitError;
+
+/// The signature of the compiled functions: the constants, the state, the
+/// outputs.
+pub(crate) type Entry = unsafe extern "C" fn(*const f64, *const f64, *mut f64);
 
 /// `sin`, as the generated Rust computes it (`f64::sin_cos` is `sin` and `cos`).
 extern "C" fn tt_sin(x: f64) -> f64 {

@@ -1,28 +1,12 @@
 //! [`Native`]: a tape's machine code, and the one unsafe call into it.
 
 use std::fmt;
-use std::sync::Arc;
 
 use cranelift_jit::JITModule;
-use tt_symbolic::tape::{Listing, Tape};
+use tt_symbolic::tape::Listing;
 
-/// The signature of the compiled functions: the constants, the state, the
-/// outputs.
-pub(crate) type Entry = unsafe extern "C" fn(*const f64, *const f64, *mut f64);
-
-/// Why a tape could not be compiled to machine code (the processor is not
-/// one Cranelift generates code for, or Cranelift refused the function).
-/// The tape itself still evaluates.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct JitError(pub String);
-
-impl fmt::Display for JitError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "no machine code for the tape: {}", self.0)
-    }
-}
-
-impl std::error::Error for JitError {}
+use crate::error::JitError;
+use crate::lower::{self, Entry};
 
 /// The machine code of one tape's [`Listing`]: evaluates the tape's outputs
 /// given its constants. See the [crate documentation](crate).
@@ -69,7 +53,7 @@ impl Drop for Native {
 impl Native {
     /// Compiles `listing` to machine code for this processor.
     pub fn compile(listing: &Listing) -> Result<Native, JitError> {
-        let (module, entry) = crate::lower::compile(listing)?;
+        let (module, entry) = lower::compile(listing)?;
         Ok(Native {
             module: Some(module),
             entry,
@@ -77,12 +61,6 @@ impl Native {
             state: listing.state_len(),
             outputs: listing.outputs.len(),
         })
-    }
-
-    /// The machine code of `tape`'s listing, compiled once per process:
-    /// the tapes of one program for different parameter values share it.
-    pub fn for_tape(tape: &Tape) -> Result<Arc<Native>, JitError> {
-        crate::cache::native(tape.listing())
     }
 
     /// The number of outputs.
@@ -96,8 +74,8 @@ impl Native {
     }
 
     /// Evaluates the outputs at the state `y` into `out`, with `constants`
-    /// the [`Tape::constants`] of a tape of the listing compiled. No
-    /// allocation.
+    /// the [`Tape::constants`](tt_symbolic::tape::Tape::constants) of a tape
+    /// of the listing compiled. No allocation.
     ///
     /// # Panics
     ///
