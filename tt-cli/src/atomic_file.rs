@@ -5,7 +5,9 @@
 //! (a folder that does not exist or is not writable, a target that is a
 //! folder or a read-only file), so that a command can check its output
 //! before it computes anything. The bytes go to a temporary file beside the
-//! target (`.NAME.XXXXXX.tmp`); [`AtomicFile::commit`] syncs it and renames it
+//! target (`.NAME.XXXXXX.tmp`) through a buffer (so that a serializer that
+//! writes token by token makes few system calls); [`AtomicFile::commit`]
+//! flushes the buffer, syncs the file and renames it
 //! to the target, which therefore holds either its old content or the whole
 //! new one, never a half-written file. An `AtomicFile` dropped without a
 //! commit (an error, a panic) removes its temporary file; only a killed
@@ -35,7 +37,7 @@
 
 use std::ffi::OsString;
 use std::fs::{self, File, OpenOptions};
-use std::io::{self, Write};
+use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use tempfile::NamedTempFile;
@@ -45,8 +47,8 @@ use tempfile::NamedTempFile;
 /// a library that wants a path can write to [`AtomicFile::path_for_writing`].
 #[derive(Debug)]
 pub struct AtomicFile {
-    /// The temporary file, removed when dropped.
-    temp: NamedTempFile<File>,
+    /// The temporary file behind its buffer, removed when dropped.
+    temp: NamedTempFile<BufWriter<File>>,
     /// The final path, a symbolic link resolved.
     target: PathBuf,
     /// The final path as given.
@@ -122,10 +124,10 @@ impl AtomicFile {
                     use std::os::unix::fs::OpenOptionsExt;
                     options.mode(0o666);
                 }
-                options.open(temp_path)
+                options.open(temp_path).map(BufWriter::new)
             })?;
         if let Some(permissions) = existing {
-            temp.as_file().set_permissions(permissions)?;
+            temp.as_file().get_ref().set_permissions(permissions)?;
         }
         Ok(AtomicFile {
             temp,
@@ -146,8 +148,8 @@ impl AtomicFile {
         self.temp.path()
     }
 
-    /// The temporary file, to write to.
-    pub fn writer(&mut self) -> &mut File {
+    /// The temporary file's buffered writer, to write to.
+    pub fn writer(&mut self) -> &mut BufWriter<File> {
         self.temp.as_file_mut()
     }
 
@@ -155,9 +157,8 @@ impl AtomicFile {
     /// path. On an error the temporary file is removed and the final path
     /// is left as it was.
     pub fn commit(mut self) -> io::Result<()> {
-        let file = self.temp.as_file_mut();
-        file.flush()?;
-        file.sync_all()?;
+        self.temp.as_file_mut().flush()?;
+        self.temp.as_file().get_ref().sync_all()?;
         self.temp
             .persist(&self.target)
             .map(drop)

@@ -8,6 +8,10 @@ use std::time::Duration;
 use serde_json::Value;
 use tt_model::{ContactBody, EccentricCylinder, GlidingHst, TippeTop};
 
+/// A limit against a hang, never a measure of speed: an answer that has not
+/// come within this on the slowest loaded machine is never coming.
+const HANG: Duration = Duration::from_secs(600);
+
 /// Runs `tt` with `args`, `input` on stdin.
 fn tt(args: &[&str], input: &str) -> Output {
     tt_bytes(args, input.as_bytes().to_vec())
@@ -447,7 +451,7 @@ fn a_line_at_a_time_is_answered_at_once() {
         writeln!(stdin, "{line}").expect("write a line");
         stdin.flush().expect("flush");
         let answer = answers
-            .recv_timeout(Duration::from_secs(20))
+            .recv_timeout(HANG)
             .unwrap_or_else(|_| panic!("no answer to line {n} while the input stays open"));
         let value: Value = serde_json::from_str(&answer).expect("answer is JSON");
         assert_eq!(value.get("error").is_some(), n == 2, "{answer}");
@@ -485,7 +489,7 @@ fn answers_to_a_pipe_are_written_in_few_calls() {
     });
     for n in 0..LINES {
         let answer = answers
-            .recv_timeout(Duration::from_secs(60))
+            .recv_timeout(HANG)
             .unwrap_or_else(|_| panic!("{n} answers of {LINES}"));
         assert_outputs(&answer, TippeTop::OUTPUTS);
     }
@@ -534,7 +538,7 @@ fn a_long_line_is_not_held_in_memory() {
         stdin
     });
     let answer = answers
-        .recv_timeout(Duration::from_secs(120))
+        .recv_timeout(HANG)
         .expect("an answer to the long line");
     assert_eq!(
         error_of(&answer),

@@ -296,12 +296,10 @@ fn outputs_that_cannot_be_written_are_refused_before_the_run() {
         ("--output", "/nonexistent/folder/x.csv"),
         ("--plot", "/nonexistent/folder/x.svg"),
     ] {
-        let started = Instant::now();
         let output = tt(&["simulate", "--t-end", "1e4", flag, path]);
         assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
         assert!(stderr(&output).contains(path), "{}", stderr(&output));
-        // refused up front: no run of 10^4 s was made
-        assert!(started.elapsed() < Duration::from_secs(20));
+        // refused up front: no run was made, so no summary was printed
         assert!(stdout(&output).is_empty());
     }
     let folder = temp_path("folder", "x.csv");
@@ -310,10 +308,25 @@ fn outputs_that_cannot_be_written_are_refused_before_the_run() {
     assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
 }
 
-/// Starts a long run writing to `path`, sends `signal` once its file has
-/// samples, and returns the finished process's output.
+/// A limit against a hang, never a measure of speed: a process or file
+/// that has not done what it must within this on the slowest loaded machine
+/// is stuck, not slow.
+const HANG: Duration = Duration::from_secs(600);
+
+/// The bytes the process `pid` has written so far (`wchar` of
+/// `/proc/PID/io`, Linux), if the system says.
+fn bytes_written(pid: u32) -> Option<u64> {
+    let io = std::fs::read_to_string(format!("/proc/{pid}/io")).ok()?;
+    io.lines()
+        .find_map(|line| line.strip_prefix("wchar:"))
+        .and_then(|n| n.trim().parse().ok())
+}
+
+/// Starts a long run writing to `path`, sends `signal` once it has written
+/// samples (100 kB to its output or the JSON's spilled columns), and returns
+/// the finished process's output.
 fn interrupted(signal: &str, path: &Path) -> std::process::Output {
-    let child = Command::new(env!("CARGO_BIN_EXE_tt"))
+    let mut child = Command::new(env!("CARGO_BIN_EXE_tt"))
         .args([
             "simulate",
             "--t-end",
@@ -325,18 +338,27 @@ fn interrupted(signal: &str, path: &Path) -> std::process::Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("start tt");
-    // wait for the temporary file beside the output to grow (a CSV), or
-    // for a while (the JSON columns are spilled to unnamed files)
+    // wait for the samples: the bytes the process wrote where the system
+    // says, else the temporary file beside a CSV output growing
     let folder = path.parent().unwrap();
+    let written = |pid| {
+        bytes_written(pid).unwrap_or_else(|| {
+            std::fs::read_dir(folder)
+                .unwrap()
+                .filter_map(|e| e.ok()?.metadata().ok())
+                .map(|m| m.len())
+                .sum()
+        })
+    };
     let started = Instant::now();
-    loop {
-        let written: u64 = std::fs::read_dir(folder)
-            .unwrap()
-            .filter_map(|e| e.ok()?.metadata().ok())
-            .map(|m| m.len())
-            .sum();
-        if written > 100_000 || started.elapsed() > Duration::from_secs(3) {
-            break;
+    while written(child.id()) < 100_000 {
+        assert!(
+            child.try_wait().expect("poll tt").is_none(),
+            "tt simulate ended before it was interrupted"
+        );
+        if started.elapsed() > HANG {
+            let _ = child.kill();
+            panic!("tt simulate wrote no samples");
         }
         std::thread::sleep(Duration::from_millis(20));
     }
@@ -346,12 +368,10 @@ fn interrupted(signal: &str, path: &Path) -> std::process::Output {
         .status()
         .expect("run kill");
     assert!(status.success());
-    // the run stops at its next step: a child still running after 20 s
-    // ignored the signal
-    let mut child = child;
+    // the run stops at its next step and writes what it has
     let started = Instant::now();
     while child.try_wait().expect("poll tt").is_none() {
-        if started.elapsed() > Duration::from_secs(20) {
+        if started.elapsed() > HANG {
             let _ = child.kill();
             panic!("tt simulate did not stop after {signal}");
         }

@@ -6,7 +6,7 @@
 //! does not grow with the number of runs (except one byte a run for --plot).
 
 use std::fs::File;
-use std::io::{self, BufRead, BufReader, BufWriter, Write};
+use std::io::{self, BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
 
 use clap::Parser;
@@ -181,7 +181,7 @@ pub fn merge_command(args: &MergeArgs) -> Result<String, SweepError> {
     };
     let mut counts = [0usize; 5];
     {
-        let mut out = output.as_mut().map(|f| BufWriter::new(f.writer()));
+        let mut out = output.as_mut().map(|f| f.writer());
         if let Some(out) = &mut out {
             csv::write_text(out, &csv::definition_line(&plan, Shard::WHOLE)).map_err(failed)?;
             csv::write_text(out, &(header.clone() + "\n")).map_err(failed)?;

@@ -24,7 +24,7 @@ pub mod shard;
 pub mod table;
 
 use std::fmt;
-use std::io::{self, BufWriter, Write};
+use std::io::{self, Write};
 use std::path::Path;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -194,9 +194,9 @@ pub fn sweep_command(args: &SweepArgs) -> Result<String, SweepError> {
     let start = Instant::now();
     let total = plan.shard.len(plan.runs);
     {
-        let mut out = BufWriter::new(file.writer());
-        csv::write_text(&mut out, &csv::definition_line(&plan, plan.shard)).map_err(failed)?;
-        csv::write_text(&mut out, &csv::header_line(&plan)).map_err(failed)?;
+        let out = file.writer();
+        csv::write_text(out, &csv::definition_line(&plan, plan.shard)).map_err(failed)?;
+        csv::write_text(out, &csv::header_line(&plan)).map_err(failed)?;
         let mut progress = Progress::new(total);
         runner::run_all(&plan, threads, |index, record| {
             counts[slot(record.class)] += 1;
@@ -204,7 +204,7 @@ pub fn sweep_command(args: &SweepArgs) -> Result<String, SweepError> {
                 *c = Some(record.class);
             }
             progress.update();
-            csv::write_text(&mut out, &csv::row(index, &plan.values(index), &record))
+            csv::write_text(out, &csv::row(index, &plan.values(index), &record))
         })
         .map_err(failed)?;
         progress.finish();
