@@ -4,7 +4,7 @@
 //!
 //! Both write every rate of 1024 seeded random states per iteration; the
 //! states and output buffers are built outside the timed loop. Run with
-//! `cargo bench --bench batch`; the figures are in docs/benchmarks.md.
+//! `cargo bench -p tt-benches --bench batch`; the figures are in docs/benchmarks.md.
 
 use criterion::{Criterion, Throughput, black_box, criterion_group, criterion_main};
 use rand::rngs::StdRng;

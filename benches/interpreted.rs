@@ -11,7 +11,7 @@
 //! states, independent of each other (`.../native`) or each moved by the
 //! previous call's rates, as in an integration (`.../native/chained`: every
 //! call waits for the one before). Run with
-//! `cargo bench --bench interpreted -- --warm-up-time 1 --measurement-time 3`;
+//! `cargo bench -p tt-benches --bench interpreted -- --warm-up-time 1 --measurement-time 3`;
 //! the figures are in docs/benchmarks.md.
 
 use criterion::{Criterion, Throughput, black_box, criterion_group, criterion_main};

@@ -2,7 +2,7 @@
 //! omega3 = 155 rad/s, t from 0 to 12 s at rtol 1e-10, integrated in the
 //! vector form with DOP853 and sampled every 0.01 s (the run `tt simulate`
 //! does on its defaults), and the same run sampled every 0.5 s. Run with
-//! `cargo bench --bench inversion`.
+//! `cargo bench -p tt-benches --bench inversion`.
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use tt_model::simulate::{EulerEquations, Options, VectorEquations, simulate};

@@ -2,7 +2,7 @@
 //! `tt_model::limit`: the whole call (both derivations from the descriptions
 //! and the exact comparison) against the derivations alone, measured in the
 //! same run, and the numeric companion at its defaults.
-//! Run with `cargo bench --bench limit`.
+//! Run with `cargo bench -p tt-benches --bench limit`.
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use tt_model::limit::{NumericOptions, verify, verify_numerically};

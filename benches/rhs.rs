@@ -3,7 +3,7 @@
 //!
 //! Both evaluate the rates at the same 1024 seeded random states per
 //! iteration; the states are built outside the timed loop. Run with
-//! `cargo bench --bench rhs`; the figures are in docs/benchmarks.md.
+//! `cargo bench -p tt-benches --bench rhs`; the figures are in docs/benchmarks.md.
 
 use criterion::{Criterion, Throughput, black_box, criterion_group, criterion_main};
 use rand::rngs::StdRng;

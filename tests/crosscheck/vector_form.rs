@@ -3,7 +3,7 @@
 
 #![allow(non_snake_case)]
 
-mod support;
+use crate::support;
 
 use support::*;
 use tt_model::{ContactBody, EulerState, PreparedBody, TippeTop, VectorForm, VectorState};

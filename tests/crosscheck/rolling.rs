@@ -5,7 +5,7 @@
 
 #![allow(non_snake_case)]
 
-mod support;
+use crate::support;
 
 use support::*;
 use tt_model::{ContactBody, RollingState, RollingTippeTop};

@@ -2,7 +2,7 @@
 //! same runs started from slices: the samples agree bit for bit, in both
 //! forms, and `Sample::euler_state` gives the state back.
 
-mod support;
+use crate::support;
 
 use support::{PAPER_START, paper_top};
 use tt_model::simulate::{

@@ -1,7 +1,7 @@
 //! The eccentric cylinder as the reduction phi_dot = omega3 = nu_y = 0 of the
 //! tippe top, and the paper's exponential solution of the alpha = 0 cylinder.
 
-mod support;
+use crate::support;
 
 use support::*;
 use tt_model::{ContactBody, EulerState, PlanarState, TippeTop};

@@ -3,7 +3,7 @@
 //! against right-hand sides from an independent derivation
 //! (`tests/data/rhs-cases.json`).
 
-mod support;
+use crate::support;
 
 use support::*;
 use tt_model::{ContactBody, EulerState, GlidingHst, TippeTop};

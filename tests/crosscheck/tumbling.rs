@@ -1,7 +1,7 @@
 //! The tumbling solutions (om_phi_equs) are equilibria of the generated tippe
 //! top with g_n = m g.
 
-mod support;
+use crate::support;
 
 use support::*;
 use tt_model::{EulerState, TippeTop};

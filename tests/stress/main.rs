@@ -10,6 +10,7 @@
 //! energy never increasing and the Jellett integral kept; the count of each
 //! outcome is printed (`cargo test --release --test stress -- --nocapture`).
 
+#[path = "../crosscheck/support.rs"]
 mod support;
 
 use std::collections::BTreeMap;

@@ -2,7 +2,7 @@
 //! the Jellett integral is constant: checked on the generated functions by
 //! differentiating along the generated right-hand side, and exactly in the engine.
 
-mod support;
+use crate::support;
 
 use support::*;
 use tt_model::{ContactBody, EulerState, GlidingHst, TippeTop};

@@ -2,7 +2,7 @@
 //! inversion in the vector form, the invariant monitors along runs of both
 //! forms, the validity event for large friction, and Radau5 against DOP853.
 
-mod support;
+use crate::support;
 
 use support::{PAPER_START, paper_top};
 use tt_model::simulate::{

@@ -4,7 +4,7 @@
 
 #![allow(non_snake_case)]
 
-mod support;
+use crate::support;
 
 use support::*;
 use tt_model::{ContactBody, GlidingHst, TippeTop};

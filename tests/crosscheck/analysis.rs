@@ -3,7 +3,7 @@
 //! of omega3 and phi_dot from (lambda, D), the stability threshold, the
 //! tumbling solutions and the ends of an inversion.
 
-mod support;
+use crate::support;
 
 use std::f64::consts::PI;
 

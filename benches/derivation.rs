@@ -6,7 +6,7 @@
 //! The descriptions are the `#[body(...)]` attributes of
 //! `tt-model/src/bodies.rs` itself, read with syn outside the timed loop, so
 //! that the bench derives exactly what the macro derives. Run with
-//! `cargo bench -p tt-description --bench derivation`, optimised; the
+//! `cargo bench -p tt-benches --bench derivation`, optimised; the
 //! figures, optimised and at opt-level 0, are in docs/benchmarks.md.
 
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
@@ -14,7 +14,7 @@ use syn::{Attribute, Fields, Ident, Item};
 use tt_description::AttrEntry;
 
 /// The file the built-in bodies are declared in.
-const BODIES: &str = include_str!("../../tt-model/src/bodies.rs");
+const BODIES: &str = include_str!("../tt-model/src/bodies.rs");
 
 /// A struct of `bodies.rs` with its `#[body(...)]` attribute.
 struct BuiltIn {

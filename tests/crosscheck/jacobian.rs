@@ -1,7 +1,7 @@
 //! The generated Jacobians against central finite differences of the
 //! generated right-hand sides.
 
-mod support;
+use crate::support;
 
 use support::*;
 use tt_model::{ContactBody, EccentricCylinder, VectorForm};

@@ -2,7 +2,7 @@
 //! `simulate_to_columns` (the samples kept as columns in memory) against
 //! `simulate_command` (the summary only, as the command without `--output`).
 //! The arguments are parsed outside the timed loop. Run with
-//! `cargo bench -p tt --bench simulate`; `examples/python/inversion.py`
+//! `cargo bench -p tt-benches --bench simulate`; `examples/python/inversion.py`
 //! measures the same run through `tt.simulate()`, for the binding's overhead.
 
 use clap::Parser;

@@ -2,8 +2,6 @@
 //! or the description requires gives a typed error naming the parameter, its
 //! value and the rule.
 
-mod support;
-
 use tt_model::{ContactBody, EccentricCylinder, GlidingHst, ParameterError, TippeTop};
 
 /// The paper's tippe top's values, in `TippeTop::PARAMETERS` order.

@@ -5,7 +5,7 @@
 //! quantities) at random states of every built-in body; the LaTeX is well
 //! formed and has one equation per line of the text.
 
-mod support;
+use crate::support;
 
 use rand::Rng;
 use std::collections::HashMap;

@@ -14,7 +14,7 @@
 //! and stopped with a false vanishing denominator at mu = 1e5; see
 //! `tt_model::simulate::run` and docs/integration.md for the workarounds.
 
-mod support;
+use crate::support;
 
 use support::{PAPER_START, paper_top};
 use tt_model::simulate::{

@@ -3,7 +3,7 @@
 //! bit, for both forms of the built-in bodies, at seeded random states and
 //! batch lengths that are and are not multiples of a vector register.
 
-mod support;
+use crate::support;
 
 use rand::Rng;
 use support::{random_cylinder, random_gliding_hst, random_tippe_top, rng};

@@ -2,7 +2,7 @@
 //! alpha (0.05 to 0.6) and inertia ratio gamma (0.7 to 1.4), each run the
 //! default 12 s inversion at rtol 1e-8, classified, on one thread and on two
 //! (the plan is made outside the timed loop; the thread pool inside, as
-//! `tt sweep` makes it). Run with `cargo bench -p tt --bench sweep`; the
+//! `tt sweep` makes it). Run with `cargo bench -p tt-benches --bench sweep`; the
 //! speed-up is the ratio of the two lines of the same run.
 
 use clap::Parser;
