@@ -143,7 +143,7 @@ fn every_shape_has_a_vector_form() {
 /// w = sqrt(a^2 sin^2 + b^2 cos^2) -> a sin(theta) (0 < theta < pi) the
 /// equations are continuous at b = 0, so the limit is the value there: the
 /// disk's solution satisfies each of them exactly. (The error, of second
-/// order in b, is measured on the generated code in the workspace's tests/shapes.rs.)
+/// order in b, is measured on the generated code in the workspace's tests/crosscheck/shapes.rs.)
 #[test]
 fn the_disk_is_the_limit_of_an_oblate_spheroid_as_b_tends_to_0() {
     use tt_symbolic::{Poly, Var};

@@ -2,7 +2,7 @@
 //! the classes against the paper's conditions, shards merged byte for byte,
 //! determinism, and bad input.
 
-mod support;
+use crate::support;
 
 use std::path::Path;
 

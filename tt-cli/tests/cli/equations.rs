@@ -1,6 +1,6 @@
 //! End-to-end tests of `tt equations`.
 
-mod support;
+use crate::support;
 
 use support::{assert_usage_error, stderr, stdout, tt};
 

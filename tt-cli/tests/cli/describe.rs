@@ -1,6 +1,6 @@
 //! End-to-end tests of `tt bodies` and `tt describe`.
 
-mod support;
+use crate::support;
 
 use support::{assert_usage_error, stderr, stdout, tt};
 

@@ -2,7 +2,7 @@
 
 use serde_json::Value;
 
-mod support;
+use crate::support;
 
 use support::{assert_usage_error, stderr, stdout, temp_path, tt};
 

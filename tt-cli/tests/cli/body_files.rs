@@ -12,7 +12,7 @@
 //! is bitwise equality; the trajectories are compared sample by sample for
 //! exact equality.
 
-mod support;
+use crate::support;
 
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
