@@ -1,13 +1,16 @@
-//! The bodies the command knows, by name: the only place that names the
-//! concrete body types of `tt_model`.
+//! The bodies the command knows, by name: [`BodyName`], the value of
+//! `--body` (its variants' doc comments are the help of `--body`), with thin
+//! forwards to the [`registry`](crate::registry), which holds what is known
+//! of each body and the one dispatch to its concrete type of `tt_model`.
+
+use std::str::FromStr;
 
 use clap::ValueEnum;
-use tt_model::{
-    EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop, SpinningEgg,
-    TippeTop,
-};
+use tt_model::ContactBody;
 
 use crate::eval::{self, BodySet, Request};
+use crate::registry::{self, BodyEntry, BodyVisitor};
+use crate::simulate::defaults::values;
 
 /// A body that `tt` can work with, as named on the command line (`--body`)
 /// and in input lines (`"body"`).
@@ -44,82 +47,35 @@ pub enum BodyName {
 
 impl BodyName {
     /// Every body, in the order help and error messages list them.
-    pub const ALL: [BodyName; 7] = [
-        BodyName::TippeTop,
-        BodyName::GlidingHst,
-        BodyName::EccentricCylinder,
-        BodyName::RollingTippeTop,
-        BodyName::SpinningEgg,
-        BodyName::EulerDisk,
-        BodyName::EulerDiskGliding,
-    ];
+    pub const ALL: [BodyName; 7] = registry::ALL;
 
     /// The body's name on the command line and in input lines.
     pub fn name(self) -> &'static str {
-        match self {
-            BodyName::TippeTop => "tippe-top",
-            BodyName::GlidingHst => "gliding-hst",
-            BodyName::EccentricCylinder => "eccentric-cylinder",
-            BodyName::RollingTippeTop => "rolling-tippe-top",
-            BodyName::SpinningEgg => "spinning-egg",
-            BodyName::EulerDisk => "euler-disk",
-            BodyName::EulerDiskGliding => "euler-disk-gliding",
-        }
+        registry::entry(self).name
     }
-}
 
-impl BodyName {
+    /// The body's entry in the registry: its summary, parameters with units
+    /// and defaults, initial state and forms.
+    pub fn entry(self) -> &'static BodyEntry {
+        registry::entry(self)
+    }
+
     /// The body's parameter names (its `ContactBody::PARAMETERS`).
     pub fn parameter_names(self) -> &'static [&'static str] {
-        self.names().0
+        registry::names_of(self).parameters
     }
 
     /// The names of the body's Euler-form state (its `ContactBody::STATE`).
     pub fn state_names(self) -> &'static [&'static str] {
-        self.names().1
-    }
-
-    /// The parameter, state and output names.
-    #[allow(clippy::type_complexity)]
-    fn names(
-        self,
-    ) -> (
-        &'static [&'static str],
-        &'static [&'static str],
-        &'static [&'static str],
-    ) {
-        use tt_model::ContactBody;
-        fn of<B: ContactBody>() -> (
-            &'static [&'static str],
-            &'static [&'static str],
-            &'static [&'static str],
-        ) {
-            (B::PARAMETERS, B::STATE, B::OUTPUTS)
-        }
-        match self {
-            BodyName::TippeTop => of::<TippeTop>(),
-            BodyName::GlidingHst => of::<GlidingHst>(),
-            BodyName::EccentricCylinder => of::<EccentricCylinder>(),
-            BodyName::RollingTippeTop => of::<RollingTippeTop>(),
-            BodyName::SpinningEgg => of::<SpinningEgg>(),
-            BodyName::EulerDisk => of::<EulerDisk>(),
-            BodyName::EulerDiskGliding => of::<EulerDiskGliding>(),
-        }
+        registry::names_of(self).state
     }
 
     /// The default parameters of the body (those of `tt simulate`), in the
     /// order of its `ContactBody::PARAMETERS`.
     pub fn default_parameters(self) -> Vec<(&'static str, f64)> {
-        use crate::simulate::defaults::{default_parameter, values};
-        let names = self.parameter_names();
-        values(names, &[], "param", self.name(), &|name, given| {
-            default_parameter(self, name, given)
-        })
-        .unwrap_or_default()
+        registry::entry(self).default_parameters()
     }
-}
 
-impl BodyName {
     /// The body's outputs ([`ContactBody::OUTPUTS`]) at every row of `states`
     /// (row-major, [`ContactBody::STATE`] in order), the body made from
     /// `params` and the defaults of `tt simulate` for the others (see
@@ -132,68 +88,75 @@ impl BodyName {
         params: &[(String, f64)],
         states: &[f64],
     ) -> Result<Vec<f64>, String> {
-        match self {
-            BodyName::TippeTop => table_of::<TippeTop>(self, params, states),
-            BodyName::GlidingHst => table_of::<GlidingHst>(self, params, states),
-            BodyName::EccentricCylinder => table_of::<EccentricCylinder>(self, params, states),
-            BodyName::RollingTippeTop => table_of::<RollingTippeTop>(self, params, states),
-            BodyName::SpinningEgg => table_of::<SpinningEgg>(self, params, states),
-            BodyName::EulerDisk => table_of::<EulerDisk>(self, params, states),
-            BodyName::EulerDiskGliding => table_of::<EulerDiskGliding>(self, params, states),
-        }
+        registry::visit(self, Table { params, states })
     }
 
     /// The body's outputs' names ([`ContactBody::OUTPUTS`]).
     ///
     /// [`ContactBody::OUTPUTS`]: tt_model::ContactBody::OUTPUTS
     pub fn output_names(self) -> &'static [&'static str] {
-        self.names().2
+        registry::names_of(self).outputs
     }
 }
 
-/// [`BodyName::outputs_table`] for the body type `B`.
-fn table_of<B: tt_model::ContactBody + Sync>(
-    name: BodyName,
-    params: &[(String, f64)],
-    states: &[f64],
-) -> Result<Vec<f64>, String> {
-    use crate::simulate::defaults::{default_parameter, values};
-    let parameters = values(B::PARAMETERS, params, "param", name.name(), &|n, given| {
-        default_parameter(name, n, given)
-    })
-    .map_err(|e| e.to_string())?;
-    let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
-    let body = B::from_parameters(&numbers).map_err(|e| format!("bad parameters: {e}"))?;
-    eval::table(&body, states)
+impl FromStr for BodyName {
+    type Err = String;
+
+    /// The body called `name` (as `--body` takes it).
+    fn from_str(name: &str) -> Result<Self, String> {
+        registry::find(name).ok_or_else(|| {
+            format!(
+                "unknown body {name:?}; expected one of {}",
+                registry::names().join(", ")
+            )
+        })
+    }
+}
+
+/// [`BodyName::outputs_table`] for the body's type.
+struct Table<'a> {
+    params: &'a [(String, f64)],
+    states: &'a [f64],
+}
+
+impl BodyVisitor for Table<'_> {
+    type Output = Result<Vec<f64>, String>;
+    fn visit<B: ContactBody + Sync>(self, entry: &'static BodyEntry) -> Self::Output {
+        let parameters = values(
+            B::PARAMETERS,
+            self.params,
+            "param",
+            entry.name,
+            &|n, given| entry.default_parameter(n, given),
+        )
+        .map_err(|e| e.to_string())?;
+        let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
+        let body = B::from_parameters(&numbers).map_err(|e| format!("bad parameters: {e}"))?;
+        eval::table(&body, self.states)
+    }
+}
+
+/// `tt eval`'s answer for the body's type.
+struct Answer<'a>(&'a Request);
+
+impl BodyVisitor for Answer<'_> {
+    type Output = Result<String, String>;
+    fn visit<B: ContactBody>(self, _: &'static BodyEntry) -> Self::Output {
+        eval::answer::<B>(self.0)
+    }
 }
 
 impl BodySet for BodyName {
     fn names() -> &'static [&'static str] {
-        &[
-            "tippe-top",
-            "gliding-hst",
-            "eccentric-cylinder",
-            "rolling-tippe-top",
-            "spinning-egg",
-            "euler-disk",
-            "euler-disk-gliding",
-        ]
+        registry::names()
     }
 
     fn from_name(name: &str) -> Option<Self> {
-        BodyName::ALL.into_iter().find(|body| body.name() == name)
+        registry::find(name)
     }
 
     fn answer(self, request: &Request) -> Result<String, String> {
-        match self {
-            BodyName::TippeTop => eval::answer::<TippeTop>(request),
-            BodyName::GlidingHst => eval::answer::<GlidingHst>(request),
-            BodyName::EccentricCylinder => eval::answer::<EccentricCylinder>(request),
-            BodyName::RollingTippeTop => eval::answer::<RollingTippeTop>(request),
-            BodyName::SpinningEgg => eval::answer::<SpinningEgg>(request),
-            BodyName::EulerDisk => eval::answer::<EulerDisk>(request),
-            BodyName::EulerDiskGliding => eval::answer::<EulerDiskGliding>(request),
-        }
+        registry::visit(self, Answer(request))
     }
 }
 
@@ -211,6 +174,16 @@ mod tests {
             let value = body.to_possible_value().expect("not hidden");
             assert_eq!(value.get_name(), body.name());
             assert_eq!(BodyName::from_name(body.name()), Some(body));
+            assert_eq!(
+                <BodyName as ValueEnum>::from_str(body.name(), false),
+                Ok(body)
+            );
+            assert_eq!(<BodyName as FromStr>::from_str(body.name()), Ok(body));
+            // the summary of `tt bodies` is the help of `--body`
+            assert_eq!(
+                value.get_help().map(|h| h.to_string()).as_deref(),
+                Some(body.entry().summary)
+            );
         }
         assert_eq!(BodyName::from_name("tippe_top"), None);
     }

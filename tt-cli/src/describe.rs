@@ -2,38 +2,17 @@
 //! their parameters with units and defaults, their state and outputs, what
 //! the engine proves conserved, and the description they were derived from.
 
-use clap::ValueEnum;
 use tt_model::ContactBody;
 
 use crate::bodies::BodyName;
 use crate::output::number::shortest;
-use crate::simulate::defaults::{default_initial, default_parameter, values};
-
-/// The SI unit of a parameter of the built-in bodies, by its name.
-fn unit(name: &str) -> &'static str {
-    match name {
-        "m" => "kg",
-        "g" => "m/s^2",
-        "R" | "l" | "a" | "b" | "h" => "m",
-        "alpha" => "1 (the centre of mass is alpha R from the centre)",
-        "I1" | "I3" | "I" => "kg m^2",
-        "mu" => "s/m (viscous: the friction force is -mu g_n v_A)",
-        _ => "",
-    }
-}
-
-/// The one-line description of `body` (its `--body` help).
-fn summary(body: BodyName) -> String {
-    body.to_possible_value()
-        .and_then(|v| v.get_help().map(|h| h.to_string()))
-        .unwrap_or_default()
-}
+use crate::registry::{self, BodyEntry, BodyVisitor};
 
 /// `tt bodies`: one line per built-in body.
 pub fn bodies() -> String {
     let mut text = String::new();
     for body in BodyName::ALL {
-        text.push_str(&format!("{:20} {}\n", body.name(), summary(body)));
+        text.push_str(&format!("{:20} {}\n", body.name(), body.entry().summary));
     }
     text.push_str("(tt describe --body NAME for the parameters, state and outputs of one)\n");
     text
@@ -67,44 +46,35 @@ pub struct BodyInfo {
 /// assert_eq!(info.state[0], ("theta", 0.1));
 /// ```
 pub fn body_info(body: BodyName) -> BodyInfo {
-    match body {
-        BodyName::TippeTop => info_of::<tt_model::TippeTop>(body),
-        BodyName::GlidingHst => info_of::<tt_model::GlidingHst>(body),
-        BodyName::EccentricCylinder => info_of::<tt_model::EccentricCylinder>(body),
-        BodyName::RollingTippeTop => info_of::<tt_model::RollingTippeTop>(body),
-        BodyName::SpinningEgg => info_of::<tt_model::SpinningEgg>(body),
-        BodyName::EulerDisk => info_of::<tt_model::EulerDisk>(body),
-        BodyName::EulerDiskGliding => info_of::<tt_model::EulerDiskGliding>(body),
-    }
+    registry::visit(body, Info)
 }
 
-/// The information of the body `B` named `body`.
-fn info_of<B: ContactBody>(body: BodyName) -> BodyInfo {
-    let defaults = values(B::PARAMETERS, &[], "param", body.name(), &|name, given| {
-        default_parameter(body, name, given)
-    })
-    .unwrap_or_default();
-    let parameters = B::PARAMETERS
-        .iter()
-        .map(|name| {
-            let default = defaults.iter().find(|(n, _)| n == name).map(|(_, v)| *v);
-            (*name, default, unit(name))
-        })
-        .collect();
-    let state = values(B::STATE, &[], "init", body.name(), &|name, given| {
-        Some(default_initial(body, name, given))
-    })
-    .unwrap_or_default();
-    BodyInfo {
-        name: body.name(),
-        summary: summary(body),
-        parameters,
-        state,
-        outputs: B::OUTPUTS,
-        conserved: tt_model::limit::conserved_quantities::<B>()
-            .map(|names| names.into_iter().map(|n| n.to_string()).collect())
-            .map_err(|e| e.to_string()),
-        description: B::description(),
+/// [`body_info`] for the body's type.
+struct Info;
+
+impl BodyVisitor for Info {
+    type Output = BodyInfo;
+    fn visit<B: ContactBody>(self, entry: &'static BodyEntry) -> BodyInfo {
+        let defaults = entry.default_parameters();
+        let parameters = entry
+            .parameters
+            .iter()
+            .map(|p| {
+                let default = defaults.iter().find(|(n, _)| *n == p.name).map(|(_, v)| *v);
+                (p.name, default, p.unit)
+            })
+            .collect();
+        BodyInfo {
+            name: entry.name,
+            summary: entry.summary.to_string(),
+            parameters,
+            state: entry.default_state(B::STATE),
+            outputs: B::OUTPUTS,
+            conserved: tt_model::limit::conserved_quantities::<B>()
+                .map(|names| names.into_iter().map(|n| n.to_string()).collect())
+                .map_err(|e| e.to_string()),
+            description: B::description(),
+        }
     }
 }
 

@@ -36,7 +36,7 @@ use tt_model::{ContactBody, ParameterError, TippeTop};
 
 use crate::atomic_file::AtomicFile;
 use crate::bodies::BodyName;
-use crate::simulate::defaults::{default_parameter, values};
+use crate::simulate::defaults::values;
 
 /// Why a figure could not be made.
 #[derive(Debug, Clone, PartialEq)]
@@ -127,7 +127,7 @@ pub fn tippe_top(params: &[(String, f64)]) -> Result<TippeTop, FigureError> {
         params,
         "param",
         body.name(),
-        &|name, given| default_parameter(body, name, given),
+        &|name, given| body.entry().default_parameter(name, given),
     )
     .map_err(|e| FigureError::Usage(e.to_string()))?;
     let numbers: Vec<f64> = values.iter().map(|(_, v)| *v).collect();

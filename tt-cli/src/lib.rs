@@ -2,7 +2,7 @@
 //! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
 //! integration command ([`simulate`], with its [`output`] files and [`plot`]),
 //! sweeps over parameters and initial values ([`sweep`]), the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
-//! sharing [`figures`]), the table of known bodies ([`bodies`]) and bodies described in files ([`body_file`]) and their descriptions ([`describe`]) and derived equations ([`equations`]), the check of
+//! sharing [`figures`]), the built-in bodies' names ([`bodies`]) and what is known of each ([`registry`], with the one dispatch to their types) and bodies described in files ([`body_file`]) and their descriptions ([`describe`]) and derived equations ([`equations`]), the check of
 //! `tt eval`'s answer format ([`transcript`]) and the files written whole or
 //! not at all ([`atomic_file`]). The binary only parses the
 //! arguments and calls [`run`].
@@ -18,6 +18,7 @@ pub mod figures;
 pub mod output;
 pub mod plot;
 pub mod potential;
+pub mod registry;
 pub mod simulate;
 pub mod simulation;
 pub mod surface;

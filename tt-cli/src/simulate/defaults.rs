@@ -1,72 +1,10 @@
-//! The defaults of `tt simulate`: each body's parameters and initial state,
-//! and the merging of the `--param` / `--init` values with them.
+//! The merging of the `--param` / `--init` values with the defaults of
+//! `tt simulate` (a built-in body's come from its [`registry`] entry, a body
+//! file's from the file), and the initial state of a body without defaults
+//! of its own.
 
-use tt_model::analysis::{PAPER_I1_FRACTION, PAPER_I3_FRACTION, TippeTopAnalysis};
-
-use crate::bodies::BodyName;
+use crate::registry::{self, Defaults};
 use crate::simulate::SimulateError;
-
-/// The default parameters of `body`, as a function of the parameters given
-/// so far (the moments of inertia default to the paper's fractions of
-/// `m R^2` with the `m` and `R` in force).
-pub(crate) fn default_parameter(
-    body: BodyName,
-    name: &str,
-    given: &dyn Fn(&str) -> f64,
-) -> Option<f64> {
-    let m = || given("m");
-    // the paper's top (tt_model's one copy of its values)
-    let paper = TippeTopAnalysis::paper_top();
-    Some(match (body, name) {
-        // a uniform prolate spheroid, 2 by 3 cm, of 50 g
-        (BodyName::SpinningEgg, "m") => 0.05,
-        (BodyName::SpinningEgg, "a") => 0.02,
-        (BodyName::SpinningEgg, "b") => 0.03,
-        (BodyName::SpinningEgg, "h") => 0.0,
-        (BodyName::SpinningEgg, "I1") => m() * (given("a").powi(2) + given("b").powi(2)) / 5.0,
-        (BodyName::SpinningEgg, "I3") => 0.4 * m() * given("a").powi(2),
-        // a uniform thin disk of 4 cm radius and 100 g
-        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "m") => 0.1,
-        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "R") => 0.04,
-        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "I1") => 0.25 * m() * given("R").powi(2),
-        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "I3") => 0.5 * m() * given("R").powi(2),
-        (_, "m") => paper.m,
-        (_, "g") => paper.g,
-        (_, "mu") => paper.mu,
-        (BodyName::TippeTop | BodyName::RollingTippeTop | BodyName::EccentricCylinder, "R") => {
-            paper.R
-        }
-        (BodyName::TippeTop | BodyName::RollingTippeTop | BodyName::EccentricCylinder, "alpha") => {
-            paper.alpha
-        }
-        (BodyName::TippeTop | BodyName::RollingTippeTop, "I1") => {
-            PAPER_I1_FRACTION * m() * given("R") * given("R")
-        }
-        (BodyName::TippeTop | BodyName::RollingTippeTop, "I3") => {
-            PAPER_I3_FRACTION * m() * given("R") * given("R")
-        }
-        (BodyName::GlidingHst, "l") => paper.R,
-        (BodyName::GlidingHst, "I1") => PAPER_I1_FRACTION * m() * given("l") * given("l"),
-        (BodyName::GlidingHst, "I3") => PAPER_I3_FRACTION * m() * given("l") * given("l"),
-        (BodyName::EccentricCylinder, "I") => PAPER_I3_FRACTION * m() * given("R") * given("R"),
-        _ => return None,
-    })
-}
-
-/// The default initial value of a state coordinate (given the others): the
-/// paper's tippe top at theta = 0.1 spinning at 155 rad/s; the egg lying
-/// near its side (theta = 1.4) spun about the vertical at 80 rad/s, fast
-/// enough to rise; the disks tilted by 1 rad, rolling at 20 rad/s about their axis.
-pub(crate) fn default_initial(body: BodyName, name: &str, given: &dyn Fn(&str) -> f64) -> f64 {
-    match (body, name) {
-        (BodyName::SpinningEgg, "theta") => 1.4,
-        (BodyName::SpinningEgg, "phi_dot") => 80.0,
-        (BodyName::SpinningEgg, "omega3") => given("phi_dot") * given("theta").cos(),
-        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "theta") => 1.0,
-        (BodyName::EulerDisk | BodyName::EulerDiskGliding, "omega3") => 20.0,
-        _ => generic_initial(name),
-    }
-}
 
 /// The default initial value of a state coordinate of a body without
 /// defaults of its own (a body file's): the paper's tippe top's, theta = 0.1
@@ -79,10 +17,6 @@ pub(crate) fn generic_initial(name: &str) -> f64 {
     }
 }
 
-/// A default value: `default(name, given)` with `given` giving the values
-/// of the other keys, explicit or default.
-type Default<'a> = &'a dyn Fn(&str, &dyn Fn(&str) -> f64) -> Option<f64>;
-
 /// The values for `names`: the `given` ones, the defaults for the others.
 /// `what` names the flag in messages.
 pub(crate) fn values(
@@ -90,7 +24,7 @@ pub(crate) fn values(
     given: &[(String, f64)],
     what: &str,
     body: &str,
-    default: Default<'_>,
+    default: Defaults<'_>,
 ) -> Result<Vec<(&'static str, f64)>, SimulateError> {
     if let Some((key, _)) = given.iter().find(|(key, _)| !names.contains(&key.as_str())) {
         return Err(SimulateError::Usage(format!(
@@ -106,29 +40,17 @@ pub(crate) fn values(
             .map(|(_, v)| *v)
     };
     // Defaults may depend on other parameters (given or default, one level).
-    let lookup = |name: &str| {
-        explicit(name)
-            .or_else(|| default(name, &|_| f64::NAN))
-            .unwrap_or(f64::NAN)
-    };
-    names
-        .iter()
-        .map(|name| {
-            let value = explicit(name)
-                .or_else(|| default(name, &lookup))
-                .ok_or_else(|| {
-                    SimulateError::Usage(format!(
-                        "{what} {name} has no default for {body}; pass --{what} {name}=VALUE"
-                    ))
-                })?;
-            Ok((*name, value))
-        })
-        .collect()
+    registry::resolve(names, &explicit, default).map_err(|name| {
+        SimulateError::Usage(format!(
+            "{what} {name} has no default for {body}; pass --{what} {name}=VALUE"
+        ))
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bodies::BodyName;
     use tt_model::{ContactBody, TippeTop};
 
     #[test]
@@ -138,7 +60,7 @@ mod tests {
             &[],
             "param",
             BodyName::TippeTop.name(),
-            &|n, g| default_parameter(BodyName::TippeTop, n, g),
+            &|n, g| BodyName::TippeTop.entry().default_parameter(n, g),
         )
         .unwrap();
         let get = |name: &str| parameters.iter().find(|(n, _)| *n == name).unwrap().1;
@@ -159,7 +81,7 @@ mod tests {
             &given,
             "param",
             BodyName::TippeTop.name(),
-            &|n, g| default_parameter(BodyName::TippeTop, n, g),
+            &|n, g| BodyName::TippeTop.entry().default_parameter(n, g),
         )
         .unwrap();
         let get = |name: &str| parameters.iter().find(|(n, _)| *n == name).unwrap().1;
@@ -174,7 +96,7 @@ mod tests {
             &given,
             "param",
             BodyName::TippeTop.name(),
-            &|n, g| default_parameter(BodyName::TippeTop, n, g),
+            &|n, g| BodyName::TippeTop.entry().default_parameter(n, g),
         )
         .unwrap_err();
         assert_eq!(
@@ -192,7 +114,7 @@ mod tests {
         for body in BodyName::ALL {
             let names = body.parameter_names();
             let parameters = values(names, &[], "param", body.name(), &|n, g| {
-                default_parameter(body, n, g)
+                body.entry().default_parameter(n, g)
             })
             .unwrap();
             assert!(

@@ -21,10 +21,7 @@ use tt_model::simulate::{
     Dynamics, EulerEquations, Options, Outcome, Sample, StopReason, VectorEquations,
     simulate_streaming,
 };
-use tt_model::{
-    ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
-    SpinningEgg, TippeTop, VectorForm,
-};
+use tt_model::{ContactBody, TippeTop, VectorForm};
 
 use crate::atomic_file::AtomicFile;
 use crate::bodies::BodyName;
@@ -36,8 +33,9 @@ use crate::output::{self, Format, Layout};
 use crate::plot;
 use crate::plot::backend::{ImageFormat, image_format};
 use crate::plot::panels::{Offer, Panel};
+use crate::registry::{self, BodyEntry, BodyVisitor};
 pub use crate::simulation::Simulation;
-use defaults::{default_initial, default_parameter, values};
+use defaults::values;
 use sink::{DataWriter, Sink};
 
 /// Exit status when the run stopped before `--t-end`.
@@ -316,33 +314,13 @@ fn simulate_with(
             let path = args.body_file.as_deref().unwrap_or(Path::new(""));
             file::simulate_file(args, path, &mut context)?
         }
-        (None, BodyName::TippeTop) => {
-            simulate_body(args, vector_runner::<TippeTop>(args), &mut context)?
-        }
-        (None, BodyName::GlidingHst) => {
-            simulate_body(args, vector_runner::<GlidingHst>(args), &mut context)?
-        }
-        (None, BodyName::SpinningEgg) => {
-            simulate_body(args, vector_runner::<SpinningEgg>(args), &mut context)?
-        }
-        (None, BodyName::EulerDiskGliding) => {
-            simulate_body(args, vector_runner::<EulerDiskGliding>(args), &mut context)?
-        }
-        (None, BodyName::EulerDisk) => {
-            simulate_body(args, vector_runner::<EulerDisk>(args), &mut context)?
-        }
-        (None, BodyName::RollingTippeTop) => {
-            simulate_body(args, vector_runner::<RollingTippeTop>(args), &mut context)?
-        }
-        (None, BodyName::EccentricCylinder) => {
-            if args.integration.form == Some(FormName::Vector) {
-                return Err(SimulateError::Usage(format!(
-                    "--form vector: the {} has only the Euler form",
-                    args.body.name()
-                )));
-            }
-            simulate_body::<EccentricCylinder>(args, None, &mut context)?
-        }
+        (None, body) => registry::visit(
+            body,
+            SimulateBuiltin {
+                args,
+                context: &mut context,
+            },
+        )?,
     };
     let data = context.data.take();
     let columns = finish_outputs(&mut simulation, data, outputs.plot.take());
@@ -430,6 +408,37 @@ pub(crate) struct Ran {
     plot: Vec<Sample>,
 }
 
+/// [`simulate_body`] for a built-in body's type: its vector form unless
+/// `--form euler`, the Euler form of a body without one (and `--form vector`
+/// refused).
+struct SimulateBuiltin<'a, 'b> {
+    args: &'a SimulateArgs,
+    context: &'a mut Context<'b>,
+}
+
+impl BodyVisitor for SimulateBuiltin<'_, '_> {
+    type Output = Result<Simulation, SimulateError>;
+
+    fn visit<B: ContactBody>(self, entry: &'static BodyEntry) -> Self::Output {
+        if self.args.integration.form == Some(FormName::Vector) {
+            return Err(SimulateError::Usage(format!(
+                "--form vector: the {} has only the Euler form",
+                entry.name
+            )));
+        }
+        simulate_body::<B>(self.args, entry, None, self.context)
+    }
+
+    fn visit_vector<B: VectorForm>(self, entry: &'static BodyEntry) -> Self::Output {
+        simulate_body(
+            self.args,
+            entry,
+            vector_runner::<B>(self.args),
+            self.context,
+        )
+    }
+}
+
 /// Runs a body's vector form from an Euler initial state.
 type Runner<B> = fn(B, &[f64], &Options, &mut Context<'_>) -> Result<Ran, SimulateError>;
 
@@ -501,10 +510,11 @@ pub(crate) fn run_form<D: Dynamics>(
     })
 }
 
-/// Builds the body `B` and its initial state (Euler coordinates) from the
-/// arguments, and runs the vector form through `vector` if given, else the Euler form.
+/// Builds the body `B` (of the registry entry `entry`) and its initial
+/// state (Euler coordinates) from the arguments, and runs the vector form through `vector` if given, else the Euler form.
 fn simulate_body<B: ContactBody>(
     args: &SimulateArgs,
+    entry: &'static BodyEntry,
     vector: Option<Runner<B>>,
     context: &mut Context<'_>,
 ) -> Result<Simulation, SimulateError> {
@@ -512,16 +522,12 @@ fn simulate_body<B: ContactBody>(
         B::PARAMETERS,
         &args.params,
         "param",
-        args.body.name(),
-        &|name, given| default_parameter(args.body, name, given),
+        entry.name,
+        &|name, given| entry.default_parameter(name, given),
     )?;
-    let initial = values(
-        B::STATE,
-        &args.init,
-        "init",
-        args.body.name(),
-        &|name, given| Some(default_initial(args.body, name, given)),
-    )?;
+    let initial = values(B::STATE, &args.init, "init", entry.name, &|name, given| {
+        Some(entry.default_initial(name, given))
+    })?;
     let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
     let body = B::from_parameters(&numbers)
         .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
@@ -541,7 +547,7 @@ fn simulate_body<B: ContactBody>(
     let notes = inversion_notes(args.body, &numbers, &y0);
     let warnings = ran.outcome.monitors.warnings(&options);
     Ok(Simulation {
-        body: args.body.name(),
+        body: entry.name,
         parameters,
         initial,
         options,

@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use crate::bodies::BodyName;
-use crate::simulate::defaults::{default_initial, default_parameter, generic_initial};
+use crate::simulate::defaults::generic_initial;
 use crate::sweep::SweepError;
 use crate::sweep::args::SweepArgs;
 use crate::sweep::file::SweepFile;
@@ -75,7 +75,7 @@ impl SweepBody {
     /// Whether the body has a vector form (all but the planar bodies).
     pub fn has_vector_form(&self) -> bool {
         match self {
-            SweepBody::Builtin(body) => *body != BodyName::EccentricCylinder,
+            SweepBody::Builtin(body) => body.entry().has_vector_form(),
             SweepBody::File(file) => file.has_vector_form(),
         }
     }
@@ -84,7 +84,7 @@ impl SweepBody {
     /// built-in body's as `tt simulate` has it, the file's otherwise.
     pub(crate) fn default_parameter(&self, name: &str, given: &dyn Fn(&str) -> f64) -> Option<f64> {
         match self {
-            SweepBody::Builtin(body) => default_parameter(*body, name, given),
+            SweepBody::Builtin(body) => body.entry().default_parameter(name, given),
             SweepBody::File(file) => file.default_of(name),
         }
     }
@@ -93,7 +93,7 @@ impl SweepBody {
     /// has it (for a file's body: theta = 0.1, omega3 = 155, the rest 0).
     pub(crate) fn default_initial(&self, name: &str, given: &dyn Fn(&str) -> f64) -> f64 {
         match self {
-            SweepBody::Builtin(body) => default_initial(*body, name, given),
+            SweepBody::Builtin(body) => body.entry().default_initial(name, given),
             SweepBody::File(_) => generic_initial(name),
         }
     }

@@ -16,13 +16,10 @@ use tt_model::simulate::{
     Dynamics, EulerEquations, InputError, Observer, Options, Outcome, VectorEquations,
     simulate_streaming,
 };
-use tt_model::{
-    ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
-    SpinningEgg, TippeTop, VectorForm,
-};
+use tt_model::{ContactBody, VectorForm};
 
-use crate::bodies::BodyName;
 use crate::cli::FormName;
+use crate::registry::{self, BodyEntry, BodyVisitor};
 use crate::sweep::body::SweepBody;
 use crate::sweep::classify::{Record, Tracker, classify};
 use crate::sweep::file_run::{Built, run_file};
@@ -71,15 +68,14 @@ pub fn run_one(plan: &Plan, index: usize, options: &Options, built: &mut Built) 
     let euler = plan.args.integration.form == Some(FormName::Euler);
     let ran = match plan.body() {
         SweepBody::File(file) => run_file(file, &point, options, euler, built),
-        SweepBody::Builtin(body) => match body {
-            BodyName::TippeTop => run_body::<TippeTop>(&point, options, euler),
-            BodyName::GlidingHst => run_body::<GlidingHst>(&point, options, euler),
-            BodyName::SpinningEgg => run_body::<SpinningEgg>(&point, options, euler),
-            BodyName::EulerDiskGliding => run_body::<EulerDiskGliding>(&point, options, euler),
-            BodyName::EulerDisk => run_body::<EulerDisk>(&point, options, euler),
-            BodyName::RollingTippeTop => run_body::<RollingTippeTop>(&point, options, euler),
-            BodyName::EccentricCylinder => run_euler::<EccentricCylinder>(&point, options),
-        },
+        SweepBody::Builtin(body) => registry::visit(
+            *body,
+            RunBuiltin {
+                point: &point,
+                options,
+                euler,
+            },
+        ),
     };
     match ran {
         Ok((outcome, tracker)) => classify(&outcome, &tracker),
@@ -89,6 +85,27 @@ pub fn run_one(plan: &Plan, index: usize, options: &Options, built: &mut Built) 
 
 /// What a run gives the classifier, or why it could not start.
 pub(crate) type Ran = Result<(Outcome, Tracker), String>;
+
+/// A run of a built-in body's type: [`run_body`] for a body with a vector
+/// form, [`run_euler`] for one without ([`check`] refused `--form vector`).
+struct RunBuiltin<'a> {
+    point: &'a Point,
+    options: &'a Options,
+    /// `--form euler`.
+    euler: bool,
+}
+
+impl BodyVisitor for RunBuiltin<'_> {
+    type Output = Ran;
+
+    fn visit<B: ContactBody>(self, _: &'static BodyEntry) -> Ran {
+        run_euler::<B>(self.point, self.options)
+    }
+
+    fn visit_vector<B: VectorForm>(self, _: &'static BodyEntry) -> Ran {
+        run_body::<B>(self.point, self.options, self.euler)
+    }
+}
 
 /// A body with a vector form: that form, or the Euler form if asked.
 fn run_body<B: VectorForm>(point: &Point, options: &Options, euler: bool) -> Ran {
