@@ -23,6 +23,8 @@
 
 mod codegen;
 mod crate_path;
+#[cfg(test)]
+mod diagnostics_tests;
 mod expand;
 mod parse;
 mod stub;

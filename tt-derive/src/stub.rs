@@ -49,12 +49,11 @@ fn declared_names(entries: &[AttrEntry]) -> Vec<syn::Ident> {
             other => vec![other],
         };
         for item in items {
-            if let Expr::Assign(a) = item {
-                if let Expr::Path(p) = &*a.left {
-                    if let Some(id) = p.path.get_ident() {
-                        names.push(id.clone());
-                    }
-                }
+            if let Expr::Assign(a) = item
+                && let Expr::Path(p) = &*a.left
+                && let Some(id) = p.path.get_ident()
+            {
+                names.push(id.clone());
             }
         }
     }

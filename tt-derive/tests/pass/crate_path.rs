@@ -6,7 +6,7 @@ mod runtime {
 use tt_model::ContactBody;
 
 #[derive(ContactBody)]
-#[body(crate = crate::runtime::model, contact = R * (alpha * e3 - ez), inertia = axisymmetric(I1, I3), friction = viscous(mu))]
+#[body(crate = crate::crate_path::runtime::model, contact = R * (alpha * e3 - ez), inertia = axisymmetric(I1, I3), friction = viscous(mu))]
 pub struct Top {
     pub m: f64,
     pub g: f64,
@@ -17,7 +17,8 @@ pub struct Top {
     pub mu: f64,
 }
 
-fn main() {
+#[test]
+fn derives_through_the_given_path() {
     let top = Top {
         m: 0.02,
         g: 9.81,

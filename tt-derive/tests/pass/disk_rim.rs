@@ -13,7 +13,8 @@ pub struct Disk {
     pub mu: f64,
 }
 
-fn main() {
+#[test]
+fn rates_are_finite_and_energy_at_rest_is_potential() {
     // a thin disk: I1 = m R^2 / 4, I3 = m R^2 / 2
     let d = Disk {
         m: 0.1,

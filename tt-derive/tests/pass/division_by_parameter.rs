@@ -14,4 +14,7 @@ pub struct Top {
     pub mu: f64,
 }
 
-fn main() {}
+#[test]
+fn derives_with_its_parameters() {
+    assert_eq!(Top::PARAMETERS, &["m", "g", "R", "alpha", "I1", "I3", "mu"]);
+}

@@ -18,7 +18,8 @@ pub struct MyCylinder {
     pub mu: f64,
 }
 
-fn main() {
+#[test]
+fn rates_and_energy_are_finite() {
     let c = MyCylinder {
         m: 1.0,
         g: 9.81,

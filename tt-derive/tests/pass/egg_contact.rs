@@ -21,7 +21,8 @@ pub struct Egg {
     pub mu: f64,
 }
 
-fn main() {
+#[test]
+fn normal_force_is_positive_inside_the_domain() {
     let egg = Egg {
         m: 0.05,
         g: 9.81,

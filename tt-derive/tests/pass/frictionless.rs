@@ -17,7 +17,8 @@ pub struct SmoothTop {
     pub I3: f64,
 }
 
-fn main() {
+#[test]
+fn rates_are_finite_and_energy_is_conserved() {
     let top = SmoothTop {
         m: 0.02,
         g: 9.81,

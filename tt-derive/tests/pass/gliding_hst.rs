@@ -17,7 +17,8 @@ pub struct MyGlidingTop {
     pub mu: f64,
 }
 
-fn main() {
+#[test]
+fn rates_and_energy_are_finite_and_slices_agree() {
     let top = MyGlidingTop {
         m: 0.1,
         g: 9.81,

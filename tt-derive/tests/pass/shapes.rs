@@ -35,7 +35,8 @@ pub struct Bulb {
     pub I3: f64,
 }
 
-fn main() {
+#[test]
+fn every_shape_derives_its_lists() {
     use tt_model::ContactBody as _;
     assert!(!Disk::DOMAIN.is_empty());
     assert_eq!(Ring::PARAMETERS.len(), 7);

@@ -18,7 +18,8 @@ pub struct MyTippeTop {
     pub mu: f64,
 }
 
-fn main() {
+#[test]
+fn rates_and_energy_are_finite() {
     let top = MyTippeTop {
         m: 0.02,
         g: 9.81,

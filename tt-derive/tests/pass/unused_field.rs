@@ -20,7 +20,8 @@ pub struct LabeledTop {
     pub batch: f64,
 }
 
-fn main() {
+#[test]
+fn unused_field_is_a_parameter_the_equations_ignore() {
     assert_eq!(
         LabeledTop::PARAMETERS,
         &["m", "g", "R", "alpha", "I1", "I3", "mu", "batch"]

@@ -20,7 +20,8 @@ pub struct MixedTop {
     pub eps: f64,
 }
 
-fn main() {
+#[test]
+fn rates_and_energy_are_finite_at_rest_too() {
     let top = MixedTop {
         m: 0.02,
         g: 9.81,
