@@ -1,5 +1,5 @@
 //! The right-hand side at many states at once, in structure-of-arrays
-//! layout: [`PreparedBody::rhs_batch`].
+//! layout: [`PreparedBody::rhs_batch`](crate::PreparedBody::rhs_batch).
 //!
 //! `states` holds `DIM` columns of `n` values each, one column per
 //! coordinate: `states[i * n + k]` is coordinate `i` of state `k`; `rates`
@@ -9,8 +9,6 @@
 //! the states with their rates inlined into it.
 
 use std::fmt;
-
-use crate::PreparedBody;
 
 /// Why a batch cannot be evaluated: the lengths of its slices.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,7 +59,7 @@ pub fn batch_len(dim: usize, states: usize, rates: usize) -> Result<usize, Batch
 
 /// Calls `rhs` at each state of a batch of `D` columns, writing its rates
 /// into the columns of `rates`; the number of states. Generated bodies
-/// implement [`PreparedBody::rhs_batch`] with it, `rhs` being their rates
+/// implement [`PreparedBody::rhs_batch`](crate::PreparedBody::rhs_batch) with it, `rhs` being their rates
 /// inlined: a loop the compiler can vectorise.
 ///
 /// ```
@@ -88,28 +86,6 @@ pub fn columns<const D: usize>(
         rhs(&y, &mut dydt);
         for (i, d) in dydt.into_iter().enumerate() {
             rates[i * n + k] = d;
-        }
-    }
-    Ok(n)
-}
-
-/// [`PreparedBody::rhs_batch`] for any prepared body: a state at a time
-/// through [`PreparedBody::rhs`].
-pub(crate) fn one_by_one<P: PreparedBody + ?Sized>(
-    prepared: &P,
-    dim: usize,
-    states: &[f64],
-    rates: &mut [f64],
-) -> Result<usize, BatchError> {
-    let n = batch_len(dim, states.len(), rates.len())?;
-    let (mut y, mut dydt) = (vec![0.0; dim], vec![0.0; dim]);
-    for k in 0..n {
-        for (i, y) in y.iter_mut().enumerate() {
-            *y = states[i * n + k];
-        }
-        prepared.rhs(&y, &mut dydt);
-        for (i, d) in dydt.iter().enumerate() {
-            rates[i * n + k] = *d;
         }
     }
     Ok(n)

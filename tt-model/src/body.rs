@@ -184,7 +184,7 @@ pub trait PreparedBody {
     /// # Ok::<(), tt_model::batch::BatchError>(())
     /// ```
     fn rhs_batch(&self, states: &[f64], rates: &mut [f64]) -> Result<usize, BatchError> {
-        crate::batch::one_by_one(self, Self::DIM, states, rates)
+        one_by_one(self, Self::DIM, states, rates)
     }
 }
 
@@ -243,3 +243,25 @@ impl fmt::Display for ParameterError {
 }
 
 impl std::error::Error for ParameterError {}
+
+/// [`PreparedBody::rhs_batch`] for any prepared body: a state at a time
+/// through [`PreparedBody::rhs`].
+fn one_by_one<P: PreparedBody + ?Sized>(
+    prepared: &P,
+    dim: usize,
+    states: &[f64],
+    rates: &mut [f64],
+) -> Result<usize, BatchError> {
+    let n = crate::batch::batch_len(dim, states.len(), rates.len())?;
+    let (mut y, mut dydt) = (vec![0.0; dim], vec![0.0; dim]);
+    for k in 0..n {
+        for (i, y) in y.iter_mut().enumerate() {
+            *y = states[i * n + k];
+        }
+        prepared.rhs(&y, &mut dydt);
+        for (i, d) in dydt.iter().enumerate() {
+            rates[i * n + k] = *d;
+        }
+    }
+    Ok(n)
+}

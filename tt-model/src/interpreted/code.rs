@@ -56,7 +56,7 @@ impl Code {
     /// This program with the parameter values of `value`: the tape's
     /// constants computed again, the machine code shared.
     pub(super) fn with_parameters(&self, value: &dyn Fn(&str) -> Option<f64>) -> Code {
-        let tape = super::rebind(&self.tape, value);
+        let tape = rebind(&self.tape, value);
         #[cfg(feature = "jit")]
         {
             let native = self
@@ -98,4 +98,10 @@ impl Code {
         self.eval(y, &mut out);
         out[0]
     }
+}
+
+/// `tape` with the parameter values of `value` (every parameter of a body has one).
+pub(crate) fn rebind(tape: &Tape, value: &dyn Fn(&str) -> Option<f64>) -> Tape {
+    tape.with_parameters(value)
+        .unwrap_or_else(|e| panic!("internal: a parameter of the body has no value: {e}"))
 }

@@ -57,8 +57,8 @@ use tt_symbolic::tape::Tape;
 use tt_symbolic::{DerivedBody, Poly, Var, VecCoord};
 
 mod code;
-use code::Code;
 pub use code::Evaluation;
+use code::{Code, rebind};
 
 /// A string made to live as long as the program, once per distinct text.
 fn leak(s: &str) -> &'static str {
@@ -505,12 +505,6 @@ impl InterpretedBody {
         tapes.to_vector.eval(&euler[..n], &mut out);
         Some(out)
     }
-}
-
-/// `tape` with the parameter values of `value` (every parameter of a body has one).
-pub(crate) fn rebind(tape: &Tape, value: &dyn Fn(&str) -> Option<f64>) -> Tape {
-    tape.with_parameters(value)
-        .unwrap_or_else(|e| panic!("internal: a parameter of the body has no value: {e}"))
 }
 
 /// The rules on the values of `derived`, compiled with `values`.

@@ -39,6 +39,7 @@ mod outcome;
 mod recorder;
 mod roots;
 mod run;
+mod sample;
 mod solver_state;
 mod system;
 mod vector;
@@ -52,6 +53,7 @@ pub use monitors::{
 };
 pub use observer::Observer;
 pub use options::{InputError, MAX_SAMPLES, MIN_RTOL, Method, Options};
-pub use outcome::{Outcome, Sample, Stats, StopReason};
+pub use outcome::{Outcome, Stats, StopReason};
 pub use run::{simulate, simulate_streaming};
+pub use sample::Sample;
 pub use vector::{AXIS_VERTICAL_SIN_THETA, VectorEquations};
