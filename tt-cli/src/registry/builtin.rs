@@ -8,7 +8,7 @@ use tt_model::{
     TippeTop,
 };
 
-use super::{BodyEntry, BodyName, BodyVisitor, Equations, Initial, Parameter};
+use super::{BodyEntry, BodyName, BodyVisitor, DefaultRule, Equations, Initial, Parameter};
 
 // The SI units of the parameters, as `tt describe` shows them.
 /// A mass.
@@ -25,11 +25,7 @@ const KG_M2: &str = "kg m^2";
 const MU_VISCOUS: &str = "s/m (viscous: the friction force is -mu g_n v_A)";
 
 /// A parameter (for the tables below).
-const fn p(
-    name: &'static str,
-    unit: &'static str,
-    default: fn(&dyn Fn(&str) -> f64) -> f64,
-) -> Parameter {
+const fn p(name: &'static str, unit: &'static str, default: DefaultRule) -> Parameter {
     Parameter {
         name,
         unit,
@@ -38,7 +34,7 @@ const fn p(
 }
 
 /// A default initial value (for the tables below).
-const fn s(name: &'static str, default: fn(&dyn Fn(&str) -> f64) -> f64) -> Initial {
+const fn s(name: &'static str, default: DefaultRule) -> Initial {
     Initial { name, default }
 }
 

@@ -1,5 +1,5 @@
 //! The registry of the built-in bodies: for each, declared once (in
-//! [`builtin`]), its name, a one-line summary, its parameters with their SI
+//! `registry/builtin.rs`, a [`BodyEntry`] each), its name, a one-line summary, its parameters with their SI
 //! units and defaults, its default initial state and the forms of its
 //! equations; and the one dispatch from a [`BodyName`] to the concrete body
 //! type of `tt_model` ([`visit`] with a [`BodyVisitor`]).
