@@ -3,16 +3,15 @@
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use tt::bodies::BodyName;
 use tt::describe::body_info;
 
 use crate::BodyFileError;
 use crate::inputs;
 
-/// The names of the built-in bodies.
+/// The names of the built-in bodies (the registry's, in its order).
 #[pyfunction]
 pub(crate) fn bodies() -> Vec<&'static str> {
-    BodyName::ALL.iter().map(|b| b.name()).collect()
+    tt::registry::names().to_vec()
 }
 
 /// What `tt describe --body NAME` shows, as a dict.
