@@ -1,7 +1,7 @@
 //! The bodies the command knows, by name: [`BodyName`], the value of
 //! `--body` (its variants' doc comments are the help of `--body`), with thin
-//! forwards to the [`registry`](crate::registry), which holds what is known
-//! of each body and the one dispatch to its concrete type of `tt_model`.
+//! forwards to the [`registry`], which holds what is known of each body and
+//! the one dispatch to its concrete type of `tt_model`.
 
 use std::str::FromStr;
 
