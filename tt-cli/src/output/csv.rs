@@ -5,12 +5,12 @@ use std::io::{self, Write};
 
 use tt_model::simulate::Sample;
 
-use crate::output::number::shortest;
+use crate::output::number::Buffer;
 use crate::output::{Column, Layout, columns};
 
 /// Writes a header row, then one row per sample (SI units, radians; an
 /// empty field where a quantity does not exist at that sample, numbers in
-/// their [`shortest`] form).
+/// their [`shortest`](crate::output::number::shortest) form).
 ///
 /// ```
 /// use tt::output::{csv::CsvWriter, Layout};
@@ -40,9 +40,10 @@ impl<W: Write> CsvWriter<W> {
 
     /// Writes the row of `sample`.
     pub fn row(&mut self, sample: &Sample) -> io::Result<()> {
+        let mut buffer = Buffer::new();
         for column in &self.columns {
-            let text = column.value(sample).and_then(shortest);
-            self.out.write_field(text.as_deref().unwrap_or(""))?;
+            let text = column.value(sample).and_then(|v| buffer.format(v));
+            self.out.write_field(text.unwrap_or(""))?;
         }
         self.out.write_record(None::<&[u8]>)?;
         Ok(())
