@@ -149,15 +149,15 @@ pub fn potential_command(args: &PotentialArgs) -> Result<Written, FigureError> {
         (None, Some(l)) if l > 0.0 => l,
         (given, _) => figures::jellett(&analysis, given)?,
     };
-    if let Some(l) = run_lambda {
-        if (l - lambda).abs() > 1e-6 * lambda.abs() {
-            return Err(FigureError::Usage(format!(
-                "the run's Jellett integral lambda = {} kg m^3/s is not the figure's --lambda = {} kg m^3/s: \
+    if let Some(l) = run_lambda
+        && (l - lambda).abs() > 1e-6 * lambda.abs()
+    {
+        return Err(FigureError::Usage(format!(
+            "the run's Jellett integral lambda = {} kg m^3/s is not the figure's --lambda = {} kg m^3/s: \
                  V depends on lambda, so the run is drawn against its own (leave out --lambda)",
-                number(l),
-                number(lambda)
-            )));
-        }
+            number(l),
+            number(lambda)
+        )));
     }
     let notes: Vec<String> = figures::below_threshold(&analysis, lambda)
         .into_iter()

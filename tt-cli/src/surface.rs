@@ -201,13 +201,13 @@ impl SurfaceFigure<'_> {
                 Mark::Line(BLACK.stroke_width(k.px(2))),
             ));
         }
-        if let Ok(threshold) = self.analysis.lambda_threshold() {
-            if threshold < self.grid.lambda_range.1 {
-                entries.push((
-                    format!("λ_thres = {} kg m³/s (dashed)", significant(threshold, 4)),
-                    Mark::Line(BLACK.stroke_width(k.px(1))),
-                ));
-            }
+        if let Ok(threshold) = self.analysis.lambda_threshold()
+            && threshold < self.grid.lambda_range.1
+        {
+            entries.push((
+                format!("λ_thres = {} kg m³/s (dashed)", significant(threshold, 4)),
+                Mark::Line(BLACK.stroke_width(k.px(1))),
+            ));
         }
         if self.run.is_some() {
             entries.push((
@@ -310,19 +310,19 @@ impl Figure for SurfaceFigure<'_> {
             &[(0.0, 0.0), (inverted, lambda_max)],
             INVERTED.stroke_width(k.px(3)),
         )?;
-        if let Ok(threshold) = self.analysis.lambda_threshold() {
-            if threshold < lambda_max {
-                // dashed: a segment every 2 % of the D axis
-                let step = (d_high - d_low) / 50.0;
-                for s in 0..50 {
-                    let x0 = d_low + step * s as f64;
-                    plotting
-                        .draw(&PathElement::new(
-                            [(x0, threshold), (x0 + 0.5 * step, threshold)],
-                            WHITE.stroke_width(k.px(1)),
-                        ))
-                        .map_err(error)?;
-                }
+        if let Ok(threshold) = self.analysis.lambda_threshold()
+            && threshold < lambda_max
+        {
+            // dashed: a segment every 2 % of the D axis
+            let step = (d_high - d_low) / 50.0;
+            for s in 0..50 {
+                let x0 = d_low + step * s as f64;
+                plotting
+                    .draw(&PathElement::new(
+                        [(x0, threshold), (x0 + 0.5 * step, threshold)],
+                        WHITE.stroke_width(k.px(1)),
+                    ))
+                    .map_err(error)?;
             }
         }
         if let Some(ends) = self.inversion {

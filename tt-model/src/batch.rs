@@ -48,7 +48,7 @@ impl std::error::Error for BatchError {}
 
 /// The number of states in a batch of `dim` columns, checking the lengths.
 pub fn batch_len(dim: usize, states: usize, rates: usize) -> Result<usize, BatchError> {
-    if dim == 0 || states % dim != 0 {
+    if dim == 0 || !states.is_multiple_of(dim) {
         return Err(BatchError::NotColumns { len: states, dim });
     }
     if rates != states {

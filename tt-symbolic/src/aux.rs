@@ -61,10 +61,10 @@ fn aux_var(k: usize) -> Poly {
 /// among those already registered); a constant square of a rational is
 /// returned as that rational.
 pub fn sqrt_of(list: &mut Vec<Aux>, base: &Poly, meaning: &str) -> Poly {
-    if let Some(c) = base.as_constant() {
-        if let Some(r) = rational_sqrt(&c) {
-            return Poly::constant(r);
-        }
+    if let Some(c) = base.as_constant()
+        && let Some(r) = rational_sqrt(&c)
+    {
+        return Poly::constant(r);
     }
     let base = simplify(base, list);
     aux_var(sqrt_index(list, &base, meaning))
@@ -72,10 +72,10 @@ pub fn sqrt_of(list: &mut Vec<Aux>, base: &Poly, meaning: &str) -> Poly {
 
 /// `1/sqrt(base)` as an auxiliary: the reciprocal of [`sqrt_of`].
 pub fn inv_sqrt_of(list: &mut Vec<Aux>, base: &Poly, meaning: &str) -> Poly {
-    if let Some(c) = base.as_constant() {
-        if let Some(r) = rational_sqrt(&c).filter(|r| !r.is_zero()) {
-            return Poly::constant(r.recip());
-        }
+    if let Some(c) = base.as_constant()
+        && let Some(r) = rational_sqrt(&c).filter(|r| !r.is_zero())
+    {
+        return Poly::constant(r.recip());
     }
     let base = simplify(base, list);
     aux_var(sqrt_index(list, &base, meaning) + 1)

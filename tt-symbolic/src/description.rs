@@ -447,16 +447,15 @@ impl Description {
             (&mass, &self.mass, "the mass"),
             (&gravity, &self.gravity, "the gravitational acceleration"),
         ] {
-            if let Some(p) = value {
-                if [Var::Sin, Var::Cos, Var::Theta]
+            if let Some(p) = value
+                && [Var::Sin, Var::Cos, Var::Theta]
                     .iter()
                     .any(|v| p.contains(v))
-                {
-                    errors.push(Error::at(
-                        e.loc,
-                        format!("{what} is a constant of the body: it may not depend on theta"),
-                    ));
-                }
+            {
+                errors.push(Error::at(
+                    e.loc,
+                    format!("{what} is a constant of the body: it may not depend on theta"),
+                ));
             }
         }
         match (contact, inertia, friction, mass, gravity) {

@@ -41,10 +41,10 @@ pub fn interpret(scope: &Scope<'_>, e: &Expr, motion: Motion) -> Result<Inertia,
                 ),
             ));
         }
-        if let Some(c) = p.as_constant() {
-            if c <= num_traits::Zero::zero() {
-                return Err(Error::at(a.loc, format!("{what} must be positive")));
-            }
+        if let Some(c) = p.as_constant()
+            && c <= num_traits::Zero::zero()
+        {
+            return Err(Error::at(a.loc, format!("{what} must be positive")));
         }
         Ok(p)
     };

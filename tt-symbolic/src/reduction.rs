@@ -495,23 +495,23 @@ fn replacement(
 ) -> Result<Replacement, ReductionError> {
     let from_params = &from.model.params;
     let to_params = &to.model.params;
-    if let Some(small) = &statement.small {
-        if !from_params.contains(small) {
-            return Err(ReductionError::UnknownName {
-                name: small.clone(),
-                expected: format!(
-                    "the small parameter must be a parameter of the first body ({})",
-                    from_params.join(", ")
-                ),
-            });
-        }
+    if let Some(small) = &statement.small
+        && !from_params.contains(small)
+    {
+        return Err(ReductionError::UnknownName {
+            name: small.clone(),
+            expected: format!(
+                "the small parameter must be a parameter of the first body ({})",
+                from_params.join(", ")
+            ),
+        });
     }
     // the symbols a value may use: the second body's parameters and the small one
     let mut scope_params: Vec<String> = to_params.clone();
-    if let Some(small) = &statement.small {
-        if !scope_params.contains(small) {
-            scope_params.push(small.clone());
-        }
+    if let Some(small) = &statement.small
+        && !scope_params.contains(small)
+    {
+        scope_params.push(small.clone());
     }
     let scope = Scope {
         params: &scope_params,

@@ -269,13 +269,13 @@ impl Scope<'_> {
                     ));
                 };
                 let base = self.scalar(&args[0], "the argument of sqrt")?;
-                if let Some(c) = base.as_constant() {
-                    if c < num_traits::Zero::zero() {
-                        return Err(Error::at(
-                            args[0].loc,
-                            "the square root of a negative number",
-                        ));
-                    }
+                if let Some(c) = base.as_constant()
+                    && c < num_traits::Zero::zero()
+                {
+                    return Err(Error::at(
+                        args[0].loc,
+                        "the square root of a negative number",
+                    ));
                 }
                 let mut list = roots.borrow_mut();
                 if crate::sample::negative_everywhere(&base, &list, self.params) {

@@ -26,7 +26,7 @@ const CHUNK_ROWS: usize = 4096;
 pub fn table<B: ContactBody + Sync>(body: &B, states: &[f64]) -> Result<Vec<f64>, String> {
     let width = B::STATE.len();
     let outputs = B::OUTPUTS.len();
-    if width == 0 || states.len() % width != 0 {
+    if width == 0 || !states.len().is_multiple_of(width) {
         return Err(format!(
             "a state has {width} coordinates ({}); got {} numbers",
             B::STATE.join(", "),

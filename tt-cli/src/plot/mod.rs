@@ -100,13 +100,12 @@ impl<'a> RunPlot<'a> {
             .iter()
             .flat_map(|(_, source)| self.simulation.plot_samples.iter().map(|s| source.value(s)))
             .collect();
-        if panel.angle {
-            if let Some((low, high)) =
+        if panel.angle
+            && let Some((low, high)) =
                 ticks::extent(values.iter().copied()).filter(|(low, high)| high > low)
-            {
-                let pad = 0.05 * (high - low).max(1e-3);
-                return angle(low - pad, high + pad, 6, &panel.symbol, self.degrees);
-            }
+        {
+            let pad = 0.05 * (high - low).max(1e-3);
+            return angle(low - pad, high + pad, 6, &panel.symbol, self.degrees);
         }
         let mut axis = data_axis(
             &values,

@@ -99,12 +99,11 @@ impl<'a> Sink<'a> {
     }
 
     fn take(&mut self, sample: &Sample) {
-        if let Some(data) = &mut self.data {
-            if self.data_error.is_none() {
-                if let Err(e) = data.row(sample) {
-                    self.data_error = Some(e);
-                }
-            }
+        if let Some(data) = &mut self.data
+            && self.data_error.is_none()
+            && let Err(e) = data.row(sample)
+        {
+            self.data_error = Some(e);
         }
         if self.plotted && self.seen == self.next_kept {
             self.plot.push(sample.clone());

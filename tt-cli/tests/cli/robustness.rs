@@ -245,10 +245,10 @@ fn mutated_line(mut request: Value, m: &Mutation) -> String {
     };
     match m {
         Mutation::Remove(s, i) => {
-            if let Some(map) = section(&mut request, *s) {
-                if let Some(k) = map.keys().nth(i % map.len().max(1)).cloned() {
-                    map.remove(&k);
-                }
+            if let Some(map) = section(&mut request, *s)
+                && let Some(k) = map.keys().nth(i % map.len().max(1)).cloned()
+            {
+                map.remove(&k);
             }
         }
         Mutation::Add(s, k, v) => {
@@ -258,12 +258,12 @@ fn mutated_line(mut request: Value, m: &Mutation) -> String {
         }
         Mutation::Replace(..) | Mutation::RawNumber(..) => {}
     }
-    if let Some((s, i, value)) = replacement {
-        if let Some(map) = section(&mut request, s) {
-            let n = map.len().max(1);
-            if let Some(slot) = map.values_mut().nth(i % n) {
-                *slot = value;
-            }
+    if let Some((s, i, value)) = replacement
+        && let Some(map) = section(&mut request, s)
+    {
+        let n = map.len().max(1);
+        if let Some(slot) = map.values_mut().nth(i % n) {
+            *slot = value;
         }
     }
     let text = serde_json::to_string(&request).expect("a Value serialises");

@@ -66,10 +66,10 @@ fn clearing(polys: &[&Poly]) -> Poly {
 fn quotient(f: &Factorer, num: &Poly, den: &Poly) -> Tree {
     let clear = clearing(&[num, den]);
     let (num, den) = (&(num * &clear), &(den * &clear));
-    if den.as_term().is_some_and(|(m, _)| parametric(m)) {
-        if let Some(r) = den.parameter_reciprocal() {
-            return f.tree(&(num * &r));
-        }
+    if den.as_term().is_some_and(|(m, _)| parametric(m))
+        && let Some(r) = den.parameter_reciprocal()
+    {
+        return f.tree(&(num * &r));
     }
     let (_, mn) = content(num);
     let (cd, md) = content(den);
@@ -92,10 +92,10 @@ fn quotient(f: &Factorer, num: &Poly, den: &Poly) -> Tree {
         num = -&num;
         den = -&den;
     }
-    if let Some(c) = den.as_constant() {
-        if !c.is_zero() {
-            return f.tree(&num.scale(&c.recip()));
-        }
+    if let Some(c) = den.as_constant()
+        && !c.is_zero()
+    {
+        return f.tree(&num.scale(&c.recip()));
     }
     Tree::quotient(f.tree(&num), f.tree(&den))
 }
@@ -311,10 +311,12 @@ impl Equations {
                 return None;
             }
             // a component that is one variable (F_z = g_n) is that variable
-            if let Some((m, c)) = p.as_term() {
-                if *c == crate::poly::int(1) && m.factors().len() == 1 && m.factors()[0].1 == 1 {
-                    return Some(f.tree(p));
-                }
+            if let Some((m, c)) = p.as_term()
+                && *c == crate::poly::int(1)
+                && m.factors().len() == 1
+                && m.factors()[0].1 == 1
+            {
+                return Some(f.tree(p));
             }
             let symbol = named(name, latex);
             unknowns.push(Line {
@@ -387,10 +389,10 @@ impl Equations {
         let mut needed = vec![false; aux.len()];
         let mark = |p: &Poly, needed: &mut Vec<bool>| {
             for v in p.vars() {
-                if let Var::Aux(k) = v {
-                    if let Some(slot) = needed.get_mut(usize::from(k)) {
-                        *slot = true;
-                    }
+                if let Var::Aux(k) = v
+                    && let Some(slot) = needed.get_mut(usize::from(k))
+                {
+                    *slot = true;
                 }
             }
         };

@@ -124,11 +124,11 @@ impl Tree {
             }
         }
         // a positive term first: `b - a`, not `-a + b`
-        if matches!(terms.first(), Some(Tree::Neg(_))) {
-            if let Some(i) = terms.iter().position(|t| !matches!(t, Tree::Neg(_))) {
-                let t = terms.remove(i);
-                terms.insert(0, t);
-            }
+        if matches!(terms.first(), Some(Tree::Neg(_)))
+            && let Some(i) = terms.iter().position(|t| !matches!(t, Tree::Neg(_)))
+        {
+            let t = terms.remove(i);
+            terms.insert(0, t);
         }
         match terms.len() {
             0 => Tree::Number(crate::poly::int(0)),
