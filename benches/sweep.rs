@@ -5,36 +5,29 @@
 //! `tt sweep` makes it). Run with `cargo bench -p tt-benches --bench sweep`; the
 //! speed-up is the ratio of the two lines of the same run.
 
-use clap::Parser;
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
-use tt::cli::{Cli, Command};
-use tt::sweep::body::SweepBody;
-use tt::sweep::plan::Plan;
-use tt::sweep::runner::run_all;
-
-const GRID: [&str; 11] = [
-    "tt",
-    "sweep",
-    "--grid",
-    "alpha=0.05:0.6:10",
-    "--grid",
-    "gamma=0.7:1.4:10",
-    "--rtol",
-    "1e-8",
-    "--t-end",
-    "12",
-    "--output",
-];
+use tt_app::requests::{Integration, SweepRequest};
+use tt_app::sweep::body::SweepBody;
+use tt_app::sweep::grid::parse_grid;
+use tt_app::sweep::plan::Plan;
+use tt_app::sweep::runner::run_all;
 
 fn plan() -> Plan {
-    let mut words = GRID.to_vec();
-    words.push("unused.csv");
-    let cli = Cli::try_parse_from(words).expect("the benchmark's command line parses");
-    let Command::Sweep(command) = cli.command else {
-        panic!("the benchmark's command line is a sweep");
+    let request = SweepRequest {
+        grids: vec![
+            parse_grid("alpha=0.05:0.6:10").expect("a grid"),
+            parse_grid("gamma=0.7:1.4:10").expect("a grid"),
+        ],
+        integration: Integration {
+            rtol: 1e-8,
+            t_end: 12.0,
+            ..Integration::default()
+        },
+        output: "unused.csv".into(),
+        ..SweepRequest::default()
     };
-    let body = SweepBody::load(&command.run).expect("a built-in body");
-    Plan::new(&command.run, body).expect("the benchmark's sweep is valid")
+    let body = SweepBody::load(&request).expect("a built-in body");
+    Plan::new(&request, body).expect("the benchmark's sweep is valid")
 }
 
 fn sweep(c: &mut Criterion) {
@@ -46,7 +39,8 @@ fn sweep(c: &mut Criterion) {
             b.iter(|| {
                 let mut inverted = 0usize;
                 run_all(&plan, threads, |_, record| {
-                    inverted += usize::from(record.class == tt::sweep::classify::Class::Inverted);
+                    inverted +=
+                        usize::from(record.class == tt_app::sweep::classify::Class::Inverted);
                     black_box(record);
                     Ok::<(), ()>(())
                 })

@@ -1,13 +1,17 @@
 //! The command line: `tt <SUBCOMMAND> ...`, parsed with clap's derive API.
 //!
 //! Each subcommand is a variant of [`Command`] with its own arguments struct,
-//! and an arm in [`crate::run`].
+//! and an arm in [`crate::run`], which turns it into a request of tt-app
+//! ([`crate::requests`]). The values are checked by tt-app's
+//! [`tt_app::inputs`] (re-exported here: [`parse_key_value`],
+//! [`parse_positive`]), as the Python package checks them.
 
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::bodies::BodyName;
+use crate::body_arg::BodyArg;
+pub use tt_app::inputs::{parse_key_value, parse_positive};
 
 /// Rigid bodies touching a plane: evaluate and integrate their derived equations of motion.
 #[derive(Debug, Parser)]
@@ -122,7 +126,7 @@ pub enum Command {
     /// the parts. A run that fails is classified invalid, with its reason.
     /// Exits with 0 when written, 2 for a bad argument or a body file that
     /// cannot be used, 1 if a file cannot be written.
-    Sweep(crate::sweep::args::SweepCommand),
+    Sweep(crate::sweep_args::SweepCommand),
 }
 
 /// The arguments of `tt describe`.
@@ -130,7 +134,7 @@ pub enum Command {
 pub struct DescribeArgs {
     /// The body.
     #[arg(long, value_enum, required_unless_present = "body_file")]
-    pub body: Option<BodyName>,
+    pub body: Option<BodyArg>,
     /// A body described in a file instead (docs/body-files.md).
     #[arg(long, value_name = "PATH", conflicts_with = "body")]
     pub body_file: Option<PathBuf>,
@@ -141,7 +145,7 @@ pub struct DescribeArgs {
 pub struct EquationsArgs {
     /// The body.
     #[arg(long, value_enum, required_unless_present = "body_file")]
-    pub body: Option<BodyName>,
+    pub body: Option<BodyArg>,
     /// A body described in a file instead (docs/body-files.md).
     #[arg(long, value_name = "PATH", conflicts_with = "body")]
     pub body_file: Option<PathBuf>,
@@ -212,15 +216,6 @@ pub enum MethodName {
     Radau5,
 }
 
-impl From<MethodName> for tt_model::simulate::Method {
-    fn from(method: MethodName) -> Self {
-        match method {
-            MethodName::Dop853 => tt_model::simulate::Method::Dop853,
-            MethodName::Radau5 => tt_model::simulate::Method::Radau5,
-        }
-    }
-}
-
 /// Which form of the equations to integrate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum FormName {
@@ -237,7 +232,7 @@ pub enum FormName {
 pub struct SimulateArgs {
     /// The body.
     #[arg(long, value_enum, default_value = "tippe-top")]
-    pub body: BodyName,
+    pub body: BodyArg,
     /// A body described in a file instead of --body (docs/body-files.md): derived
     /// when the command starts, its defaults those of the file's parameters.
     #[arg(long, value_name = "PATH", conflicts_with = "body")]
@@ -274,13 +269,6 @@ pub struct SimulateArgs {
     pub ignore_monitors: bool,
 }
 
-impl SimulateArgs {
-    /// The integration options these arguments give.
-    pub fn options(&self) -> tt_model::simulate::Options {
-        self.integration.options()
-    }
-}
-
 /// How a run is integrated: the options `tt simulate` and `tt sweep` share
 /// (flattened into both, with the same names and defaults; `tt sweep` words
 /// the help of `--dt` and `--max-steps` for its runs).
@@ -311,82 +299,12 @@ pub struct IntegrationArgs {
     pub max_steps: usize,
 }
 
-impl IntegrationArgs {
-    /// The integration options these arguments give.
-    ///
-    /// ```
-    /// use clap::Parser;
-    /// use tt::cli::{Cli, Command};
-    /// let cli = Cli::try_parse_from(["tt", "simulate", "--rtol", "1e-8"]).unwrap();
-    /// let Command::Simulate(args) = cli.command else { unreachable!() };
-    /// let options = args.integration.options();
-    /// assert_eq!((options.t_end, options.rtol, options.max_steps), (12.0, 1e-8, 10_000_000));
-    /// ```
-    pub fn options(&self) -> tt_model::simulate::Options {
-        tt_model::simulate::Options {
-            t_end: self.t_end,
-            rtol: self.rtol,
-            atol: self.atol,
-            dt: self.dt,
-            method: self.method.into(),
-            max_steps: self.max_steps,
-        }
-    }
-}
-
-/// Parses `KEY=VALUE` with a finite number as the value: the parser of
-/// `--param` and `--init`. The key is trimmed and may not be empty; every bad
-/// input gives a message (clap adds the flag and exits with status 2).
-///
-/// ```
-/// use tt::cli::parse_key_value;
-/// assert_eq!(parse_key_value(" mu = 0.5"), Ok(("mu".to_string(), 0.5)));
-/// assert!(parse_key_value("mu=inf").unwrap_err().contains("not finite"));
-/// assert!(parse_key_value("=1").is_err());
-/// ```
-pub fn parse_key_value(text: &str) -> Result<(String, f64), String> {
-    let (key, value) = text
-        .split_once('=')
-        .ok_or_else(|| format!("expected KEY=VALUE, got {text:?}"))?;
-    let key = key.trim();
-    if key.is_empty() {
-        return Err(format!("expected KEY=VALUE, got {text:?} (no key)"));
-    }
-    let number: f64 = value
-        .trim()
-        .parse()
-        .map_err(|_| format!("the value of {key} is not a number (got {value:?})"))?;
-    if !number.is_finite() {
-        return Err(format!("the value of {key} is not finite (got {value:?})"));
-    }
-    Ok((key.to_string(), number))
-}
-
-/// Parses a finite number > 0 (`--t-end`, `--rtol`, `--atol`, `--dt`, ...).
-///
-/// ```
-/// use tt::cli::parse_positive;
-/// assert_eq!(parse_positive("12"), Ok(12.0));
-/// assert!(parse_positive("0").is_err() && parse_positive("NaN").is_err());
-/// ```
-pub fn parse_positive(text: &str) -> Result<f64, String> {
-    let number: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("not a number: {text:?}"))?;
-    if number.is_finite() && number > 0.0 {
-        Ok(number)
-    } else {
-        Err(format!("must be a finite number > 0, got {text:?}"))
-    }
-}
-
 /// The arguments of `tt eval`.
 #[derive(Debug, Clone, Args)]
 pub struct EvalArgs {
     /// The body of lines that do not name one with a "body" key.
     #[arg(long, value_enum)]
-    pub body: Option<BodyName>,
+    pub body: Option<BodyArg>,
     /// A body described in a file instead (docs/body-files.md): the lines'
     /// "body" may only name it, by the file's stem.
     #[arg(long, value_name = "PATH", conflicts_with = "body")]
@@ -409,7 +327,10 @@ mod tests {
         let Command::Eval(args) = cli.command else {
             panic!("not eval")
         };
-        assert_eq!(args.body, Some(BodyName::GlidingHst));
+        assert_eq!(
+            args.body,
+            Some(BodyArg(tt_app::registry::BodyName::GlidingHst))
+        );
         let cli = Cli::try_parse_from(["tt", "eval"]).unwrap();
         let Command::Eval(args) = cli.command else {
             panic!("not eval")
@@ -430,7 +351,7 @@ mod tests {
         let Command::Simulate(args) = cli.command else {
             panic!("not simulate")
         };
-        assert_eq!(args.body, BodyName::TippeTop);
+        assert_eq!(args.body, BodyArg(tt_app::registry::BodyName::TippeTop));
         assert_eq!(
             (
                 args.integration.t_end,

@@ -1,79 +1,58 @@
-//! The `tt` command's logic: the command line ([`cli`]), the line-by-line
-//! evaluator ([`eval`], generic over [`tt_model::ContactBody`]), the
-//! integration command ([`simulate`], with its [`output`] files and [`plot`]),
-//! sweeps over parameters and initial values ([`sweep`]), the paper's figures of the tippe top's analysis ([`surface`], [`potential`],
-//! sharing [`figures`]), the built-in bodies' names ([`bodies`]) and what is known of each ([`registry`], with the one dispatch to their types) and bodies described in files ([`body_file`]) and their descriptions ([`describe`]) and derived equations ([`equations`]), the check of
-//! `tt eval`'s answer format ([`transcript`]) and the files written whole or
-//! not at all ([`atomic_file`]). The binary only parses the
-//! arguments and calls [`run`].
+//! The `tt` command: its command line ([`cli`], clap's derive API, with the
+//! arguments of `tt sweep` in [`sweep_args`] and the value enum of `--body`
+//! in [`body_arg`]), turned into tt-app's requests ([`requests`]) and run by
+//! [`run`], which prints what they give and maps it to the exit status
+//! ([`report`]). Everything else, from the bodies to the figures, is the
+//! application crate tt-app ([`tt_app`]), which the Python package shares.
+//! The binary only parses the arguments and calls [`run`].
 
-pub mod atomic_file;
-pub mod bodies;
-pub mod body_file;
+pub mod body_arg;
 pub mod cli;
-pub mod describe;
-pub mod equations;
-pub mod eval;
-pub mod figures;
-pub mod output;
-pub mod plot;
-pub mod potential;
-pub mod registry;
-pub mod simulate;
-pub mod simulation;
-pub mod surface;
-pub mod sweep;
-pub mod transcript;
+pub mod report;
+pub mod requests;
+pub mod sweep_args;
 
 use std::io::{self, Write};
 use std::process::ExitCode;
 
+use tt_app::equations::EquationsError;
+use tt_app::eval::{EvalError, Flush, eval_request};
+use tt_app::figures::{potential, surface};
+
 use cli::{Cli, Command, EvalArgs};
+use report::{print, refuse};
 
 /// Runs the parsed command line and gives the process exit status.
 pub fn run(cli: Cli) -> ExitCode {
     match cli.command {
         Command::Eval(args) => run_eval(&args),
-        Command::Bodies => print(&describe::bodies()),
-        Command::Describe(args) => match (&args.body_file, args.body) {
-            (Some(path), _) => match body_file::load(path) {
-                Ok(file) => print(&body_file::describe(&file, path).unwrap_or_default()),
-                Err(diagnostic) => body_file::refuse(&diagnostic),
+        Command::Bodies => print(&tt_app::describe::bodies()),
+        Command::Describe(args) => match args.request() {
+            Some(request) => match tt_app::describe::describe_request(&request) {
+                Ok(text) => print(&text),
+                Err(diagnostic) => refuse(&diagnostic),
             },
-            (None, Some(body)) => print(&describe::describe(body)),
-            (None, None) => ExitCode::from(2),
+            None => ExitCode::from(2),
         },
-        Command::Equations(args) if args.body_file.is_some() => {
-            let path = args
-                .body_file
-                .as_deref()
-                .unwrap_or(std::path::Path::new(""));
-            match body_file::load(path) {
-                Ok(file) => match body_file::equations(&file, &args) {
-                    Ok(text) => print(&text),
-                    Err(message) => {
-                        let _ = writeln!(io::stderr(), "tt equations: {message}");
-                        ExitCode::from(2)
-                    }
-                },
-                Err(diagnostic) => body_file::refuse(&diagnostic),
-            }
-        }
-        Command::Equations(args) => match equations::equations(&args) {
-            Ok(text) => print(text),
-            Err(message) => {
-                let _ = writeln!(io::stderr(), "tt equations: {message}");
-                ExitCode::from(2)
-            }
+        Command::Equations(args) => match args.request() {
+            Some(request) => match tt_app::equations::equations(&request) {
+                Ok(text) => print(&text),
+                Err(EquationsError::BodyFile(diagnostic)) => refuse(&diagnostic),
+                Err(EquationsError::Usage(message)) => {
+                    let _ = writeln!(io::stderr(), "tt equations: {message}");
+                    ExitCode::from(2)
+                }
+            },
+            None => ExitCode::from(2),
         },
-        Command::Simulate(args) => simulate::run_simulate(&args),
+        Command::Simulate(args) => report::simulate(&args.request()),
         Command::Surface(args) => {
-            figures::run_figure("surface", || surface::surface_command(&args))
+            report::figure("surface", || surface::surface_command(&args.request()))
         }
-        Command::Potential(args) => {
-            figures::run_figure("potential", || potential::potential_command(&args))
-        }
-        Command::Sweep(command) => sweep::run_sweep_command(&command),
+        Command::Potential(args) => report::figure("potential", || {
+            potential::potential_command(&args.request())
+        }),
+        Command::Sweep(command) => report::sweep(&command),
     }
 }
 
@@ -82,30 +61,13 @@ pub fn run(cli: Cli) -> ExitCode {
 fn run_eval(args: &EvalArgs) -> ExitCode {
     let input = io::stdin().lock();
     let output = io::stdout().lock();
-    let result = match &args.body_file {
-        Some(path) => match body_file::load(path) {
-            Ok(file) => eval::eval_stream_with(
-                Some(body_file::FileBody::new(file)),
-                input,
-                output,
-                eval::Flush::for_stdout(),
-            ),
-            Err(diagnostic) => return body_file::refuse(&diagnostic),
-        },
-        None => eval::eval_stream_with(args.body, input, output, eval::Flush::for_stdout()),
-    };
-    match result {
+    match eval_request(&args.request(), input, output, Flush::for_stdout()) {
         Ok(summary) => ExitCode::from(summary.exit_code()),
-        Err(error) => {
+        Err(EvalError::BodyFile(diagnostic)) => refuse(&diagnostic),
+        Err(EvalError::Io(error)) => {
             // Not eprintln!, which panics if stderr is gone.
             let _ = writeln!(io::stderr(), "tt eval: {error}");
             ExitCode::from(1)
         }
     }
-}
-
-/// Prints `text` on stdout (a closed stdout is not an error): exit status 0.
-fn print(text: &str) -> ExitCode {
-    let _ = io::stdout().lock().write_all(text.as_bytes());
-    ExitCode::SUCCESS
 }

@@ -4,26 +4,21 @@
 
 use std::time::Instant;
 
-use clap::Parser;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
-use tt::cli::{Cli, Command};
-use tt::simulate::simulate_to_columns;
+use tt_app::requests::SimulateRequest;
+use tt_app::simulate::simulate_to_columns;
 
 /// The wall time (s) of each of `repeats` default runs (`tt simulate` without
 /// arguments), the samples kept as columns as `tt.simulate()` keeps them.
 #[pyfunction]
 pub(crate) fn time_default_run(py: Python<'_>, repeats: usize) -> PyResult<Vec<f64>> {
-    let cli = Cli::try_parse_from(["tt", "simulate"])
-        .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
-    let Command::Simulate(args) = cli.command else {
-        return Err(PyRuntimeError::new_err("not a simulation"));
-    };
+    let request = SimulateRequest::default();
     py.detach(|| {
         (0..repeats)
             .map(|_| {
                 let start = Instant::now();
-                let ran = simulate_to_columns(&args, None, &|| false);
+                let ran = simulate_to_columns(&request, &|| false);
                 let seconds = start.elapsed().as_secs_f64();
                 ran.map(|_| seconds)
                     .map_err(|e| PyRuntimeError::new_err(e.to_string()))

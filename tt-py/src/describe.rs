@@ -3,7 +3,10 @@
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use tt::describe::body_info;
+use std::sync::Arc;
+
+use tt_app::describe::body_info;
+use tt_app::loaded_file::LoadedFile;
 
 use crate::BodyFileError;
 use crate::inputs;
@@ -11,7 +14,7 @@ use crate::inputs;
 /// The names of the built-in bodies (the registry's, in its order).
 #[pyfunction]
 pub(crate) fn bodies() -> Vec<&'static str> {
-    tt::registry::names().to_vec()
+    tt_app::registry::names().to_vec()
 }
 
 /// What `tt describe --body NAME` shows, as a dict.
@@ -47,7 +50,7 @@ pub(crate) fn describe<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, 
 pub(crate) struct Description {
     /// The file as the engine read and derived it, with the body of its
     /// first run (the next runs take its machine code with their parameters).
-    pub(crate) file: tt::simulate::LoadedFile,
+    pub(crate) file: Arc<LoadedFile>,
 }
 
 #[pymethods]
@@ -57,7 +60,7 @@ impl Description {
     #[new]
     fn new(text: &str, name: &str) -> PyResult<Self> {
         Ok(Description {
-            file: tt::simulate::LoadedFile::new(parse(text, name)?),
+            file: Arc::new(LoadedFile::new(parse(text, name)?)),
         })
     }
 

@@ -1,8 +1,9 @@
 //! `tt._native`: the extension module of the Python package `tt`. The
 //! package's Python layer (python/tt/__init__.py) checks the arguments' types
 //! and wraps what these functions give in its `Run`; everything that
-//! computes is the `tt` command's own code ([`tt`]), so the package and the
-//! command give the same numbers and the same messages.
+//! computes is the application the `tt` command runs ([`tt_app`]): the
+//! functions here fill its requests directly (no command line), so the
+//! package and the command give the same numbers and the same messages.
 
 mod bench;
 mod describe;

@@ -7,9 +7,8 @@ use std::time::{Duration, Instant};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::{PyOSError, PyValueError};
 use pyo3::prelude::*;
-use tt::bodies::BodyName;
-use tt::cli::{IntegrationArgs, SimulateArgs};
-use tt::simulate::{SimulateError, exit_code, simulate_to_columns};
+use tt_app::requests::{BodyRef, SimulateRequest};
+use tt_app::simulate::{SimulateError, exit_code, simulate_to_columns};
 
 use crate::describe::Description;
 use crate::{BodyFileError, inputs};
@@ -42,31 +41,17 @@ pub(crate) fn simulate<'py>(
     form: Option<&str>,
     max_steps: usize,
 ) -> PyResult<Ran<'py>> {
-    let file = description.as_ref().map(|d| &d.get().file);
-    let body = match (body, file) {
-        (_, Some(_)) => BodyName::TippeTop,
-        (Some(name), None) => inputs::body(name)?,
+    let body = match (body, description) {
+        (_, Some(description)) => BodyRef::Loaded(description.get().file.clone()),
+        (Some(name), None) => BodyRef::Builtin(inputs::body(name)?),
         (None, None) => return Err(PyValueError::new_err("no body given")),
     };
-    let args = SimulateArgs {
+    let request = SimulateRequest {
         body,
-        body_file: None,
         params: inputs::named(params, "params")?,
         init: inputs::named(init, "init")?,
-        integration: IntegrationArgs {
-            t_end: inputs::positive(t_end, "t_end")?,
-            rtol: inputs::positive(rtol, "rtol")?,
-            atol: inputs::positive(atol, "atol")?,
-            dt: inputs::positive(dt, "dt")?,
-            method: inputs::method(method)?,
-            form: inputs::form(form)?,
-            max_steps,
-        },
-        output: None,
-        plot: None,
-        panels: None,
-        degrees: false,
-        ignore_monitors: false,
+        integration: inputs::integration(t_end, dt, rtol, atol, method, form, max_steps)?,
+        ..SimulateRequest::default()
     };
     let (ran, pending) = py.detach(|| {
         let pending: RefCell<Option<PyErr>> = RefCell::new(None);
@@ -85,7 +70,7 @@ pub(crate) fn simulate<'py>(
                 }
             }
         };
-        let ran = simulate_to_columns(&args, file, &interrupted);
+        let ran = simulate_to_columns(&request, &interrupted);
         (ran, pending.into_inner())
     });
     if let Some(error) = pending {
@@ -106,8 +91,8 @@ pub(crate) fn simulate<'py>(
     }
     Ok((
         arrays,
-        tt::output::json::run_document(&simulation),
-        tt::output::summary(&simulation),
+        tt_app::output::json::run_document(&simulation),
+        tt_app::output::summary(&simulation),
         exit_code(&simulation, false),
     ))
 }

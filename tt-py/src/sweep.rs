@@ -1,40 +1,91 @@
 //! `tt.sweep(...)`: the command's `tt sweep` with its rows kept in memory,
 //! run on every core with the GIL released.
 
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use clap::Parser;
 use numpy::PyArray1;
 use pyo3::exceptions::{PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use tt::cli::{Cli, Command};
-use tt::sweep::SweepError;
-use tt::sweep::table::sweep_table;
+use tt_app::requests::{BodyRef, SweepRequest};
+use tt_app::sweep::SweepError;
+use tt_app::sweep::grid::{parse_grid, parse_list, parse_range};
+use tt_app::sweep::table::sweep_table;
 
-use crate::BodyFileError;
+use crate::{BodyFileError, inputs};
 
 /// How often the main thread looks for a pending KeyboardInterrupt.
 const SIGNAL_CHECK: Duration = Duration::from_millis(100);
 
-/// Runs the sweep of the command line `words` (`tt sweep ...`, built by the
-/// Python layer from its keyword arguments): a dict of the CSV's columns
-/// (NumPy arrays; `class`, `stop` and `reason` as lists of str) and the
-/// number of threads.
+/// Each of `specs` (`KEY=...`, as the command's flag takes it) read by
+/// `parse`, the message prefixed with `what`.
+fn axes<T>(
+    specs: Vec<String>,
+    what: &str,
+    parse: fn(&str) -> Result<T, String>,
+) -> PyResult<Vec<T>> {
+    specs
+        .iter()
+        .map(|spec| parse(spec).map_err(|e| PyValueError::new_err(format!("{what}: {e}"))))
+        .collect()
+}
+
+/// Runs the sweep of a built-in body (`body`) or a body file (`body_file`,
+/// the description written by the Python layer) over the axes `grids`
+/// (`KEY=START:END:COUNT`), `lists` (`KEY=V1,V2,...`) or the Latin
+/// hypercube of `lhs` points over `ranges` (`KEY=LOW:HIGH`), the arguments
+/// of `tt.sweep`, already checked for their types: a dict of the CSV's
+/// columns (NumPy arrays; `class`, `stop` and `reason` as lists of str), the
+/// swept keys and the number of threads.
 #[pyfunction]
+#[pyo3(signature = (body, body_file, grids, lists, ranges, lhs, seed, params, init, t_end, dt, rtol, atol, method, form, max_steps, threads))]
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn sweep<'py>(
     py: Python<'py>,
-    words: Vec<String>,
+    body: Option<&str>,
+    body_file: Option<PathBuf>,
+    grids: Vec<String>,
+    lists: Vec<String>,
+    ranges: Vec<String>,
+    lhs: Option<u64>,
+    seed: u64,
+    params: Vec<(String, f64)>,
+    init: Vec<(String, f64)>,
+    t_end: f64,
+    dt: f64,
+    rtol: f64,
+    atol: f64,
+    method: &str,
+    form: Option<&str>,
+    max_steps: usize,
+    threads: Option<u64>,
 ) -> PyResult<(Bound<'py, PyDict>, Vec<String>, usize)> {
-    let cli = Cli::try_parse_from(&words).map_err(|e| {
-        let text = e.render().to_string();
-        let first = text.lines().next().unwrap_or_default();
-        PyValueError::new_err(first.trim_start_matches("error: ").to_string())
-    })?;
-    let Command::Sweep(command) = cli.command else {
-        return Err(PyValueError::new_err("not a sweep"));
+    let body = match (body, body_file) {
+        (_, Some(path)) => BodyRef::File(path),
+        (Some(name), None) => BodyRef::Builtin(inputs::body(name)?),
+        (None, None) => return Err(PyValueError::new_err("no body given")),
     };
-    let args = command.run;
+    let threads = threads
+        .map(|n| {
+            u16::try_from(n).map_err(|_| {
+                PyValueError::new_err(format!("threads must be at most {}, got {n}", u16::MAX))
+            })
+        })
+        .transpose()?;
+    let args = SweepRequest {
+        body,
+        grids: axes(grids, "grid", parse_grid)?,
+        lists: axes(lists, "lists", parse_list)?,
+        lhs,
+        ranges: axes(ranges, "ranges", parse_range)?,
+        seed,
+        params: inputs::named(params, "params")?,
+        init: inputs::named(init, "init")?,
+        integration: inputs::integration(t_end, dt, rtol, atol, method, form, max_steps)?,
+        threads,
+        ..SweepRequest::default()
+    };
     let table = py.detach(|| {
         let main = std::thread::current().name() == Some("main");
         let mut last = Instant::now();
@@ -63,7 +114,7 @@ pub(crate) fn sweep<'py>(
     }
     let classes: Vec<&str> = table.rows.iter().map(|(_, _, r)| r.class.name()).collect();
     out.set_item("class", classes)?;
-    let number = |f: &dyn Fn(&tt::sweep::classify::Record) -> Option<f64>| {
+    let number = |f: &dyn Fn(&tt_app::sweep::classify::Record) -> Option<f64>| {
         let values: Vec<f64> = table
             .rows
             .iter()

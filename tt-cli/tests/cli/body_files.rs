@@ -17,7 +17,7 @@ use crate::support;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use support::{stderr, stdout, temp_path, tt};
-use tt::bodies::BodyName;
+use tt_app::registry::BodyName;
 use tt_description::file::BodyFile;
 use tt_model::interpreted::{Evaluation, InterpretedBody};
 use tt_model::simulate::{Dynamics, EulerEquations, Options, VectorEquations, simulate};

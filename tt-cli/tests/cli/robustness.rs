@@ -9,11 +9,12 @@ use proptest::test_runner::RngSeed;
 use serde_json::{Map, Value};
 
 use clap::Parser;
-use tt::bodies::BodyName;
-use tt::cli::{Cli, Command, parse_key_value, parse_positive};
-use tt::eval::eval_stream;
-use tt::simulate::simulate_command;
-use tt::transcript::{Answer, check};
+use tt::cli::{Cli, Command};
+use tt_app::eval::eval_stream;
+use tt_app::inputs::{parse_key_value, parse_positive};
+use tt_app::registry::BodyName;
+use tt_app::simulate::simulate_command;
+use tt_app::transcript::{Answer, check};
 use tt_model::simulate::StopReason;
 use tt_model::{
     ContactBody, EccentricCylinder, EulerDisk, EulerDiskGliding, GlidingHst, RollingTippeTop,
@@ -47,7 +48,7 @@ fn outputs(body: BodyName) -> &'static [&'static str] {
 }
 
 /// Runs the evaluator on `input` and checks the answer format
-/// ([`tt::transcript::check`]), that good answers have the output names of a
+/// ([`tt_app::transcript::check`]), that good answers have the output names of a
 /// body, and that the summary agrees. Returns the answers, with their line numbers.
 fn evaluate(
     input: &[u8],
@@ -468,7 +469,7 @@ proptest! {
         let Command::Simulate(simulate) = cli.command else {
             return Err(TestCaseError::fail("not the simulate command"));
         };
-        match simulate_command(&simulate) {
+        match simulate_command(&simulate.request()) {
             Ok(simulation) => {
                 let undefined_at_end = matches!(simulation.outcome.stop, StopReason::InvalidModel { .. });
                 for (i, sample) in simulation.plot_samples.iter().enumerate() {

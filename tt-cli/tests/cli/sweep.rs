@@ -283,7 +283,7 @@ fn an_output_that_cannot_be_written_exits_with_1() {
 /// Writes the body file of the built-in `body` (from the compiled body's own
 /// description, with `tt simulate`'s defaults, as tests/body_files.rs does)
 /// to `path`.
-fn write_body_file<B: tt_model::ContactBody>(body: tt::bodies::BodyName, path: &Path) {
+fn write_body_file<B: tt_model::ContactBody>(body: tt_app::registry::BodyName, path: &Path) {
     let description =
         tt_symbolic::Description::parse(B::description()).expect("the description reads");
     let defaults = body.default_parameters();
@@ -296,7 +296,7 @@ fn write_body_file<B: tt_model::ContactBody>(body: tt::bodies::BodyName, path: &
 /// The tippe top's body file, written for the test `test`.
 fn tippe_top_file(test: &str) -> String {
     let path = temp_path(test, "tippe-top.body");
-    write_body_file::<tt_model::TippeTop>(tt::bodies::BodyName::TippeTop, &path);
+    write_body_file::<tt_model::TippeTop>(tt_app::registry::BodyName::TippeTop, &path);
     path.to_str().unwrap().to_string()
 }
 
@@ -329,7 +329,7 @@ fn a_body_file_sweeps_to_the_rows_of_its_compiled_body() {
     }
     // the definition names the file and the hash of its content
     let bytes = std::fs::read(&file).unwrap();
-    let hash = tt::sweep::fingerprint::hex(tt::sweep::fingerprint::fnv1a(&bytes));
+    let hash = tt_app::sweep::fingerprint::hex(tt_app::sweep::fingerprint::fnv1a(&bytes));
     let first = interpreted.lines().next().unwrap();
     assert!(
         first.starts_with(&format!(
@@ -363,7 +363,7 @@ fn bad_body_files_and_keys_exit_with_2_and_say_why() {
     let no_default = no_default.to_str().unwrap();
     let cylinder = temp_path("sweep-file-bad", "cylinder.body");
     write_body_file::<tt_model::EccentricCylinder>(
-        tt::bodies::BodyName::EccentricCylinder,
+        tt_app::registry::BodyName::EccentricCylinder,
         &cylinder,
     );
     let cylinder = cylinder.to_str().unwrap();

@@ -402,44 +402,45 @@ def sweep(
     those of :func:`simulate`; ``dt`` is the interval at which the classifier
     looks at a run. Rows come in index order, as in the command's CSV.
     """
-    words = ["tt", "sweep"]
+    if not isinstance(body, (Body, str)):
+        raise TypeError(f"body must be a body's name (str) or a tt.Body, not {type(body).__name__}")
+    specs = {"--grid": [], "--list": [], "--range": []}
+    for flag, axes, size in (("--grid", grid, 3), ("--list", lists, None), ("--range", ranges, 2)):
+        for key, spec in _axes(axes, flag[2:]):
+            if size is not None and len(spec) != size:
+                shape = "(start, end, count)" if size == 3 else "(low, high)"
+                raise ValueError(f"{flag[2:]}[{key!r}] must be {shape}, got {spec!r}")
+            if flag == "--grid":
+                start, end, count = spec
+                text = f"{_text(start, key)}:{_text(end, key)}:{_count(count, f'grid[{key!r}]: the count')}"
+            else:
+                text = (":" if flag == "--range" else ",").join(_text(v, key) for v in spec)
+            specs[flag].append(f"{key}={text}")
+    if lhs is not None:
+        lhs, seed = _count(lhs, "lhs"), _count(seed, "seed", low=0)
+    else:
+        seed = 0
+    numbers = {name: _number(value, name) for name, value in
+               (("t_end", t_end), ("dt", dt), ("rtol", rtol), ("atol", atol))}
+    _require_str(method, "method")
+    max_steps = _count(max_steps, "max_steps")
+    if form is not None:
+        _require_str(form, "form")
+    if threads is not None:
+        threads = _count(threads, "threads")
     with tempfile.TemporaryDirectory() as folder:
         if isinstance(body, Body):
-            path = os.path.join(folder, f"{body.name}.body")
+            name, path = None, os.path.join(folder, f"{body.name}.body")
             with open(path, "w", encoding="utf-8") as handle:
                 handle.write(body.text)
-            words += ["--body-file", path]
-        elif isinstance(body, str):
-            words += ["--body", body]
         else:
-            raise TypeError(f"body must be a body's name (str) or a tt.Body, not {type(body).__name__}")
-        for flag, axes, size in (("--grid", grid, 3), ("--list", lists, None), ("--range", ranges, 2)):
-            for key, spec in _axes(axes, flag[2:]):
-                if size is not None and len(spec) != size:
-                    shape = "(start, end, count)" if size == 3 else "(low, high)"
-                    raise ValueError(f"{flag[2:]}[{key!r}] must be {shape}, got {spec!r}")
-                if flag == "--grid":
-                    start, end, count = spec
-                    text = f"{_text(start, key)}:{_text(end, key)}:{_count(count, f'grid[{key!r}]: the count')}"
-                else:
-                    text = (":" if flag == "--range" else ",").join(_text(v, key) for v in spec)
-                words += [flag, f"{key}={text}"]
-        if lhs is not None:
-            words += ["--lhs", str(_count(lhs, "lhs")), "--seed", str(_count(seed, "seed", low=0))]
-        for flag, values in (("--param", params), ("--init", init)):
-            for key, value in _named(values, flag[2:]):
-                words += [flag, f"{key}={value!r}"]
-        for flag, value in (("--t-end", t_end), ("--dt", dt), ("--rtol", rtol), ("--atol", atol)):
-            words += [flag, repr(_number(value, flag[2:].replace("-", "_")))]
-        _require_str(method, "method")
-        words += ["--method", method, "--max-steps", str(_count(max_steps, "max_steps"))]
-        if form is not None:
-            _require_str(form, "form")
-            words += ["--form", form]
-        if threads is not None:
-            words += ["--threads", str(_count(threads, "threads"))]
-        words += ["--output", os.path.join(folder, "unused.csv")]
-        columns, keys, used = _native.sweep(words)
+            name, path = body, None
+        columns, keys, used = _native.sweep(
+            name, path, specs["--grid"], specs["--list"], specs["--range"], lhs, seed,
+            _named(params, "params"), _named(init, "init"),
+            numbers["t_end"], numbers["dt"], numbers["rtol"], numbers["atol"],
+            method, form, max_steps, threads,
+        )
     return Sweep(columns, keys, used)
 
 

@@ -41,4 +41,22 @@ def time_default_run(repeats: int) -> List[float]:
     """The wall time (s) of each of `repeats` default runs made inside the
     extension, with no Python object: the baseline of the binding's overhead."""
     ...
-def sweep(words: List[str]) -> Tuple[Dict[str, Any], List[str], int]: ...
+def sweep(
+    body: Optional[str],
+    body_file: Optional[str],
+    grids: List[str],
+    lists: List[str],
+    ranges: List[str],
+    lhs: Optional[int],
+    seed: int,
+    params: List[Tuple[str, float]],
+    init: List[Tuple[str, float]],
+    t_end: float,
+    dt: float,
+    rtol: float,
+    atol: float,
+    method: str,
+    form: Optional[str],
+    max_steps: int,
+    threads: Optional[int],
+) -> Tuple[Dict[str, Any], List[str], int]: ...

@@ -1,0 +1,262 @@
+//! `tt sweep merge`: joins the parts of a sharded sweep. Each part's first
+//! line holds the sweep's definition and its shard; the parts must share the
+//! definition and the header, be the parts 1 to N of N each exactly once, and
+//! hold every row of their part in order. The rows are read in turn from the
+//! parts (run `k` is in part `k mod N + 1`), so the merge streams: its memory
+//! does not grow with the number of runs (except one byte a run for --plot).
+
+use std::fs::File;
+use std::io::{self, BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
+
+use crate::requests::{MergeRequest, SweepRequest};
+use crate::sweep::body::SweepBody;
+use crate::sweep::classify::Class;
+use crate::sweep::csv::{self, MARK, index_and_class};
+use crate::sweep::plan::{Plan, definition};
+use crate::sweep::shard::Shard;
+use crate::sweep::{SweepError, class_counts, create, plot_format, slot, write_plot};
+
+/// Reads a sweep's definition line (the words after `# tt sweep `) back
+/// into its request, or says why it does not parse: the command line's
+/// parser, which the caller has (this crate has none).
+pub type DefinitionParser<'a> = &'a dyn Fn(&str) -> Result<SweepRequest, String>;
+
+/// A part being read.
+struct Part {
+    path: PathBuf,
+    shard: Shard,
+    lines: io::Lines<BufReader<File>>,
+}
+
+/// An I/O error reading `path`.
+fn read_error(path: &Path) -> impl Fn(io::Error) -> SweepError + '_ {
+    move |e| SweepError::Io(format!("{}: cannot be read: {e}", path.display()))
+}
+
+/// A part that is not a sweep's, and why.
+fn not_a_part(path: &Path, why: &str) -> SweepError {
+    SweepError::Usage(format!("{}: not a part of a sweep ({why})", path.display()))
+}
+
+/// Opens a part and reads its definition (the arguments of the whole
+/// sweep) and header.
+fn open_part(
+    path: &Path,
+    parse: DefinitionParser<'_>,
+) -> Result<(SweepRequest, String, Part), SweepError> {
+    let file = File::open(path).map_err(read_error(path))?;
+    let mut lines = BufReader::new(file).lines();
+    let not_a_part = |why: &str| not_a_part(path, why);
+    let first = lines
+        .next()
+        .transpose()
+        .map_err(read_error(path))?
+        .ok_or_else(|| not_a_part("empty"))?;
+    let definition = first
+        .strip_prefix(MARK)
+        .ok_or_else(|| not_a_part("its first line is not `# tt sweep ...`"))?;
+    let parsed = parse(definition)
+        .map_err(|e| not_a_part(&format!("its definition does not parse: {e}")))?;
+    let shard = parsed.shard.unwrap_or(Shard::WHOLE);
+    let mut whole = parsed;
+    whole.shard = None;
+    let header = lines
+        .next()
+        .transpose()
+        .map_err(read_error(path))?
+        .ok_or_else(|| not_a_part("no header"))?;
+    Ok((
+        whole,
+        header,
+        Part {
+            path: path.to_path_buf(),
+            shard,
+            lines,
+        },
+    ))
+}
+
+/// The plan of the sweep of which the part at `path` is one: its body (a
+/// body file read again, and checked against the hash in the definition).
+fn plan_of(path: &Path, args: &SweepRequest) -> Result<Plan, SweepError> {
+    let body = SweepBody::load(args).map_err(|e| match e {
+        SweepError::BodyFile(diagnostic) => SweepError::BodyFile(format!(
+            "tt sweep merge: {} is a part of a sweep of a body file, read again to merge:\n{diagnostic}",
+            path.display()
+        )),
+        SweepError::Usage(m) => SweepError::Usage(format!("{}: {m}", path.display())),
+        other => other,
+    })?;
+    Plan::new(args, body).map_err(|e| not_a_part(path, &e))
+}
+
+/// `tt sweep merge`: checks and joins the parts, their definition lines read
+/// by `parse`; the summary.
+pub fn merge_command(
+    args: &MergeRequest,
+    parse: DefinitionParser<'_>,
+) -> Result<String, SweepError> {
+    let mut plan: Option<(Plan, String)> = None;
+    let mut parts: Vec<Option<Part>> = Vec::new();
+    let mut count = None;
+    for path in &args.parts {
+        let (this, header, part) = open_part(path, parse)?;
+        match &plan {
+            None => plan = Some((plan_of(path, &this)?, header)),
+            Some((first, first_header)) => {
+                let this = definition(&this);
+                if this != first.definition() || header != *first_header {
+                    return Err(SweepError::Usage(format!(
+                        "{} is a part of another sweep than {}: their definitions differ\n  {}\n  {}",
+                        path.display(),
+                        args.parts[0].display(),
+                        first.definition(),
+                        this
+                    )));
+                }
+            }
+        }
+        let n = *count.get_or_insert(part.shard.count);
+        if part.shard.count != n {
+            return Err(SweepError::Usage(format!(
+                "{} is part {} but {} is part {}/{n}: the parts are of different shardings",
+                path.display(),
+                part.shard,
+                args.parts[0].display(),
+                parts.iter().flatten().next().map_or(1, |p| p.shard.part)
+            )));
+        }
+        if parts.is_empty() {
+            parts.resize_with(n, || None);
+        }
+        let slot = part.shard.part - 1;
+        if let Some(earlier) = &parts[slot] {
+            return Err(SweepError::Usage(format!(
+                "part {} is given twice: {} and {}",
+                part.shard,
+                earlier.path.display(),
+                path.display()
+            )));
+        }
+        parts[slot] = Some(part);
+    }
+    let Some((plan, header)) = plan else {
+        return Err(SweepError::Usage("no parts given".into()));
+    };
+    let n = parts.len();
+    let missing: Vec<String> = (0..n)
+        .filter(|i| parts[*i].is_none())
+        .map(|i| format!("{}/{n}", i + 1))
+        .collect();
+    if !missing.is_empty() {
+        return Err(SweepError::Usage(format!(
+            "parts missing: {} (of {n})",
+            missing.join(", ")
+        )));
+    }
+    let mut parts: Vec<Part> = parts.into_iter().flatten().collect();
+    let plot = args
+        .plot
+        .as_deref()
+        .map(|path| plot_format(&plan, path))
+        .transpose()?;
+    let mut output = args
+        .output
+        .as_deref()
+        .map(|path| create("--output", path))
+        .transpose()?;
+    let plot_file = match (&args.plot, plot) {
+        (Some(path), Some(format)) => Some((format, create("--plot", path)?)),
+        _ => None,
+    };
+    let failed = |e: io::Error| {
+        SweepError::Io(format!(
+            "--output {}: cannot be written: {e}",
+            args.output.as_deref().unwrap_or(Path::new("")).display()
+        ))
+    };
+    let mut classes: Vec<Option<Class>> = if plot_file.is_some() {
+        vec![None; plan.runs]
+    } else {
+        Vec::new()
+    };
+    let mut counts = [0usize; 5];
+    {
+        let mut out = output.as_mut().map(|f| f.writer());
+        if let Some(out) = &mut out {
+            csv::write_text(out, &csv::definition_line(&plan, Shard::WHOLE)).map_err(failed)?;
+            csv::write_text(out, &(header.clone() + "\n")).map_err(failed)?;
+        }
+        for index in 0..plan.runs {
+            let part = &mut parts[index % n];
+            let short = || {
+                SweepError::Usage(format!(
+                    "{} (part {}) is incomplete: it has no row for run {index}",
+                    part.path.display(),
+                    part.shard
+                ))
+            };
+            let line = part
+                .lines
+                .next()
+                .transpose()
+                .map_err(read_error(&part.path))?
+                .ok_or_else(short)?;
+            let (found, class) = index_and_class(&line, plan.keys.len()).ok_or_else(|| {
+                SweepError::Usage(format!(
+                    "{}: a row that is not a sweep's: {line:?}",
+                    part.path.display()
+                ))
+            })?;
+            if found != index {
+                return Err(SweepError::Usage(format!(
+                    "{} (part {}): expected the row of run {index}, found run {found}",
+                    part.path.display(),
+                    part.shard
+                )));
+            }
+            let class = Class::from_name(class).ok_or_else(|| {
+                SweepError::Usage(format!(
+                    "{}: run {index} has an unknown class {class:?}",
+                    part.path.display()
+                ))
+            })?;
+            counts[slot(class)] += 1;
+            if let Some(c) = classes.get_mut(index) {
+                *c = Some(class);
+            }
+            if let Some(out) = &mut out {
+                csv::write_text(out, &(line + "\n")).map_err(failed)?;
+            }
+        }
+        for part in &mut parts {
+            if let Some(extra) = part.lines.next() {
+                let line = extra.map_err(read_error(&part.path))?;
+                return Err(SweepError::Usage(format!(
+                    "{} (part {}) has rows beyond its runs: {line:?}",
+                    part.path.display(),
+                    part.shard
+                )));
+            }
+        }
+        if let Some(out) = &mut out {
+            out.flush().map_err(failed)?;
+        }
+    }
+    if let Some(file) = output {
+        file.commit().map_err(failed)?;
+    }
+    if let Some((format, file)) = plot_file {
+        write_plot(&plan, &classes, format, file)?;
+    }
+    let mut summary = format!(
+        "tt sweep merge: {n} parts, {} runs: {}\n",
+        plan.runs,
+        class_counts(&counts)
+    );
+    for path in args.output.iter().chain(&args.plot) {
+        summary.push_str(&format!("wrote {}\n", path.display()));
+    }
+    Ok(summary)
+}

@@ -1,0 +1,137 @@
+//! What the command prints of what tt-app gives, and the exit statuses:
+//! `tt simulate`'s summary and warnings, a figure's summary and notes, a
+//! sweep's summary, a body file's diagnostic. Nothing is written with
+//! `println!`/`eprintln!`, which panic when the stream is gone.
+
+use std::io::{self, Write};
+use std::process::ExitCode;
+
+use tt_app::figures::{FigureError, Written};
+use tt_app::requests::SimulateRequest;
+use tt_app::simulate::{SimulateError, Simulation, exit_code, signals, simulate_interruptible};
+use tt_app::sweep::merge::merge_command;
+use tt_app::sweep::{SweepError, sweep_command};
+use tt_model::simulate::StopReason;
+
+use crate::sweep_args::{SweepAction, SweepCommand, parse_definition};
+
+/// `tt simulate`: runs, writes, prints; the exit status: 0 for a complete
+/// run that can be trusted, 1 if an output could not be written, 2 for a
+/// bad argument, 3 if the run stopped early, 4 if the monitors show that
+/// the result cannot be trusted (0 with `--ignore-monitors`), 130 / 143
+/// after SIGINT / SIGTERM.
+pub fn simulate(request: &SimulateRequest) -> ExitCode {
+    signals::install();
+    let interrupted = || signals::received().is_some();
+    let simulation = match simulate_interruptible(request, &interrupted) {
+        Ok(simulation) => simulation,
+        Err(SimulateError::BodyFile(diagnostic)) => {
+            let _ = write!(io::stderr(), "{diagnostic}");
+            return ExitCode::from(2);
+        }
+        Err(error) => {
+            // Not eprintln!, which panics if stderr is gone.
+
+            let _ = writeln!(io::stderr(), "tt simulate: {error}");
+            return ExitCode::from(error.exit_code());
+        }
+    };
+    if let Err(error) = print_summary(&simulation) {
+        let _ = writeln!(io::stderr(), "tt simulate: {error}");
+        return ExitCode::from(error.exit_code());
+    }
+    ExitCode::from(exit_code(&simulation, request.ignore_monitors))
+}
+/// Prints the summary on stdout, and on stderr why the run stopped early,
+/// the warnings, and the outputs that could not be written. A closed stdout
+/// (broken pipe) is not an error.
+fn print_summary(simulation: &Simulation) -> Result<(), SimulateError> {
+    let summary = tt_app::output::summary(simulation);
+    let mut stdout = io::stdout().lock();
+    match stdout
+        .write_all(summary.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
+            return Err(SimulateError::Io(format!("stdout: {e}")));
+        }
+        _ => {}
+    }
+    let mut stderr = io::stderr().lock();
+    let stop = &simulation.outcome.stop;
+    if let StopReason::Interrupted { .. } = stop {
+        let _ = writeln!(
+            stderr,
+            "tt simulate: {stop}; the samples up to then are written"
+        );
+    } else if !stop.completed() {
+        let _ = writeln!(stderr, "tt simulate: stopped early: {stop}");
+    }
+    for warning in &simulation.warnings {
+        let _ = writeln!(stderr, "tt simulate: warning: {warning}");
+    }
+    for error in &simulation.output_errors {
+        let _ = writeln!(stderr, "tt simulate: {error}");
+    }
+    Ok(())
+}
+
+/// Runs a figure command: prints its notes on stderr and its summary line on
+/// stdout, or its error on stderr, and gives the exit status.
+pub fn figure(name: &str, command: impl FnOnce() -> Result<Written, FigureError>) -> ExitCode {
+    match command() {
+        Ok(Written { summary, notes }) => {
+            for note in notes {
+                // Not eprintln!, which panics if stderr is gone.
+                let _ = writeln!(io::stderr(), "tt {name}: note: {note}");
+            }
+            let mut stdout = io::stdout().lock();
+            match writeln!(stdout, "{summary}").and_then(|()| stdout.flush()) {
+                Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
+                    let _ = writeln!(io::stderr(), "tt {name}: stdout: {e}");
+                    ExitCode::from(1)
+                }
+                _ => ExitCode::SUCCESS,
+            }
+        }
+        Err(error) => {
+            // Not eprintln!, which panics if stderr is gone.
+            let _ = writeln!(io::stderr(), "tt {name}: {error}");
+            ExitCode::from(error.exit_code())
+        }
+    }
+}
+
+/// `tt sweep` and `tt sweep merge`: the exit status (0 done, 2 bad usage, 1 I/O).
+pub fn sweep(command: &SweepCommand) -> ExitCode {
+    let result = match &command.action {
+        Some(SweepAction::Merge(args)) => merge_command(&args.request(), &parse_definition),
+        None => sweep_command(&command.run.request()),
+    };
+    match result {
+        Ok(summary) => {
+            let _ = io::stdout().lock().write_all(summary.as_bytes());
+            ExitCode::SUCCESS
+        }
+        Err(SweepError::BodyFile(diagnostic)) => {
+            let _ = write!(io::stderr(), "{diagnostic}");
+            ExitCode::from(2)
+        }
+        Err(error) => {
+            let _ = writeln!(io::stderr(), "tt sweep: {error}");
+            ExitCode::from(error.exit_code())
+        }
+    }
+}
+
+/// Prints `text` on stdout (a closed stdout is not an error): exit status 0.
+pub fn print(text: &str) -> ExitCode {
+    let _ = io::stdout().lock().write_all(text.as_bytes());
+    ExitCode::SUCCESS
+}
+
+/// Prints a body file's diagnostic (rendered) on stderr: exit status 2.
+pub fn refuse(diagnostic: &str) -> ExitCode {
+    let _ = write!(io::stderr(), "{diagnostic}");
+    ExitCode::from(2)
+}
