@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Import circles between the modules (files) of each crate of the workspace.
 
-For every crate (tt-symbolic, tt-jit, tt-description, tt-derive, tt-model,
+For every crate (tt-symbolic, tt-jit, tt-description, tt-derive, tt-model, tt-app,
 tt-cli, tt-py and the cross-checks' library tests/paper) this builds the graph
 "module A uses module B" and prints every strongly connected component of more
 than one module as a closed walk along real edges, one line each:
@@ -70,6 +70,7 @@ CRATES = [
     "tt-description",
     "tt-derive",
     "tt-model",
+    "tt-app",
     "tt-cli",
     "tt-py",
     "tests/paper",

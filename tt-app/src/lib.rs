@@ -27,6 +27,7 @@
 
 pub mod atomic_file;
 pub mod body_file;
+pub mod defaults;
 pub mod describe;
 pub mod equations;
 pub mod eval;

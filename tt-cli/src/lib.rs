@@ -1,6 +1,7 @@
 //! The `tt` command: its command line ([`cli`], clap's derive API, with the
-//! arguments of `tt sweep` in [`sweep_args`] and the value enum of `--body`
-//! in [`body_arg`]), turned into tt-app's requests ([`requests`]) and run by
+//! arguments of `tt sweep` in [`sweep_args`], the integration options they
+//! share in [`integration_args`] and the value enum of `--body` in
+//! [`body_arg`]), turned into tt-app's requests ([`requests`]) and run by
 //! [`run`], which prints what they give and maps it to the exit status
 //! ([`report`]). Everything else, from the bodies to the figures, is the
 //! application crate tt-app ([`tt_app`]), which the Python package shares.
@@ -8,6 +9,7 @@
 
 pub mod body_arg;
 pub mod cli;
+pub mod integration_args;
 pub mod report;
 pub mod requests;
 pub mod sweep_args;

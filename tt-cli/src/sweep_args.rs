@@ -11,7 +11,8 @@ use tt_app::sweep::grid::{AxisSpec, RangeSpec, parse_grid, parse_list, parse_ran
 use tt_app::sweep::shard::Shard;
 
 use crate::body_arg::BodyArg;
-use crate::cli::{IntegrationArgs, parse_key_value};
+use crate::integration_args::IntegrationArgs;
+use tt_app::inputs::parse_key_value;
 
 /// `tt sweep [RUN OPTIONS]` or `tt sweep merge PARTS...`.
 #[derive(Debug, Clone, Args)]

@@ -8,7 +8,7 @@ use std::sync::Arc;
 use tt_app::describe::body_info;
 use tt_app::loaded_file::LoadedFile;
 
-use crate::BodyFileError;
+use crate::error::BodyFileError;
 use crate::inputs;
 
 /// The names of the built-in bodies (the registry's, in its order).

@@ -7,6 +7,7 @@
 
 mod bench;
 mod describe;
+mod error;
 mod eval;
 mod inputs;
 mod simulate;
@@ -14,12 +15,7 @@ mod sweep;
 
 use pyo3::prelude::*;
 
-pyo3::create_exception!(
-    _native,
-    BodyFileError,
-    pyo3::exceptions::PyValueError,
-    "A body description that cannot be used: the message is the engine's diagnostic, with the line and a caret under the offending token."
-);
+use error::BodyFileError;
 
 /// The module: its functions and its exception.
 #[pymodule]

@@ -11,7 +11,8 @@ use tt_app::requests::{BodyRef, SimulateRequest};
 use tt_app::simulate::{SimulateError, exit_code, simulate_to_columns};
 
 use crate::describe::Description;
-use crate::{BodyFileError, inputs};
+use crate::error::BodyFileError;
+use crate::inputs;
 
 /// How often the main thread looks for a pending KeyboardInterrupt during a run.
 const SIGNAL_CHECK: Duration = Duration::from_millis(100);

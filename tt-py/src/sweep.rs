@@ -13,7 +13,8 @@ use tt_app::sweep::SweepError;
 use tt_app::sweep::grid::{parse_grid, parse_list, parse_range};
 use tt_app::sweep::table::sweep_table;
 
-use crate::{BodyFileError, inputs};
+use crate::error::BodyFileError;
+use crate::inputs;
 
 /// How often the main thread looks for a pending KeyboardInterrupt.
 const SIGNAL_CHECK: Duration = Duration::from_millis(100);

@@ -34,8 +34,8 @@ use tt_model::analysis::TippeTopAnalysis;
 use tt_model::{ContactBody, ParameterError, TippeTop};
 
 use crate::atomic_file::AtomicFile;
+use crate::defaults::values;
 use crate::registry::BodyName;
-use crate::simulate::defaults::values;
 
 /// Why a figure could not be made.
 #[derive(Debug, Clone, PartialEq)]

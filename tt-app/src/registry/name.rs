@@ -8,9 +8,9 @@ use std::str::FromStr;
 
 use tt_model::ContactBody;
 
+use crate::defaults::values;
 use crate::eval::{self, BodySet, Request};
 use crate::registry::{self, BodyEntry, BodyVisitor};
-use crate::simulate::defaults::values;
 
 /// A body that `tt` can work with, as named on the command line (`--body`)
 /// and in input lines (`"body"`).

@@ -5,8 +5,9 @@
 
 use std::path::Path;
 
-use super::defaults::{generic_initial, values};
-use super::{Context, EULER_NAMES, SimulateError, run_form};
+use super::error::SimulateError;
+use super::form::{Context, EULER_NAMES, run_form};
+use crate::defaults::{generic_initial, values};
 
 use crate::body_file::{default_of, load};
 use crate::loaded_file::LoadedFile;
@@ -45,7 +46,8 @@ pub(super) fn simulate_loaded(
             .collect::<Vec<_>>(),
     );
     let default = default_of(file);
-    let parameters = values(names, &args.params, "param", name, &|n, _| default(n))?;
+    let parameters = values(names, &args.params, "param", name, &|n, _| default(n))
+        .map_err(SimulateError::Usage)?;
     let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
     let body = loaded
         .body(&numbers)
@@ -53,7 +55,8 @@ pub(super) fn simulate_loaded(
     let state = body.state_names();
     let initial = values(state, &args.init, "init", name, &|n, _| {
         Some(generic_initial(n))
-    })?;
+    })
+    .map_err(SimulateError::Usage)?;
     let y0: Vec<f64> = initial.iter().map(|(_, v)| *v).collect();
     context.body = name;
     context.planar = !state.contains(&"omega3");

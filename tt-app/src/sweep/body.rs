@@ -5,10 +5,10 @@
 
 use std::sync::Arc;
 
+use crate::defaults::generic_initial;
 use crate::registry::BodyName;
 use crate::requests::{BodyRef, SweepRequest};
-use crate::simulate::defaults::generic_initial;
-use crate::sweep::SweepError;
+use crate::sweep::error::SweepError;
 use crate::sweep::file::SweepFile;
 
 /// The body of a sweep.

@@ -188,6 +188,11 @@ fn completed_class(theta: Option<f64>, spread: Option<f64>, outcome: &Outcome) -
     }
 }
 
+/// The slot of `class` in [`Class::ALL`].
+pub(crate) fn slot(class: Class) -> usize {
+    Class::ALL.iter().position(|c| *c == class).unwrap_or(0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

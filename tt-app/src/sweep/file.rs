@@ -12,7 +12,7 @@ use std::path::Path;
 use tt_description::file::{self, Diagnostic};
 use tt_symbolic::DerivedBody;
 
-use crate::sweep::SweepError;
+use crate::sweep::error::SweepError;
 use crate::sweep::fingerprint::{fnv1a, hex};
 
 /// A body file as a sweep uses it.

@@ -18,8 +18,8 @@ use tt_model::simulate::Options;
 use tt_symbolic::DerivedBody;
 
 use crate::sweep::file::SweepFile;
+use crate::sweep::integrate::{Ran, integrate};
 use crate::sweep::point::Point;
-use crate::sweep::runner::{Ran, integrate};
 
 /// A worker's interpreted body, with the parameters it was built for (their bits).
 #[derive(Debug, Default)]

@@ -12,10 +12,12 @@ use std::path::{Path, PathBuf};
 use crate::requests::{MergeRequest, SweepRequest};
 use crate::sweep::body::SweepBody;
 use crate::sweep::classify::Class;
+use crate::sweep::classify::slot;
+use crate::sweep::command::{class_counts, create, plot_format, write_plot};
 use crate::sweep::csv::{self, MARK, index_and_class};
+use crate::sweep::error::SweepError;
 use crate::sweep::plan::{Plan, definition};
 use crate::sweep::shard::Shard;
-use crate::sweep::{SweepError, class_counts, create, plot_format, slot, write_plot};
 
 /// Reads a sweep's definition line (the words after `# tt sweep `) back
 /// into its request, or says why it does not parse: the command line's

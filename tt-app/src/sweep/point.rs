@@ -2,7 +2,7 @@
 //! `--param` / `--init`, overridden by the run's values of the swept keys
 //! (as `tt simulate` merges them: tt-cli/src/simulate/defaults.rs).
 
-use crate::simulate::defaults::values;
+use crate::defaults::values;
 use crate::sweep::keys::Key;
 use crate::sweep::plan::Plan;
 

@@ -1,5 +1,5 @@
 //! Running a sweep: each run built from its [`Point`], integrated and
-//! classified (the only place that calls `tt_model::simulate`), on a rayon
+//! classified ([`crate::sweep::integrate`] is the one call of `tt_model::simulate`), on a rayon
 //! thread pool; the records handed on in index order as they finish.
 //!
 //! The workers take the next index from a shared counter, so the runs finish
@@ -12,17 +12,15 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::sync::{Condvar, Mutex};
 
-use tt_model::simulate::{
-    Dynamics, EulerEquations, InputError, Observer, Options, Outcome, VectorEquations,
-    simulate_streaming,
-};
+use tt_model::simulate::{EulerEquations, Options, VectorEquations};
 use tt_model::{ContactBody, VectorForm};
 
 use crate::registry::{self, BodyEntry, BodyVisitor};
 use crate::requests::FormName;
 use crate::sweep::body::SweepBody;
-use crate::sweep::classify::{Record, Tracker, classify};
+use crate::sweep::classify::{Record, classify};
 use crate::sweep::file_run::{Built, run_file};
+use crate::sweep::integrate::{Ran, integrate};
 use crate::sweep::plan::Plan;
 use crate::sweep::point::{Point, point};
 
@@ -83,9 +81,6 @@ pub fn run_one(plan: &Plan, index: usize, options: &Options, built: &mut Built) 
     }
 }
 
-/// What a run gives the classifier, or why it could not start.
-pub(crate) type Ran = Result<(Outcome, Tracker), String>;
-
 /// A run of a built-in body's type: [`run_body`] for a body with a vector
 /// form, [`run_euler`] for one without ([`check`] refused `--form vector`).
 struct RunBuiltin<'a> {
@@ -126,14 +121,6 @@ fn run_euler<B: ContactBody>(point: &Point, options: &Options) -> Ran {
 /// The body of `point`'s parameters.
 fn build<B: ContactBody>(point: &Point) -> Result<B, String> {
     B::from_parameters(&point.parameter_values()).map_err(|e| format!("bad parameters: {e}"))
-}
-
-/// The one call of the integrator.
-pub(crate) fn integrate<D: Dynamics>(model: &D, y0: &[f64], options: &Options) -> Ran {
-    let mut tracker = Tracker::new(options.t_end);
-    let outcome = simulate_streaming(model, y0, options, &mut tracker as &mut dyn Observer)
-        .map_err(|e: InputError| e.to_string())?;
-    Ok((outcome, tracker))
 }
 
 /// Runs this part of `plan` on `threads` threads, giving `write` every

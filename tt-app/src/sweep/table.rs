@@ -1,9 +1,9 @@
 //! A sweep's rows in memory instead of a CSV file (the Python package's
 //! `tt.sweep`): the same plan, runs and records as `tt sweep`, in index order.
 
-use super::SweepError;
 use super::body::SweepBody;
 use super::classify::Record;
+use super::error::SweepError;
 use super::plan::Plan;
 use super::runner;
 use crate::requests::SweepRequest;

@@ -141,7 +141,7 @@ impl PhaseMap {
             for j in 0..ny {
                 let class = classes.get(index(i, j)).copied().flatten();
                 if let Some(c) = class {
-                    counts[crate::sweep::slot(c)] += 1;
+                    counts[crate::sweep::classify::slot(c)] += 1;
                 }
                 cells.push(class);
                 let c = conditions(plan, index(i, j));

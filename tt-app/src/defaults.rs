@@ -1,10 +1,11 @@
-//! The merging of the `--param` / `--init` values with the defaults of
-//! `tt simulate` (a built-in body's come from its [`registry`] entry, a body
-//! file's from the file), and the initial state of a body without defaults
-//! of its own.
+//! The merging of the given parameters and initial values (`--param` /
+//! `--init`, Python's `params` / `init`) with a body's defaults (a built-in
+//! body's come from its [`registry`] entry, a body file's from the file),
+//! and the initial state of a body without defaults of its own; shared by
+//! runs, sweeps, `tt eval`'s tables and the figures. A message is a usage
+//! error's.
 
 use crate::registry::{self, Defaults};
-use crate::simulate::SimulateError;
 
 /// The default initial value of a state coordinate of a body without
 /// defaults of its own (a body file's): the paper's tippe top's, theta = 0.1
@@ -25,12 +26,12 @@ pub(crate) fn values(
     what: &str,
     body: &str,
     default: Defaults<'_>,
-) -> Result<Vec<(&'static str, f64)>, SimulateError> {
+) -> Result<Vec<(&'static str, f64)>, String> {
     if let Some((key, _)) = given.iter().find(|(key, _)| !names.contains(&key.as_str())) {
-        return Err(SimulateError::Usage(format!(
+        return Err(format!(
             "unknown {what} key {key:?} for {body}; expected one of {}",
             names.join(", ")
-        )));
+        ));
     }
     let explicit = |name: &str| {
         given
@@ -41,9 +42,7 @@ pub(crate) fn values(
     };
     // Defaults may depend on other parameters (given or default, one level).
     registry::resolve(names, &explicit, default).map_err(|name| {
-        SimulateError::Usage(format!(
-            "{what} {name} has no default for {body}; pass --{what} {name}=VALUE"
-        ))
+        format!("{what} {name} has no default for {body}; pass --{what} {name}=VALUE")
     })
 }
 
@@ -101,12 +100,8 @@ mod tests {
         .unwrap_err();
         assert_eq!(
             error,
-            SimulateError::Usage(
-                "unknown param key \"mass\" for tippe-top; expected one of m, g, R, alpha, I1, I3, mu"
-                    .into()
-            )
+            "unknown param key \"mass\" for tippe-top; expected one of m, g, R, alpha, I1, I3, mu"
         );
-        assert_eq!(error.exit_code(), 2);
     }
 
     #[test]
