@@ -8,10 +8,10 @@ use tt_model::simulate::{Dynamics, InputError, Observer, Options, Outcome, simul
 use crate::sweep::classify::Tracker;
 
 /// What a run gives the classifier, or why it could not start.
-pub(crate) type Ran = Result<(Outcome, Tracker), String>;
+pub type Ran = Result<(Outcome, Tracker), String>;
 
 /// The one call of the integrator.
-pub(crate) fn integrate<D: Dynamics>(model: &D, y0: &[f64], options: &Options) -> Ran {
+pub fn integrate<D: Dynamics>(model: &D, y0: &[f64], options: &Options) -> Ran {
     let mut tracker = Tracker::new(options.t_end);
     let outcome = simulate_streaming(model, y0, options, &mut tracker as &mut dyn Observer)
         .map_err(|e: InputError| e.to_string())?;

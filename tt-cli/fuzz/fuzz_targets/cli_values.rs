@@ -5,7 +5,8 @@
 
 use clap::Parser;
 use libfuzzer_sys::fuzz_target;
-use tt::cli::{parse_key_value, parse_positive, Cli};
+use tt::cli::Cli;
+use tt_app::inputs::{parse_key_value, parse_positive};
 
 fuzz_target!(|text: &str| {
     match parse_key_value(text) {

@@ -1,12 +1,12 @@
 //! `tt eval`'s reader on arbitrary bytes: never a panic, and the answers in
-//! the format `tt::transcript::check` holds them to (one per non-blank line,
+//! the format `tt_app::transcript::check` holds them to (one per non-blank line,
 //! finite outputs or `{"error": "line N: ..."}` with the right N).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use tt::bodies::BodyName;
-use tt::eval::eval_stream;
-use tt::transcript::{check, Answer};
+use tt_app::registry::BodyName;
+use tt_app::eval::eval_stream;
+use tt_app::transcript::{check, Answer};
 
 fuzz_target!(|data: &[u8]| {
     // the first byte picks the default body (or none), the rest is the input
