@@ -2,6 +2,7 @@
 //! the derived equations, used by the CLI, the integrators and the benchmarks.
 
 use crate::batch::BatchError;
+use crate::domain_condition::DomainCondition;
 use std::fmt;
 
 /// A rigid body in contact with a horizontal plane whose equations of motion
@@ -86,31 +87,6 @@ pub trait ContactBody: Sized {
     }
 }
 
-/// A condition of validity of a body's description, checked along a run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct DomainCondition {
-    /// The condition as a physicist reads it (`-a . ez > 0`).
-    pub text: &'static str,
-    /// What it means when it fails (`the disk lands flat ...`).
-    pub failure: &'static str,
-    /// Whether a value of exactly 0 is outside the domain.
-    pub strict: bool,
-}
-
-impl DomainCondition {
-    /// Whether `value` is outside the domain.
-    ///
-    /// ```
-    /// use tt_model::DomainCondition;
-    /// let c = DomainCondition { text: "x > 0", failure: "x reaches 0", strict: true };
-    /// assert!(c.violated(0.0) && c.violated(-1.0) && !c.violated(1e-300));
-    /// assert!(c.violated(f64::NAN));
-    /// ```
-    pub fn violated(&self, value: f64) -> bool {
-        !(value > 0.0 || (!self.strict && value == 0.0))
-    }
-}
-
 /// The vector form of a body's equations: the state (L, e3, r') of
 /// [`crate::VectorState`], without coordinate singularity. Generated for
 /// bodies whose contact vector is written with e3, ez and cos(theta).
@@ -155,6 +131,23 @@ pub trait VectorForm: ContactBody {
 pub trait PreparedBody {
     /// The number of coordinates of the state `y` of [`PreparedBody::rhs`].
     const DIM: usize;
+
+    /// The run of `model` (a form of this body) with the solver for
+    /// [`PreparedBody::DIM`] coordinates; the generated bodies give the
+    /// dimension here as a number, so that a run compiles one solver for it.
+    /// By default the solver is chosen by the model's dimension at run time.
+    #[doc(hidden)]
+    fn run_model<M: crate::simulate::Dynamics + ?Sized>(
+        model: &M,
+        y0: &[f64],
+        options: &crate::simulate::Options,
+        observer: &mut dyn crate::simulate::Observer,
+    ) -> Result<crate::simulate::Outcome, crate::simulate::InputError>
+    where
+        Self: Sized,
+    {
+        crate::simulate::run_any_dimension(model, y0, options, observer)
+    }
 
     /// The explicit first-order right-hand side: writes `dy/dt` at `y`, the
     /// same values as [`ContactBody::rhs`].

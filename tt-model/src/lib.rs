@@ -30,6 +30,7 @@ pub mod analysis;
 pub mod batch;
 mod bodies;
 mod body;
+mod domain_condition;
 pub mod interned;
 pub mod interpreted;
 pub mod limit;
@@ -43,7 +44,8 @@ pub use bodies::{
     EulerDiskGlidingPrepared, EulerDiskPrepared, GlidingHst, GlidingHstPrepared, RollingTippeTop,
     RollingTippeTopPrepared, SpinningEgg, SpinningEggPrepared, TippeTop, TippeTopPrepared,
 };
-pub use body::{ContactBody, DomainCondition, ParameterError, PreparedBody, VectorForm};
+pub use body::{ContactBody, ParameterError, PreparedBody, VectorForm};
+pub use domain_condition::DomainCondition;
 pub use state::{
     EulerRates, EulerState, PlanarRates, PlanarState, RollingRates, RollingState, VectorRates,
     VectorState,

@@ -52,6 +52,16 @@ pub(crate) fn prepared_items(ctx: &BodyContext<'_>) -> TokenStream {
         impl ::tt_model::PreparedBody for #prepared {
             const DIM: usize = #dim;
 
+            fn run_model<M: ::tt_model::simulate::Dynamics + ?Sized>(
+                model: &M,
+                y0: &[f64],
+                options: &::tt_model::simulate::Options,
+                observer: &mut dyn ::tt_model::simulate::Observer,
+            ) -> ::core::result::Result<::tt_model::simulate::Outcome, ::tt_model::simulate::InputError> {
+                // the solver for the dimension of this body's state alone
+                ::tt_model::simulate::run_with_dimension::<M, { <#state_ty>::DIM }>(model, y0, options, observer)
+            }
+
             #[inline]
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
                 #write_rhs

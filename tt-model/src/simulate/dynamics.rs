@@ -2,6 +2,7 @@
 
 use crate::EulerState;
 use crate::simulate::InputError;
+use crate::simulate::fixed::FixedRun;
 
 /// A first-order system `dy/dt = f(y)` (autonomous: the generated bodies do
 /// not depend on time) together with the quantities monitored along a run.
@@ -15,6 +16,14 @@ use crate::simulate::InputError;
 pub trait Dynamics {
     /// The dimension of the state vector.
     fn dim(&self) -> usize;
+
+    /// The model as one that runs with the solver of its own dimension,
+    /// where its type fixes the dimension (the forms of the generated
+    /// bodies); `None` (the default): the run picks the solver for
+    /// [`Dynamics::dim`] among those compiled for every supported dimension.
+    fn fixed_run(&self) -> Option<&dyn FixedRun> {
+        None
+    }
 
     /// Writes `dy/dt` at `y` (both of length [`Dynamics::dim`]).
     fn rhs(&self, y: &[f64], dydt: &mut [f64]);
@@ -79,7 +88,7 @@ pub trait Dynamics {
 
     /// The conditions of the model's domain ([`crate::ContactBody::DOMAIN`]);
     /// by default none.
-    fn domain_conditions(&self) -> &'static [crate::DomainCondition] {
+    fn domain_conditions(&self) -> &'static [crate::domain_condition::DomainCondition] {
         &[]
     }
 
@@ -139,30 +148,6 @@ pub(crate) fn with_buffer<R>(n: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
     } else {
         f(&mut vec![0.0; n])
     }
-}
-
-/// The rule of `body`'s description that its parameters break, if any (a
-/// struct literal skips [`crate::ContactBody::from_parameters`]' check).
-pub(crate) fn broken_rule<B: crate::ContactBody>(body: &B) -> Option<String> {
-    B::from_parameters(&body.parameters())
-        .err()
-        .map(|e| e.to_string())
-}
-
-/// The indices in `B::OUTPUTS` of `B`'s declared quantities (those after
-/// `energy` and `jellett`), and their names.
-pub(crate) fn declared_quantities<B: crate::ContactBody>() -> (Vec<usize>, Vec<&'static str>) {
-    let after = B::OUTPUTS
-        .iter()
-        .position(|name| *name == "energy")
-        .map_or(B::OUTPUTS.len(), |i| i + 1);
-    B::OUTPUTS
-        .iter()
-        .enumerate()
-        .skip(after)
-        .filter(|(_, name)| **name != "jellett")
-        .map(|(i, name)| (i, *name))
-        .unzip()
 }
 
 /// The name of state coordinate `i` of `model` (`y[i]` if the model does

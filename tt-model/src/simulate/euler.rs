@@ -1,8 +1,9 @@
 //! [`EulerEquations`]: the Euler-angle equations of any generated body as [`Dynamics`].
 
+use crate::simulate::body_forms::body_coordinates;
 use crate::simulate::dynamics::with_buffer;
-use crate::simulate::initial_state::{EULER_NAMES, body_coordinates, euler_from_coordinates};
-use crate::simulate::{Dynamics, InputError};
+use crate::simulate::initial_state::{EULER_NAMES, euler_from_coordinates};
+use crate::simulate::{Dynamics, FixedRun, InputError, Observer, Options, Outcome};
 use crate::{ContactBody, EulerState, PreparedBody};
 
 /// The equations of a generated body in Euler angles (its own
@@ -52,7 +53,7 @@ impl<B: ContactBody> EulerEquations<B> {
             prepared,
             jellett,
             slots,
-            quantities: crate::simulate::dynamics::declared_quantities::<B>(),
+            quantities: crate::simulate::body_forms::declared_quantities::<B>(),
         }
     }
 
@@ -70,7 +71,22 @@ impl<B: ContactBody> EulerEquations<B> {
     }
 }
 
+impl<B: ContactBody> FixedRun for EulerEquations<B> {
+    fn run_fixed(
+        &self,
+        y0: &[f64],
+        options: &Options,
+        observer: &mut dyn Observer,
+    ) -> Result<Outcome, InputError> {
+        <B::Prepared as PreparedBody>::run_model(self, y0, options, observer)
+    }
+}
+
 impl<B: ContactBody> Dynamics for EulerEquations<B> {
+    fn fixed_run(&self) -> Option<&dyn FixedRun> {
+        Some(self)
+    }
+
     fn dim(&self) -> usize {
         B::STATE.len()
     }
@@ -137,7 +153,7 @@ impl<B: ContactBody> Dynamics for EulerEquations<B> {
     /// The body's rules ([`ContactBody::from_parameters`]): a struct literal
     /// skips them, `simulate` does not.
     fn parameter_error(&self) -> Option<String> {
-        crate::simulate::dynamics::broken_rule(&self.body)
+        crate::simulate::body_forms::broken_rule(&self.body)
     }
 
     fn quantity_names(&self) -> &[&'static str] {

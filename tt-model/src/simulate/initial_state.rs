@@ -5,7 +5,7 @@
 use std::borrow::Cow;
 
 use crate::simulate::{Dynamics, InputError};
-use crate::{ContactBody, EulerState, PlanarState, RollingState, VectorState};
+use crate::{EulerState, PlanarState, RollingState, VectorState};
 
 /// The names of the six Euler coordinates, in the order of
 /// [`EulerState::to_array`].
@@ -110,15 +110,8 @@ impl InitialState for &Vec<f64> {
     }
 }
 
-/// `state` in the coordinates of `B::STATE` (its Euler coordinates by name:
-/// a planar body's `theta, theta_dot, nu_x`, a rolling body's `theta,
-/// theta_dot, phi_dot, omega3`); an error if a coordinate that `B`'s state
-/// does not have is not 0.
-pub(crate) fn body_coordinates<B: ContactBody>(state: &EulerState) -> Result<Vec<f64>, InputError> {
-    coordinates(B::STATE, state)
-}
-
-/// `state` in the coordinates `names` (see [`body_coordinates`]).
+/// `state` in the coordinates `names`, by their Euler names; an error if a
+/// coordinate that `names` does not have is not 0.
 pub(crate) fn coordinates(
     names: &'static [&'static str],
     state: &EulerState,
@@ -159,6 +152,7 @@ pub(crate) fn euler_from_coordinates(state_names: &[&str], y: &[f64]) -> EulerSt
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::simulate::body_forms::body_coordinates;
     use crate::{EccentricCylinder, RollingTippeTop, TippeTop};
 
     #[test]

@@ -26,10 +26,12 @@
 //! # Ok::<(), tt_model::simulate::InputError>(())
 //! ```
 
+mod body_forms;
 mod dense;
 mod domain;
 mod dynamics;
 mod euler;
+mod fixed;
 pub(crate) mod initial_state;
 mod initial_step;
 mod monitors;
@@ -46,6 +48,7 @@ mod vector;
 
 pub use dynamics::Dynamics;
 pub use euler::EulerEquations;
+pub use fixed::FixedRun;
 pub use initial_state::InitialState;
 pub use monitors::{
     AXIS_NORM_LIMIT, AXIS_NORM_PER_RTOL, ENERGY_INCREASE_PER_RTOL, JELLETT_DRIFT_PER_RTOL,
@@ -54,6 +57,8 @@ pub use monitors::{
 pub use observer::Observer;
 pub use options::{InputError, MAX_SAMPLES, MIN_RTOL, Method, Options};
 pub use outcome::{Outcome, Stats, StopReason};
+#[doc(hidden)]
+pub use run::{run_any_dimension, run_with_dimension};
 pub use run::{simulate, simulate_streaming};
 pub use sample::Sample;
 pub use vector::{AXIS_VERTICAL_SIN_THETA, VectorEquations};

@@ -22,6 +22,12 @@ use crate::simulate::{Dynamics, InitialState, InputError, Method, Observer, Opti
 /// solver. Every sample computed before the stop is kept in
 /// [`Outcome::samples`], and the final state is the last of them.
 ///
+/// The model is a `&dyn Dynamics` (a `&EulerEquations<B>` converts at the
+/// call): the forms of the generated bodies run with a solver compiled for
+/// their own dimension ([`Dynamics::fixed_run`]), any other model with the
+/// one for its [`Dynamics::dim`] of those compiled for every supported
+/// dimension.
+///
 /// `y0` is an [`InitialState`]: an [`crate::EulerState`] for either form of
 /// a body, a [`crate::VectorState`] for the vector form, or the model's own
 /// coordinates as a slice or array.
@@ -53,8 +59,8 @@ use crate::simulate::{Dynamics, InitialState, InputError, Method, Observer, Opti
 /// assert!(outcome.monitors.jellett_drift.unwrap() < 1e-9);
 /// assert!(outcome.monitors.warnings(&options).is_empty());
 /// ```
-pub fn simulate<M: Dynamics + ?Sized, S: InitialState>(
-    model: &M,
+pub fn simulate<S: InitialState>(
+    model: &dyn Dynamics,
     y0: S,
     options: &Options,
 ) -> Result<Outcome, InputError> {
@@ -67,8 +73,8 @@ pub fn simulate<M: Dynamics + ?Sized, S: InitialState>(
 /// [`simulate`], giving every sample to `observer` as it is made instead of
 /// keeping it ([`Outcome::samples`] stays empty), so that a run of any
 /// length takes constant memory; the observer can also interrupt the run.
-pub fn simulate_streaming<M: Dynamics + ?Sized, S: InitialState>(
-    model: &M,
+pub fn simulate_streaming<S: InitialState>(
+    model: &dyn Dynamics,
     y0: S,
     options: &Options,
     observer: &mut dyn Observer,
@@ -99,9 +105,37 @@ pub fn simulate_streaming<M: Dynamics + ?Sized, S: InitialState>(
             scale,
         });
     }
+    match model.fixed_run() {
+        Some(fixed) => fixed.run_fixed(y0, options, observer),
+        None => run_any_dimension(model, y0, options, observer),
+    }
+}
+
+/// The run of `model`, whose state has `N` coordinates, with the solver for
+/// that dimension (what a generated body's [`crate::PreparedBody`] runs).
+#[doc(hidden)]
+pub fn run_with_dimension<M: Dynamics + ?Sized, const N: usize>(
+    model: &M,
+    y0: &[f64],
+    options: &Options,
+    observer: &mut dyn Observer,
+) -> Result<Outcome, InputError> {
+    run::<M, SolverState<N>>(model, y0, options, observer)
+}
+
+/// The run of `model` with the solver for its [`Dynamics::dim`], chosen
+/// among those compiled for every dimension from 1 to 16.
+#[doc(hidden)]
+pub fn run_any_dimension<M: Dynamics + ?Sized>(
+    model: &M,
+    y0: &[f64],
+    options: &Options,
+    observer: &mut dyn Observer,
+) -> Result<Outcome, InputError> {
     // Fixed-size states (no allocation per stage). The solver's Vec states
     // are not usable: differential-equations 0.7.0 sizes some of its work
     // vectors with `Y::zeros()`, which is empty for a Vec, and panics.
+    let dim = model.dim();
     macro_rules! dispatch {
         ($($n:literal)*) => {
             match dim {
@@ -252,6 +286,57 @@ fn failure<M: Dynamics + ?Sized, Y: Buffer>(
 mod tests {
     use super::*;
     use crate::simulate::Sample;
+
+    #[test]
+    fn a_generated_body_runs_with_its_own_dimension_and_the_same_numbers() {
+        use crate::simulate::{EulerEquations, VectorEquations};
+        use crate::{EulerState, TippeTop, VectorForm};
+        let top = TippeTop {
+            m: 0.02,
+            g: 9.81,
+            R: 0.02,
+            alpha: 0.3,
+            I1: 3.008e-6,
+            I3: 3.2e-6,
+            mu: 0.3,
+        };
+        let start = EulerState {
+            theta: 0.1,
+            omega3: 155.0,
+            ..EulerState::default()
+        };
+        let options = Options {
+            t_end: 0.5,
+            ..Options::default()
+        };
+        let euler = EulerEquations::new(top);
+        let vector = VectorEquations::new(top);
+        let y_euler = start.to_array();
+        let y_vector = top.euler_to_vector(&y_euler);
+        for (model, y0) in [
+            (&euler as &dyn Dynamics, &y_euler[..]),
+            (&vector as &dyn Dynamics, &y_vector[..]),
+        ] {
+            // the forms of a generated body hand the run to the solver of
+            // their own dimension ...
+            assert!(model.fixed_run().is_some());
+            let fixed = simulate(model, y0, &options).expect("runs");
+            // ... which gives the samples of the solver chosen at run time
+            let mut samples = Vec::new();
+            let mut keep = |sample: &Sample| samples.push(sample.clone());
+            let any = run_any_dimension(model, y0, &options, &mut keep).expect("runs");
+            assert_eq!(fixed.stop, any.stop);
+            assert_eq!(fixed.stats.rhs_evaluations, any.stats.rhs_evaluations);
+            assert_eq!(fixed.samples.len(), samples.len());
+            assert!(
+                fixed
+                    .samples
+                    .iter()
+                    .zip(&samples)
+                    .all(|(a, b)| a.y == b.y && a.t == b.t)
+            );
+        }
+    }
 
     /// The harmonic oscillator x'' = -x, with "energy" (x^2 + v^2) / 2 and
     /// "g_n" = 1 + x / 2 (never 0) as the monitors.

@@ -1,9 +1,10 @@
 //! [`VectorEquations`]: the vector form (L, e3, r') of a generated body as
 //! [`Dynamics`], the form without coordinate singularity.
 
+use crate::simulate::body_forms::body_coordinates;
 use crate::simulate::dynamics::with_buffer;
-use crate::simulate::initial_state::{EULER_NAMES, body_coordinates};
-use crate::simulate::{Dynamics, InputError};
+use crate::simulate::initial_state::EULER_NAMES;
+use crate::simulate::{Dynamics, FixedRun, InputError, Observer, Options, Outcome};
 use crate::{EulerState, PreparedBody, VectorForm};
 
 /// Where `sin(theta)` is below this, the symmetry axis is taken as vertical
@@ -58,7 +59,7 @@ impl<B: VectorForm> VectorEquations<B> {
             body,
             prepared,
             conserves_jellett,
-            quantities: crate::simulate::dynamics::declared_quantities::<B>(),
+            quantities: crate::simulate::body_forms::declared_quantities::<B>(),
             euler_slots: B::STATE
                 .iter()
                 .map(|name| EULER_NAMES.iter().position(|e| e == name))
@@ -89,7 +90,22 @@ impl<B: VectorForm> VectorEquations<B> {
     }
 }
 
+impl<B: VectorForm> FixedRun for VectorEquations<B> {
+    fn run_fixed(
+        &self,
+        y0: &[f64],
+        options: &Options,
+        observer: &mut dyn Observer,
+    ) -> Result<Outcome, InputError> {
+        <B::VectorPrepared as PreparedBody>::run_model(self, y0, options, observer)
+    }
+}
+
 impl<B: VectorForm> Dynamics for VectorEquations<B> {
+    fn fixed_run(&self) -> Option<&dyn FixedRun> {
+        Some(self)
+    }
+
     fn dim(&self) -> usize {
         8
     }
@@ -174,7 +190,7 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
 
     /// The body's rules ([`crate::ContactBody::from_parameters`]).
     fn parameter_error(&self) -> Option<String> {
-        crate::simulate::dynamics::broken_rule(&self.body)
+        crate::simulate::body_forms::broken_rule(&self.body)
     }
 
     fn quantity_names(&self) -> &[&'static str] {

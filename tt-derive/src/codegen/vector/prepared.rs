@@ -56,6 +56,16 @@ pub(crate) fn prepared_items(ctx: &VectorContext<'_>, h: &Hoisted) -> TokenStrea
         impl ::tt_model::PreparedBody for #prepared {
             const DIM: usize = 8;
 
+            fn run_model<M: ::tt_model::simulate::Dynamics + ?Sized>(
+                model: &M,
+                y0: &[f64],
+                options: &::tt_model::simulate::Options,
+                observer: &mut dyn ::tt_model::simulate::Observer,
+            ) -> ::core::result::Result<::tt_model::simulate::Outcome, ::tt_model::simulate::InputError> {
+                // the solver for the vector form's 8 coordinates alone
+                ::tt_model::simulate::run_with_dimension::<M, 8>(model, y0, options, observer)
+            }
+
             #[inline]
             fn rhs(&self, y: &[f64], dydt: &mut [f64]) {
                 let r = self.vector_rates(&::tt_model::VectorState::from_slice(y));
