@@ -1,6 +1,6 @@
 //! One run's parameters and initial state: the body's defaults, overridden by
 //! `--param` / `--init`, overridden by the run's values of the swept keys
-//! (as `tt simulate` merges them: tt-cli/src/simulate/defaults.rs).
+//! (as `tt simulate` merges them: [`crate::defaults`]).
 
 use crate::defaults::values;
 use crate::sweep::keys::Key;
