@@ -31,6 +31,25 @@ fn to_syn(errors: &[tt_symbolic::Error], locs: &Locations, whole: &dyn ToTokens)
     .unwrap_or_else(|| syn::Error::new_spanned(whole, "invalid description"))
 }
 
+/// The error for an entry of body files only (`init`, `parameters`), which
+/// reaches the derivation only from `#[body(...)]`: a body file reads them
+/// itself.
+fn file_only(entry: &AttrEntry) -> Option<syn::Error> {
+    let message = match entry.key.to_string().as_str() {
+        "init" => {
+            "`init` belongs to body files (docs/body-files.md), not to #[body(...)]: \
+             a compiled body's initial state is given when it is run \
+             (`tt simulate --init theta=1.4`, or the state passed to the integrator)"
+        }
+        "parameters" => {
+            "`parameters` belongs to body files (docs/body-files.md), not to #[body(...)]: \
+             a derived body's parameters are the struct's f64 fields"
+        }
+        _ => return None,
+    };
+    Some(syn::Error::new_spanned(&entry.key, message))
+}
+
 /// Derives the body `name` with the parameters `params` from `entries`, the
 /// one path of both the derive and body files. `whole` is what errors about
 /// the description as a whole point at.
@@ -48,6 +67,10 @@ pub fn derive(
     let whole_loc = locs.add(whole);
     let mut converted = Vec::new();
     for entry in entries {
+        if let Some(e) = file_only(entry) {
+            errors.push(e);
+            continue;
+        }
         let key_loc = locs.add(&entry.key);
         match convert::expr(&entry.value, &mut locs) {
             Ok(value) => converted.push(Entry {

@@ -12,6 +12,7 @@
 //! shape = spheroid(a, b)
 //! inertia = axisymmetric(I1, I3)
 //! friction = viscous(mu)
+//! init = (theta = 1.4, phi_dot = 80, omega3 = 13.6)
 //! ```
 //!
 //! - Entries are `key = value`, separated by commas or by line breaks (an
@@ -21,6 +22,11 @@
 //!   derived struct: each a name, optionally `= number` (its default) and
 //!   `[unit]` (shown by `tt describe`, never converted: values are SI),
 //!   separated by commas or line breaks.
+//! - `init = (...)`, optional, the default initial state: coordinates of the
+//!   body's state (`theta`, `theta_dot`, `phi_dot`, `omega3`, `nu_x`, `nu_y`,
+//!   those the body has), each `= number` (SI: rad, rad/s, m/s) and
+//!   optionally `[unit]`, kept as text and never converted; separated by
+//!   commas or line breaks ([`BodyFile::initial`]).
 //! - Comments run from `#` or `//` to the end of the line; `/* ... */` too.
 //!
 //! Every mistake is reported as rustc reports one in `#[body(...)]`: the
@@ -28,7 +34,9 @@
 //! ([`Diagnostic`]). Besides the macro's checks (one code path:
 //! [`crate::derive`]), the defaults are checked against the rules on the
 //! parameter values (`m > 0`, `I3 <= 2*I1`, the description's `requires`), as
-//! `validate` checks a compiled body's values.
+//! `validate` checks a compiled body's values, and the names of `init` against
+//! the derived body's state. `#[body(...)]` refuses `init` and `parameters`:
+//! they belong to body files.
 
 use crate::entry::AttrEntry;
 use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
@@ -39,8 +47,10 @@ use std::str::FromStr;
 use syn::parse::{ParseStream, Parser};
 use syn::{Ident, Token};
 use tt_symbolic::dag::Program;
+use tt_symbolic::error::did_you_mean;
 use tt_symbolic::expr::CmpOp;
 use tt_symbolic::tape::Tape;
+use tt_symbolic::var::Coord;
 use tt_symbolic::{DerivedBody, Poly};
 
 /// A parameter of a body file.
@@ -54,6 +64,21 @@ pub struct Parameter {
     pub unit: Option<String>,
 }
 
+/// The initial value of one coordinate of the state, from a body file's
+/// `init = (...)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InitialValue {
+    /// The coordinate, one of the body's state names
+    /// (`body.derivation.state_names()`: `theta`, `theta_dot`, `phi_dot`,
+    /// `omega3`, `nu_x`, `nu_y`, those the body has).
+    pub name: String,
+    /// Its value, SI (rad, rad/s, m/s), finite.
+    pub value: f64,
+    /// Its unit as written between the brackets (`rad/s`), if given: shown,
+    /// never converted.
+    pub unit: Option<String>,
+}
+
 /// A body read from a file and derived.
 #[derive(Debug, Clone)]
 pub struct BodyFile {
@@ -61,6 +86,13 @@ pub struct BodyFile {
     pub name: String,
     /// The parameters, in the file's order.
     pub parameters: Vec<Parameter>,
+    /// The default initial state, `init = (...)`: the coordinates the file
+    /// lists, in its order, each once and each a coordinate of the body's
+    /// state. A coordinate not listed starts at 0; `--init` overrides any.
+    /// Empty exactly when the file has no `init` (an empty `init = ()` is
+    /// refused), and the command then starts from the state of a body
+    /// without defaults (docs/body-files.md).
+    pub initial: Vec<InitialValue>,
     /// The derived body.
     pub body: DerivedBody,
 }
@@ -170,6 +202,16 @@ impl fmt::Display for Diagnostic {
 
 impl std::error::Error for Diagnostic {}
 
+impl BodyFile {
+    /// The initial value the file gives the coordinate `name`, if it lists it.
+    pub fn initial_value(&self, name: &str) -> Option<f64> {
+        self.initial
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.value)
+    }
+}
+
 /// Reads and derives the body file at `path` (its name: the file's stem).
 pub fn read(path: &Path) -> Result<BodyFile, Diagnostic> {
     let shown = path.display().to_string();
@@ -246,50 +288,117 @@ fn parameter(input: ParseStream<'_>) -> syn::Result<RawParameter> {
     let mut last = name.span().end().line;
     if input.peek(Token![=]) {
         input.parse::<Token![=]>()?;
-        let minus: Option<Token![-]> = input.parse()?;
-        let not_a_number = |span: Span| {
-            syn::Error::new(
-                span,
-                format!("the default of `{name}` is a number, such as 0.02 or 1.1e-5"),
-            )
-        };
-        let lit: syn::Lit = input.parse().map_err(|e| not_a_number(e.span()))?;
-        let mut tokens = minus.to_token_stream();
-        lit.to_tokens(&mut tokens);
-        let number = literal(&lit)
-            .map(|x| if minus.is_some() { -x } else { x })
-            .ok_or_else(|| not_a_number(lit.span()))?;
-        if !number.is_finite() {
-            return Err(syn::Error::new_spanned(
-                &tokens,
-                format!("the default of `{name}` is not a finite number"),
-            ));
-        }
+        let (number, tokens) = number(
+            input,
+            &format!("the default of `{name}` is a number, such as 0.02 or 1.1e-5"),
+            &format!("the default of `{name}` is not a finite number"),
+        )?;
         last = end_line(tokens.clone());
         default = Some((number, tokens));
     }
-    let mut unit = None;
-    if input.peek(syn::token::Bracket) {
-        let content;
-        let bracket = syn::bracketed!(content in input);
-        let inner: TokenStream = content.parse()?;
-        let text = bracket
-            .span
-            .join()
-            .source_text()
-            .map(|t| {
-                t.trim_start_matches('[')
-                    .trim_end_matches(']')
-                    .trim()
-                    .to_string()
-            })
-            .unwrap_or_else(|| inner.to_string());
-        unit = Some(text);
-        last = bracket.span.close().end().line;
-    }
+    let unit = unit(input)?.map(|(text, end)| {
+        last = end;
+        text
+    });
     Ok(RawParameter {
         name,
         default,
+        unit,
+        end_line: last,
+    })
+}
+
+/// A number as a default or an initial value is written: an optional `-` and
+/// a literal (`0.02`, `-1`, `1.1e-5`), finite; with its tokens.
+fn number(
+    input: ParseStream<'_>,
+    not_a_number: &str,
+    not_finite: &str,
+) -> syn::Result<(f64, TokenStream)> {
+    let minus: Option<Token![-]> = input.parse()?;
+    let lit: syn::Lit = input
+        .parse()
+        .map_err(|e| syn::Error::new(e.span(), not_a_number))?;
+    let mut tokens = minus.to_token_stream();
+    lit.to_tokens(&mut tokens);
+    let number = literal(&lit)
+        .map(|x| if minus.is_some() { -x } else { x })
+        .ok_or_else(|| syn::Error::new(lit.span(), not_a_number))?;
+    if !number.is_finite() {
+        return Err(syn::Error::new_spanned(&tokens, not_finite));
+    }
+    Ok((number, tokens))
+}
+
+/// An optional `[unit]`: its text as written, and the line it ends on.
+fn unit(input: ParseStream<'_>) -> syn::Result<Option<(String, usize)>> {
+    if !input.peek(syn::token::Bracket) {
+        return Ok(None);
+    }
+    let content;
+    let bracket = syn::bracketed!(content in input);
+    let inner: TokenStream = content.parse()?;
+    let text = bracket
+        .span
+        .join()
+        .source_text()
+        .map(|t| {
+            t.trim_start_matches('[')
+                .trim_end_matches(']')
+                .trim()
+                .to_string()
+        })
+        .unwrap_or_else(|| inner.to_string());
+    Ok(Some((text, bracket.span.close().end().line)))
+}
+
+/// A coordinate's initial value as written.
+struct RawInitial {
+    name: Ident,
+    value: f64,
+    unit: Option<String>,
+    /// The line it ends on.
+    end_line: usize,
+}
+
+const INIT_EXAMPLE: &str = "init = (theta = 1.4, phi_dot = 80, omega3 = 13.6)";
+
+fn initial(input: ParseStream<'_>) -> syn::Result<RawInitial> {
+    let name: Ident = input.parse().map_err(|e| {
+        syn::Error::new(
+            e.span(),
+            format!("expected a coordinate of the state, e.g. {INIT_EXAMPLE}"),
+        )
+    })?;
+    let missing = |at: &dyn ToTokens| {
+        syn::Error::new_spanned(
+            at,
+            format!(
+                "`{name}` has no initial value: write `{name} = number` (SI: rad, rad/s, m/s), e.g. {INIT_EXAMPLE}"
+            ),
+        )
+    };
+    if !input.peek(Token![=]) {
+        return Err(missing(&name));
+    }
+    let eq: Token![=] = input.parse()?;
+    // nothing after `=` on its line: the value is missing, not malformed
+    if input.is_empty() || input.peek(Token![,]) || input.span().start().line > eq.span.end().line {
+        return Err(missing(&quote::quote!(#name #eq)));
+    }
+    let (value, tokens) = number(
+        input,
+        &format!("the initial value of `{name}` is a number, such as 1.4, -80 or 1.5e2"),
+        &format!("the initial value of `{name}` is not a finite number"),
+    )?;
+    let mut last = end_line(tokens);
+    let unit = unit(input)?.map(|(text, end)| {
+        last = end;
+        text
+    });
+    Ok(RawInitial {
+        name,
+        value,
         unit,
         end_line: last,
     })
@@ -306,17 +415,24 @@ fn literal(lit: &syn::Lit) -> Option<f64> {
 /// What a file holds, before it is derived.
 struct Raw {
     parameters: Option<(Ident, Vec<RawParameter>)>,
+    init: Option<(Ident, Vec<RawInitial>)>,
     entries: Vec<AttrEntry>,
+}
+
+/// Whether the next token is the key `key` of an entry.
+fn at_key(input: ParseStream<'_>, key: &str) -> syn::Result<bool> {
+    Ok(input.peek(Ident) && input.fork().parse::<Ident>()? == key)
 }
 
 fn file(input: ParseStream<'_>) -> syn::Result<Raw> {
     let mut raw = Raw {
         parameters: None,
+        init: None,
         entries: Vec::new(),
     };
     while !input.is_empty() {
         let last;
-        if input.peek(Ident) && input.fork().parse::<Ident>()? == "parameters" {
+        if at_key(input, "parameters")? {
             let key: Ident = input.parse()?;
             input.parse::<Token![=]>().map_err(|e| {
                 syn::Error::new(
@@ -350,6 +466,43 @@ fn file(input: ParseStream<'_>) -> syn::Result<Raw> {
                 return Err(e);
             }
             raw.parameters = Some((key, list));
+        } else if at_key(input, "init")? {
+            let key: Ident = input.parse()?;
+            input.parse::<Token![=]>().map_err(|e| {
+                syn::Error::new(
+                    e.span(),
+                    format!("expected `=` after `init`: {INIT_EXAMPLE}"),
+                )
+            })?;
+            if !input.peek(syn::token::Paren) {
+                return Err(input.error(format!(
+                    "the initial state is a list in parentheses: {INIT_EXAMPLE}"
+                )));
+            }
+            let content;
+            let parens = syn::parenthesized!(content in input);
+            last = parens.span.close().end().line;
+            let mut list = Vec::new();
+            while !content.is_empty() {
+                let v = initial(&content)?;
+                let end = v.end_line;
+                list.push(v);
+                separator(&content, end, "initial values")?;
+            }
+            if list.is_empty() {
+                return Err(syn::Error::new(
+                    parens.span.join(),
+                    format!(
+                        "`init` lists no coordinate: give some, e.g. {INIT_EXAMPLE}, or leave `init` out"
+                    ),
+                ));
+            }
+            if let Some((first, _)) = &raw.init {
+                let mut e = syn::Error::new_spanned(&key, "`init` is given twice");
+                e.combine(syn::Error::new_spanned(first, "first given here"));
+                return Err(e);
+            }
+            raw.init = Some((key, list));
         } else {
             let entry: AttrEntry = input.parse()?;
             last = end_line(entry.value.to_token_stream());
@@ -388,12 +541,29 @@ pub fn parse(source: &str, path: &str, name: &str) -> Result<BodyFile, Diagnosti
             ));
         }
     }
+    let init: &[RawInitial] = raw.init.as_ref().map_or(&[], |(_, list)| list);
+    for (i, v) in init.iter().enumerate() {
+        if let Some(first) = init[..i].iter().find(|w| w.name == v.name) {
+            let mut e = syn::Error::new_spanned(
+                &v.name,
+                format!("the initial value of `{}` is given twice", v.name),
+            );
+            e.combine(syn::Error::new_spanned(&first.name, "first given here"));
+            errors.push(e);
+        }
+    }
     if let Some(e) = crate::combine(errors) {
         return Err(fail(e));
     }
     let names: Vec<&Ident> = parameters.iter().map(|p| &p.name).collect();
     let body = crate::derive(name, &names, &raw.entries, &tokens).map_err(fail)?;
-    check_defaults(&body, parameters).map_err(fail)?;
+    let checks = [
+        check_defaults(&body, parameters),
+        check_initial(&body, init),
+    ];
+    if let Some(e) = crate::combine(checks.into_iter().filter_map(Result::err)) {
+        return Err(fail(e));
+    }
     Ok(BodyFile {
         name: name.to_string(),
         parameters: parameters
@@ -404,8 +574,46 @@ pub fn parse(source: &str, path: &str, name: &str) -> Result<BodyFile, Diagnosti
                 unit: p.unit.clone(),
             })
             .collect(),
+        initial: init
+            .iter()
+            .map(|v| InitialValue {
+                name: v.name.to_string(),
+                value: v.value,
+                unit: v.unit.clone(),
+            })
+            .collect(),
         body,
     })
+}
+
+/// Each initial value is of a coordinate of the body's state.
+fn check_initial(body: &DerivedBody, init: &[RawInitial]) -> syn::Result<()> {
+    let state = body.derivation.state_names();
+    let every = std::iter::once("theta").chain(Coord::ALL.iter().map(|c| c.name()));
+    let errors = init
+        .iter()
+        .filter(|v| !state.iter().any(|s| v.name == s))
+        .map(|v| {
+            let name = v.name.to_string();
+            let hint = if every.clone().any(|c| c == name) {
+                format!(" ({name} is always 0 for this body)")
+            } else {
+                did_you_mean(&name, state.iter().copied())
+                    .map(|s| format!("; did you mean `{s}`?"))
+                    .unwrap_or_default()
+            };
+            syn::Error::new_spanned(
+                &v.name,
+                format!(
+                    "`{name}` is not a coordinate of this body's state: {}{hint}",
+                    state.join(", ")
+                ),
+            )
+        });
+    match crate::combine(errors) {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
 }
 
 /// The rules on the parameter values (the model's, as a compiled body's
@@ -521,6 +729,290 @@ mod tests {
         assert!(
             text.contains(" --> t.body:2:16\n  |\n2 | shape = sphere(r)\n  |                ^\n"),
             "{text}"
+        );
+    }
+
+    /// The egg (four lines) with `init` from line 5.
+    fn egg_with(init: &str) -> String {
+        format!("{EGG}{init}")
+    }
+
+    /// The first mistake's line, column, width and message.
+    fn at(source: &str) -> (usize, usize, usize, String) {
+        let e = error(source);
+        (e.line, e.column, e.width, e.message)
+    }
+
+    const CYLINDER: &str = "parameters = (m = 0.1, g = 9.81, R = 0.02, alpha = 0.3, I = 1e-5, mu = 0.3)\n\
+                            contact = R * (alpha * e3 - ez)\ninertia = planar(I)\nfriction = viscous(mu)\n\
+                            motion = planar\nrequires = (alpha >= 0, alpha < 1)\n";
+
+    #[test]
+    fn egg_init_in_order_with_values_and_units() {
+        let source = egg_with(
+            "init = (\n    theta = 1.4 [rad], phi_dot = 80 [rad/s]\n    omega3 = 13.6 // spin\n)\n",
+        );
+        let egg = parse(&source, "egg.body", "egg").unwrap();
+        let read: Vec<(&str, f64, Option<&str>)> = egg
+            .initial
+            .iter()
+            .map(|v| (v.name.as_str(), v.value, v.unit.as_deref()))
+            .collect();
+        assert_eq!(
+            read,
+            [
+                ("theta", 1.4, Some("rad")),
+                ("phi_dot", 80.0, Some("rad/s")),
+                ("omega3", 13.6, None)
+            ]
+        );
+        assert_eq!(egg.initial_value("phi_dot"), Some(80.0));
+        assert_eq!(egg.initial_value("nu_x"), None);
+        assert_eq!(egg.parameters.len(), 7);
+    }
+
+    #[test]
+    fn init_may_come_first_and_signs_and_exponents_read() {
+        let source = format!("init = (theta = 1.5e-1, phi_dot = -8E1, nu_y = -0)\n{EGG}");
+        let egg = parse(&source, "egg.body", "egg").unwrap();
+        let values: Vec<f64> = egg.initial.iter().map(|v| v.value).collect();
+        assert_eq!(values, [0.15, -80.0, 0.0]);
+    }
+
+    #[test]
+    fn no_init_gives_an_empty_list() {
+        assert!(parse(EGG, "egg.body", "egg").unwrap().initial.is_empty());
+        assert!(parse(CYLINDER, "c.body", "c").unwrap().initial.is_empty());
+    }
+
+    /// Seeded: random subsets of the egg's coordinates in random orders, with
+    /// random values written as `{:?}` or `{:e}`, each read back to the bit.
+    #[test]
+    fn seeded_values_read_back_exactly() {
+        let mut seed: u64 = 0x5eed_1417;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            seed >> 33
+        };
+        let coords = ["theta", "theta_dot", "phi_dot", "omega3", "nu_x", "nu_y"];
+        for _ in 0..200 {
+            let mut names: Vec<&str> = coords.to_vec();
+            for i in (1..names.len()).rev() {
+                names.swap(i, next() as usize % (i + 1));
+            }
+            names.truncate(1 + next() as usize % coords.len());
+            let mut text = String::from("init = (");
+            let mut expected = Vec::new();
+            for (k, name) in names.iter().enumerate() {
+                let mantissa = (next() as f64 / (1u64 << 31) as f64) * 10.0;
+                let exponent = next() as i32 % 13 - 6;
+                let mut value = mantissa * 10f64.powi(exponent);
+                if next() % 2 == 0 {
+                    value = -value;
+                }
+                let written = if next() % 2 == 0 {
+                    format!("{value:?}")
+                } else {
+                    format!("{value:e}")
+                };
+                let value: f64 = written.parse().unwrap();
+                if k > 0 {
+                    text.push_str(if next() % 2 == 0 { ", " } else { "\n  " });
+                }
+                text.push_str(&format!("{name} = {written}"));
+                if next() % 3 == 0 {
+                    text.push_str(" [rad/s]");
+                }
+                expected.push((name.to_string(), value.to_bits()));
+            }
+            text.push_str(")\n");
+            let egg = parse(&egg_with(&text), "egg.body", "egg")
+                .unwrap_or_else(|d| panic!("{text}\n{d}"));
+            let read: Vec<(String, u64)> = egg
+                .initial
+                .iter()
+                .map(|v| (v.name.clone(), v.value.to_bits()))
+                .collect();
+            assert_eq!(read, expected, "{text}");
+        }
+    }
+
+    #[test]
+    fn a_name_not_of_the_state_is_at_its_token() {
+        let (line, column, width, message) = at(&egg_with("init = (theta = 1.4, psi = 2)"));
+        assert_eq!((line, column, width), (5, 22, 3));
+        assert_eq!(
+            message,
+            "`psi` is not a coordinate of this body's state: theta, theta_dot, phi_dot, omega3, nu_x, nu_y"
+        );
+        let (_, column, _, message) = at(&egg_with("init = (omega_3 = 2)"));
+        assert_eq!(column, 9);
+        assert!(message.ends_with("; did you mean `omega3`?"), "{message}");
+    }
+
+    #[test]
+    fn every_name_not_of_the_state_is_reported() {
+        let d = parse(&egg_with("init = (psi = 1,\n  chi = 2)"), "t.body", "t").unwrap_err();
+        let at: Vec<(usize, usize)> = d.errors.iter().map(|e| (e.line, e.column)).collect();
+        assert_eq!(at, [(5, 9), (6, 3)]);
+    }
+
+    #[test]
+    fn a_planar_body_refuses_phi_dot() {
+        let (line, column, width, message) =
+            at(&format!("{CYLINDER}init = (theta = 0.5, phi_dot = 3)\n"));
+        assert_eq!((line, column, width), (7, 22, 7));
+        assert_eq!(
+            message,
+            "`phi_dot` is not a coordinate of this body's state: theta, theta_dot, nu_x (phi_dot is always 0 for this body)"
+        );
+        let cylinder = parse(
+            &format!("{CYLINDER}init = (theta = 0.5, nu_x = -0.1)\n"),
+            "c.body",
+            "c",
+        )
+        .unwrap();
+        assert_eq!(cylinder.initial_value("nu_x"), Some(-0.1));
+    }
+
+    #[test]
+    fn a_name_given_twice() {
+        let d = parse(
+            &egg_with("init = (theta = 1.4, omega3 = 13.6, theta = 1.2)"),
+            "t.body",
+            "t",
+        )
+        .unwrap_err();
+        let e = &d.errors[0];
+        assert_eq!((e.line, e.column, e.width), (5, 37, 5));
+        assert_eq!(e.message, "the initial value of `theta` is given twice");
+        assert_eq!((d.errors[1].line, d.errors[1].column), (5, 9));
+        assert_eq!(d.errors[1].message, "first given here");
+    }
+
+    #[test]
+    fn a_value_not_finite() {
+        let (line, column, width, message) = at(&egg_with("init = (omega3 = 1e999)"));
+        assert_eq!((line, column, width), (5, 18, 5));
+        assert_eq!(
+            message,
+            "the initial value of `omega3` is not a finite number"
+        );
+        let (_, column, width, _) = at(&egg_with("init = (omega3 = -1e999)"));
+        assert_eq!((column, width), (18, 6));
+    }
+
+    #[test]
+    fn a_value_missing() {
+        for (init, line, column, width) in [
+            ("init = (theta = , omega3 = 13.6)", 5, 9, 7),
+            ("init = (theta, omega3 = 13.6)", 5, 9, 5),
+            ("init = (omega3 = 13.6, theta)", 5, 24, 5),
+            ("init = (theta =\n  omega3 = 13.6)", 5, 9, 7),
+            ("init = (theta = )", 5, 9, 7),
+        ] {
+            let (l, c, w, message) = at(&egg_with(init));
+            assert_eq!((l, c, w), (line, column, width), "{init}: {message}");
+            assert!(
+                message.starts_with("`theta` has no initial value: write `theta = number`"),
+                "{init}: {message}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_value_not_a_number() {
+        let (line, column, width, message) = at(&egg_with("init = (theta = pi)"));
+        assert_eq!((line, column, width), (5, 17, 2));
+        assert_eq!(
+            message,
+            "the initial value of `theta` is a number, such as 1.4, -80 or 1.5e2"
+        );
+        // a number as a default is written: no expressions
+        let (_, column, _, message) = at(&egg_with("init = (theta = 1.4 * 2)"));
+        assert_eq!(column, 21);
+        assert!(
+            message.contains("expected `,` or a line break"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn init_given_twice() {
+        let d = parse(
+            &egg_with("init = (theta = 1.4)\ninit = (omega3 = 2)\n"),
+            "t.body",
+            "t",
+        )
+        .unwrap_err();
+        let e = &d.errors[0];
+        assert_eq!((e.line, e.column, e.width), (6, 1, 4));
+        assert_eq!(e.message, "`init` is given twice");
+        assert_eq!((d.errors[1].line, d.errors[1].column), (5, 1));
+    }
+
+    #[test]
+    fn init_empty_or_not_a_list() {
+        let (line, column, width, message) = at(&egg_with("init = ()"));
+        assert_eq!((line, column, width), (5, 8, 2));
+        assert!(
+            message.starts_with("`init` lists no coordinate"),
+            "{message}"
+        );
+        let (line, column, _, message) = at(&egg_with("init = theta"));
+        assert_eq!((line, column), (5, 8));
+        assert!(
+            message.starts_with("the initial state is a list in parentheses"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn init_rendered_like_rustc() {
+        let text = parse(&egg_with("init = (psi = 1)"), "egg.body", "egg")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            text.contains(" --> egg.body:5:9\n  |\n5 | init = (psi = 1)\n  |         ^^^\n"),
+            "{text}"
+        );
+    }
+
+    /// `init` and `parameters` reach the derivation only from `#[body(...)]`,
+    /// which refuses them at their key.
+    #[test]
+    fn the_attribute_refuses_init_and_parameters() {
+        let fields: Vec<Ident> = ["m", "g", "a", "b", "I1", "I3", "mu"]
+            .iter()
+            .map(|f| Ident::new(f, Span::call_site()))
+            .collect();
+        let fields: Vec<&Ident> = fields.iter().collect();
+        let derive = |text: &str| {
+            let attrs = syn::Attribute::parse_outer.parse_str(text).unwrap();
+            let entries = crate::attr_entries(&attrs[0]).unwrap();
+            crate::derive("Egg", &fields, &entries, &attrs[0])
+        };
+        let entries =
+            "shape = spheroid(a, b), inertia = axisymmetric(I1, I3), friction = viscous(mu)";
+        assert!(derive(&format!("#[body({entries})]")).is_ok());
+        // proc-macro2's columns count from 0: `#[body(` is 7 characters
+        let e = derive(&format!("#[body({entries}, init = (theta = 1.4,))]")).unwrap_err();
+        assert_eq!(e.span().start().column, 7 + entries.len() + 2);
+        assert_eq!(e.span().end().column, 7 + entries.len() + 6);
+        assert!(
+            e.to_string().starts_with(
+                "`init` belongs to body files (docs/body-files.md), not to #[body(...)]"
+            ),
+            "{e}"
+        );
+        let e = derive(&format!("#[body(parameters = (m,), {entries})]")).unwrap_err();
+        assert_eq!(e.span().start().column, 7);
+        assert!(
+            e.to_string()
+                .starts_with("`parameters` belongs to body files"),
+            "{e}"
         );
     }
 }

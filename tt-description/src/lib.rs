@@ -8,7 +8,8 @@
 //! - inside `#[derive(ContactBody)]`, as the tokens of the `#[body(...)]`
 //!   attribute, whose entries [`AttrEntry`] reads;
 //! - at run time, as a body file ([`file`](mod@file): the same entries, plus the
-//!   parameters with their defaults and units), tokenized by `proc-macro2`
+//!   parameters with their defaults and units and, optionally, a default
+//!   initial state `init = (...)`), tokenized by `proc-macro2`
 //!   with its `span-locations` feature, so that every token knows its line
 //!   and column.
 //!
