@@ -2,8 +2,11 @@
 //! command and the Python package both give: `KEY=VALUE` pairs
 //! ([`parse_key_value`], the parser of `--param` and `--init`), numbers
 //! that must be finite and positive ([`parse_positive`], [`positive`]),
-//! named numbers ([`named`]) and the names of bodies ([`body`]). The
-//! command's clap value parsers call these functions, and so does tt-py.
+//! named numbers ([`named`]), whole numbers given as numbers ([`count`]) and
+//! the names of bodies ([`body`]). The command's clap value parsers call
+//! these functions, and so does tt-py. (The command's whole-number options,
+//! `--max-steps`, `--curves`, `--lhs`, `--threads`, `--seed`, keep clap's
+//! own integer parsers, whose messages this crate does not copy.)
 
 use std::str::FromStr;
 
@@ -86,6 +89,22 @@ pub fn named(values: Vec<(String, f64)>, what: &str) -> Result<Vec<(String, f64)
         ));
     }
     Ok(values)
+}
+
+/// A whole number given as a number that must lie in `low..=high` (tt-py's
+/// `threads`, `lhs`); the message names the option.
+///
+/// ```
+/// use tt_app::inputs::count;
+/// assert_eq!(count(3, "threads", 1, 65_535), Ok(3));
+/// assert_eq!(count(70_000, "threads", 1, 65_535).unwrap_err(), "threads: 70000 is not in 1..=65535");
+/// ```
+pub fn count(value: u64, name: &str, low: u64, high: u64) -> Result<u64, String> {
+    if (low..=high).contains(&value) {
+        Ok(value)
+    } else {
+        Err(format!("{name}: {value} is not in {low}..={high}"))
+    }
 }
 
 /// The built-in body called `name`, or the message listing the names.

@@ -69,9 +69,15 @@ pub(crate) fn sweep<'py>(
     };
     let threads = threads
         .map(|n| {
-            u16::try_from(n).map_err(|_| {
-                PyValueError::new_err(format!("threads must be at most {}, got {n}", u16::MAX))
-            })
+            tt_app::inputs::count(n, "threads", 1, u64::from(u16::MAX))
+                .map(|n| n as u16)
+                .map_err(PyValueError::new_err)
+        })
+        .transpose()?;
+    let lhs = lhs
+        .map(|n| {
+            tt_app::inputs::count(n, "lhs", 1, tt_app::sweep::plan::MAX_RUNS as u64)
+                .map_err(PyValueError::new_err)
         })
         .transpose()?;
     let args = SweepRequest {
