@@ -875,6 +875,19 @@ mod tests {
         )
         .unwrap();
         assert_eq!(cylinder.initial_value("nu_x"), Some(-0.1));
+        // as docs/body-files.md shows it
+        let text = parse(
+            &format!("{CYLINDER}init = (theta = 0.5, phi_dot = 3)\n"),
+            "cylinder.body",
+            "cylinder",
+        )
+        .unwrap_err()
+        .to_string();
+        assert_eq!(
+            text,
+            "error: `phi_dot` is not a coordinate of this body's state: theta, theta_dot, nu_x (phi_dot is always 0 for this body)\n \
+             --> cylinder.body:7:22\n  |\n7 | init = (theta = 0.5, phi_dot = 3)\n  |                      ^^^^^^^\n"
+        );
     }
 
     #[test]
@@ -1014,5 +1027,28 @@ mod tests {
                 .starts_with("`parameters` belongs to body files"),
             "{e}"
         );
+    }
+
+    /// The example files of the repository read, with their initial states.
+    #[test]
+    fn the_example_files_declare_their_initial_states() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/bodies");
+        let initial = |file: &str| -> Vec<(String, f64)> {
+            read(&dir.join(file))
+                .unwrap_or_else(|d| panic!("{d}"))
+                .initial
+                .into_iter()
+                .map(|v| (v.name, v.value))
+                .collect()
+        };
+        let named = |list: &[(&str, f64)]| -> Vec<(String, f64)> {
+            list.iter().map(|(n, v)| (n.to_string(), *v)).collect()
+        };
+        assert_eq!(
+            initial("egg.body"),
+            named(&[("theta", 1.4), ("phi_dot", 80.0), ("omega3", 13.6)])
+        );
+        // no initial state of its own: its comments give none
+        assert_eq!(initial("coulomb-top.body"), named(&[]));
     }
 }
