@@ -17,7 +17,7 @@ use proc_macro2::{Group, Spacing, TokenStream, TokenTree};
 use quote::{ToTokens, format_ident, quote};
 use syn::DeriveInput;
 
-use crate::parse::{AttrEntry, attr_entries};
+use tt_description::{AttrEntry, attr_entries};
 
 /// The key of the override, `#[body(crate = path)]`.
 pub use tt_description::CRATE_KEY as KEY;
