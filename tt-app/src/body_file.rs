@@ -59,9 +59,21 @@ pub fn describe(file: &BodyFile, path: &Path) -> Result<String, String> {
     }
     lines.push(String::new());
     let state = d.state_names();
+    let initial: Vec<String> = state
+        .iter()
+        .map(|name| {
+            let value = crate::defaults::file_initial(&file.initial, name);
+            format!("{name} = {}", shortest(value).unwrap_or_default())
+        })
+        .collect();
     lines.push(format!(
-        "state (--init KEY=VALUE; rad, rad/s, m/s): {}",
-        state.join(", ")
+        "state (--init KEY=VALUE; rad, rad/s, m/s), default{}: {}",
+        if file.initial.is_empty() {
+            " (the file has no init: the tippe top's)"
+        } else {
+            " (the file's init)"
+        },
+        initial.join(", ")
     ));
     // the outputs' names do not depend on the values: build with the defaults if complete
     if let Ok(body) = InterpretedBody::new(&file.body, &values) {

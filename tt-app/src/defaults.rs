@@ -18,6 +18,20 @@ pub(crate) fn generic_initial(name: &str) -> f64 {
     }
 }
 
+/// The default initial value of the coordinate `name` of a body file's
+/// body: the file's `init = (...)` where it has one (a coordinate it does
+/// not list starts at 0), else [`generic_initial`].
+pub(crate) fn file_initial(initial: &[tt_description::file::InitialValue], name: &str) -> f64 {
+    if initial.is_empty() {
+        generic_initial(name)
+    } else {
+        initial
+            .iter()
+            .find(|v| v.name == name)
+            .map_or(0.0, |v| v.value)
+    }
+}
+
 /// The values for `names`: the `given` ones, the defaults for the others.
 /// `what` names the flag in messages.
 pub(crate) fn values(

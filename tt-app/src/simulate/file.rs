@@ -7,7 +7,7 @@ use std::path::Path;
 
 use super::error::SimulateError;
 use super::form::{Context, EULER_NAMES, run_form};
-use crate::defaults::{generic_initial, values};
+use crate::defaults::{file_initial, values};
 
 use crate::body_file::{default_of, load};
 use crate::loaded_file::LoadedFile;
@@ -54,7 +54,7 @@ pub(super) fn simulate_loaded(
         .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
     let state = body.state_names();
     let initial = values(state, &args.init, "init", name, &|n, _| {
-        Some(generic_initial(n))
+        Some(file_initial(&file.initial, n))
     })
     .map_err(SimulateError::Usage)?;
     let y0: Vec<f64> = initial.iter().map(|(_, v)| *v).collect();

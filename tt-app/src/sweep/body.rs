@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use crate::defaults::generic_initial;
+use crate::defaults::file_initial;
 use crate::registry::BodyName;
 use crate::requests::{BodyRef, SweepRequest};
 use crate::sweep::error::SweepError;
@@ -94,11 +94,12 @@ impl SweepBody {
     }
 
     /// The default initial value of the coordinate `name`, as `tt simulate`
-    /// has it (for a file's body: theta = 0.1, omega3 = 155, the rest 0).
+    /// has it (for a file's body: its `init`, or theta = 0.1, omega3 = 155
+    /// and the rest 0 if it has none).
     pub(crate) fn default_initial(&self, name: &str, given: &dyn Fn(&str) -> f64) -> f64 {
         match self {
             SweepBody::Builtin(body) => body.entry().default_initial(name, given),
-            SweepBody::File(_) => generic_initial(name),
+            SweepBody::File(file) => file_initial(&file.initial, name),
         }
     }
 }

@@ -29,6 +29,8 @@ pub struct SweepFile {
     pub defaults: Vec<Option<f64>>,
     /// The state's names (theta first), as the interpreted body has them.
     pub state: &'static [&'static str],
+    /// The file's initial state (`init = (...)`; empty if it has none).
+    pub initial: Vec<file::InitialValue>,
     /// The body as the engine derived it.
     pub body: DerivedBody,
 }
@@ -106,6 +108,7 @@ impl SweepFile {
             parameters: tt_model::interned::list(parameters),
             defaults: file.parameters.iter().map(|p| p.default).collect(),
             state: tt_model::interned::list(state),
+            initial: file.initial,
             body: file.body,
         })
     }

@@ -420,6 +420,134 @@ fn the_egg_example_runs_end_to_end_and_writes_csv() {
     assert_eq!(lines.count(), 51);
 }
 
+/// The first data row of the CSV at `path`, by column name.
+fn first_row(path: &std::path::Path) -> std::collections::HashMap<String, f64> {
+    let text = std::fs::read_to_string(path).expect("the CSV");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    let row = lines.next().expect("a first row");
+    header
+        .iter()
+        .zip(row.split(','))
+        .filter_map(|(k, v)| Some((k.to_string(), v.parse().ok()?)))
+        .collect()
+}
+
+#[test]
+fn a_run_starts_from_the_files_init_and_init_flags_override_it() {
+    let egg = root()
+        .join("examples/bodies/egg.body")
+        .display()
+        .to_string();
+    let csv = temp_path("egg-init", "egg.csv");
+    let run = |extra: &[&str]| {
+        let mut args = vec!["simulate", "--body-file", &egg, "--t-end", "0.02"];
+        let path = csv.display().to_string();
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["--output", &path]);
+        let output = tt(&args);
+        assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+        first_row(&csv)
+    };
+    // the file's init = (theta = 1.4, phi_dot = 80, omega3 = 13.6), the rest 0
+    let row = run(&[]);
+    for (name, value) in [
+        ("theta", 1.4),
+        ("theta_dot", 0.0),
+        ("phi_dot", 80.0),
+        ("omega3", 13.6),
+        ("nu_x", 0.0),
+        ("nu_y", 0.0),
+    ] {
+        assert_eq!(row[name], value, "{name}: {row:?}");
+    }
+    // --init replaces one coordinate, the others stay the file's
+    let row = run(&["--init", "theta=1.45"]);
+    assert_eq!(
+        (row["theta"], row["phi_dot"], row["omega3"]),
+        (1.45, 80.0, 13.6)
+    );
+    // describe shows the file's initial state
+    let output = tt(&["describe", "--body-file", &egg]);
+    assert!(
+        stdout(&output).contains(
+            "default (the file's init): theta = 1.4, theta_dot = 0, phi_dot = 80, omega3 = 13.6"
+        ),
+        "{}",
+        stdout(&output)
+    );
+    // a file without init starts where the tippe top does
+    let top = root()
+        .join("examples/bodies/coulomb-top.body")
+        .display()
+        .to_string();
+    let path = csv.display().to_string();
+    let output = tt(&[
+        "simulate",
+        "--body-file",
+        &top,
+        "--t-end",
+        "0.02",
+        "--output",
+        &path,
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let row = first_row(&csv);
+    assert_eq!(
+        (row["theta"], row["omega3"], row["phi_dot"]),
+        (0.1, 155.0, 0.0)
+    );
+}
+
+#[test]
+fn a_sweep_over_a_file_starts_each_run_from_its_init() {
+    let egg = root()
+        .join("examples/bodies/egg.body")
+        .display()
+        .to_string();
+    let out = temp_path("egg-sweep", "sweep.csv").display().to_string();
+    let options = ["--t-end", "0.05", "--rtol", "1e-6"];
+    let mut args = vec![
+        "sweep",
+        "--body-file",
+        &egg,
+        "--list",
+        "mu=0.2,0.3",
+        "--output",
+        &out,
+    ];
+    args.extend_from_slice(&options);
+    let output = tt(&args);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = std::fs::read_to_string(&out).expect("the sweep's CSV");
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let row: Vec<&str> = lines.next().expect("run 0").split(',').collect();
+    // run 0 (mu = 0.2) ends where tt simulate's run of the file at mu = 0.2
+    // ends: both start from the file's init
+    let csv = temp_path("egg-sweep", "run.csv").display().to_string();
+    let mut args = vec![
+        "simulate",
+        "--body-file",
+        &egg,
+        "--param",
+        "mu=0.2",
+        "--output",
+        &csv,
+    ];
+    args.extend_from_slice(&options);
+    let output = tt(&args);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let run = std::fs::read_to_string(&csv).expect("the run's CSV");
+    let last: Vec<&str> = run.lines().last().expect("a last row").split(',').collect();
+    assert_eq!(row[column("theta_final")], last[1], "{text}\n{run}");
+    assert!(
+        row[column("theta_final")].parse::<f64>().unwrap() > 1.0,
+        "{text}"
+    );
+}
+
 #[test]
 fn eval_describe_and_equations_take_a_body_file() {
     let egg = root()
