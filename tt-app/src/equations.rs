@@ -4,8 +4,7 @@
 //! form's `VECTOR_EQUATIONS_TEXT`, `VECTOR_EQUATIONS_LATEX`), which the
 //! body's [`registry`](crate::registry) entry holds.
 
-use std::fmt;
-
+use crate::Error;
 use crate::body_file;
 use crate::registry::BodyName;
 use crate::requests::{BodyRef, EquationFormat, EquationsRequest, FormName};
@@ -23,39 +22,20 @@ pub fn vector_texts(body: BodyName) -> Option<(&'static str, &'static str)> {
         .map(|vector| (vector.text, vector.latex))
 }
 
-/// Why there are no equations to print.
-#[derive(Debug, Clone, PartialEq)]
-pub enum EquationsError {
-    /// A bad argument: the body has no such form (exit status 2).
-    Usage(String),
-    /// A body file that cannot be used: its diagnostic, rendered (exit status 2).
-    BodyFile(String),
-}
-
-impl fmt::Display for EquationsError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            EquationsError::Usage(message) | EquationsError::BodyFile(message) => {
-                f.write_str(message)
-            }
-        }
-    }
-}
-
 /// `tt equations`: the text to print, or why there is none.
-pub fn equations(request: &EquationsRequest) -> Result<String, EquationsError> {
+pub fn equations(request: &EquationsRequest) -> Result<String, Error> {
     let (form, format) = (request.form, request.format);
     match &request.body {
         BodyRef::Builtin(body) => builtin(*body, form, format)
             .map(str::to_string)
-            .map_err(EquationsError::Usage),
+            .map_err(Error::Usage),
         BodyRef::File(path) => {
             let file = body_file::load(path)
-                .map_err(|diagnostic| EquationsError::BodyFile(diagnostic.to_string()))?;
-            body_file::equations(&file, form, format).map_err(EquationsError::Usage)
+                .map_err(|diagnostic| Error::BodyFile(diagnostic.to_string()))?;
+            body_file::equations(&file, form, format).map_err(Error::Usage)
         }
         BodyRef::Loaded(loaded) => {
-            body_file::equations(&loaded.file, form, format).map_err(EquationsError::Usage)
+            body_file::equations(&loaded.file, form, format).map_err(Error::Usage)
         }
     }
 }

@@ -30,6 +30,7 @@ pub mod body_file;
 pub mod defaults;
 pub mod describe;
 pub mod equations;
+mod error;
 pub mod eval;
 pub mod figures;
 pub mod inputs;
@@ -41,3 +42,5 @@ pub mod simulate;
 pub mod simulation;
 pub mod sweep;
 pub mod transcript;
+
+pub use error::Error;

@@ -14,11 +14,10 @@ pub mod report;
 pub mod requests;
 pub mod sweep_args;
 
-use std::io::{self, Write};
+use std::io;
 use std::process::ExitCode;
 
-use tt_app::equations::EquationsError;
-use tt_app::eval::{EvalError, Flush, eval_request};
+use tt_app::eval::{Flush, eval_request};
 use tt_app::figures::{potential, surface};
 
 use cli::{Cli, Command, EvalArgs};
@@ -39,11 +38,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Command::Equations(args) => match args.request() {
             Some(request) => match tt_app::equations::equations(&request) {
                 Ok(text) => print(&text),
-                Err(EquationsError::BodyFile(diagnostic)) => refuse(&diagnostic),
-                Err(EquationsError::Usage(message)) => {
-                    let _ = writeln!(io::stderr(), "tt equations: {message}");
-                    ExitCode::from(2)
-                }
+                Err(error) => report::fail("equations", &error),
             },
             None => ExitCode::from(2),
         },
@@ -65,11 +60,6 @@ fn run_eval(args: &EvalArgs) -> ExitCode {
     let output = io::stdout().lock();
     match eval_request(&args.request(), input, output, Flush::for_stdout()) {
         Ok(summary) => ExitCode::from(summary.exit_code()),
-        Err(EvalError::BodyFile(diagnostic)) => refuse(&diagnostic),
-        Err(EvalError::Io(error)) => {
-            // Not eprintln!, which panics if stderr is gone.
-            let _ = writeln!(io::stderr(), "tt eval: {error}");
-            ExitCode::from(1)
-        }
+        Err(error) => report::fail("eval", &error),
     }
 }

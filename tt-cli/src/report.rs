@@ -6,11 +6,12 @@
 use std::io::{self, Write};
 use std::process::ExitCode;
 
-use tt_app::figures::{FigureError, Written};
+use tt_app::Error;
+use tt_app::figures::Written;
 use tt_app::requests::SimulateRequest;
-use tt_app::simulate::{SimulateError, Simulation, exit_code, signals, simulate_interruptible};
+use tt_app::simulate::{Simulation, exit_code, signals, simulate_interruptible};
 use tt_app::sweep::merge::merge_command;
-use tt_app::sweep::{SweepError, sweep_command};
+use tt_app::sweep::sweep_command;
 use tt_model::simulate::StopReason;
 
 use crate::sweep_args::{SweepAction, SweepCommand, parse_definition};
@@ -25,27 +26,31 @@ pub fn simulate(request: &SimulateRequest) -> ExitCode {
     let interrupted = || signals::received().is_some();
     let simulation = match simulate_interruptible(request, &interrupted) {
         Ok(simulation) => simulation,
-        Err(SimulateError::BodyFile(diagnostic)) => {
-            let _ = write!(io::stderr(), "{diagnostic}");
-            return ExitCode::from(2);
-        }
-        Err(error) => {
-            // Not eprintln!, which panics if stderr is gone.
-
-            let _ = writeln!(io::stderr(), "tt simulate: {error}");
-            return ExitCode::from(error.exit_code());
-        }
+        Err(error) => return fail("simulate", &error),
     };
     if let Err(error) = print_summary(&simulation) {
-        let _ = writeln!(io::stderr(), "tt simulate: {error}");
-        return ExitCode::from(error.exit_code());
+        return fail("simulate", &error);
     }
     ExitCode::from(exit_code(&simulation, request.ignore_monitors))
 }
+
+/// Reports why `tt COMMAND` could not do its job, on stderr, and gives its
+/// exit status ([`Error::exit_code`]): a body file's diagnostic as rendered,
+/// any other error as `tt COMMAND: message`. The one place the command turns
+/// an error into an exit status.
+pub fn fail(command: &str, error: &Error) -> ExitCode {
+    // Not eprintln!, which panics if stderr is gone.
+    let _ = match error {
+        Error::BodyFile(diagnostic) => write!(io::stderr(), "{diagnostic}"),
+        _ => writeln!(io::stderr(), "tt {command}: {error}"),
+    };
+    ExitCode::from(error.exit_code())
+}
+
 /// Prints the summary on stdout, and on stderr why the run stopped early,
 /// the warnings, and the outputs that could not be written. A closed stdout
 /// (broken pipe) is not an error.
-fn print_summary(simulation: &Simulation) -> Result<(), SimulateError> {
+fn print_summary(simulation: &Simulation) -> Result<(), Error> {
     let summary = tt_app::output::summary(simulation);
     let mut stdout = io::stdout().lock();
     match stdout
@@ -53,7 +58,7 @@ fn print_summary(simulation: &Simulation) -> Result<(), SimulateError> {
         .and_then(|()| stdout.flush())
     {
         Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
-            return Err(SimulateError::Io(format!("stdout: {e}")));
+            return Err(Error::Io(format!("stdout: {e}")));
         }
         _ => {}
     }
@@ -78,7 +83,7 @@ fn print_summary(simulation: &Simulation) -> Result<(), SimulateError> {
 
 /// Runs a figure command: prints its notes on stderr and its summary line on
 /// stdout, or its error on stderr, and gives the exit status.
-pub fn figure(name: &str, command: impl FnOnce() -> Result<Written, FigureError>) -> ExitCode {
+pub fn figure(name: &str, command: impl FnOnce() -> Result<Written, Error>) -> ExitCode {
     match command() {
         Ok(Written { summary, notes }) => {
             for note in notes {
@@ -94,11 +99,7 @@ pub fn figure(name: &str, command: impl FnOnce() -> Result<Written, FigureError>
                 _ => ExitCode::SUCCESS,
             }
         }
-        Err(error) => {
-            // Not eprintln!, which panics if stderr is gone.
-            let _ = writeln!(io::stderr(), "tt {name}: {error}");
-            ExitCode::from(error.exit_code())
-        }
+        Err(error) => fail(name, &error),
     }
 }
 
@@ -113,14 +114,7 @@ pub fn sweep(command: &SweepCommand) -> ExitCode {
             let _ = io::stdout().lock().write_all(summary.as_bytes());
             ExitCode::SUCCESS
         }
-        Err(SweepError::BodyFile(diagnostic)) => {
-            let _ = write!(io::stderr(), "{diagnostic}");
-            ExitCode::from(2)
-        }
-        Err(error) => {
-            let _ = writeln!(io::stderr(), "tt sweep: {error}");
-            ExitCode::from(error.exit_code())
-        }
+        Err(error) => fail("sweep", &error),
     }
 }
 

@@ -5,13 +5,12 @@ use std::cell::{Cell, RefCell};
 use std::time::{Duration, Instant};
 
 use numpy::{PyArray1, PyArrayMethods};
-use pyo3::exceptions::{PyOSError, PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use tt_app::requests::{BodyRef, SimulateRequest};
-use tt_app::simulate::{SimulateError, exit_code, simulate_to_columns};
+use tt_app::simulate::{exit_code, simulate_to_columns};
 
 use crate::describe::Description;
-use crate::error::BodyFileError;
 use crate::inputs;
 
 /// How often the main thread looks for a pending KeyboardInterrupt during a run.
@@ -77,11 +76,7 @@ pub(crate) fn simulate<'py>(
     if let Some(error) = pending {
         return Err(error);
     }
-    let (simulation, columns) = ran.map_err(|error| match error {
-        SimulateError::Usage(message) => PyValueError::new_err(message),
-        SimulateError::BodyFile(message) => BodyFileError::new_err(message),
-        SimulateError::Io(message) => PyOSError::new_err(message),
-    })?;
+    let (simulation, columns) = ran.map_err(crate::error::exception)?;
     let arrays = columns
         .into_iter()
         .map(|(name, values)| (name, PyArray1::from_vec(py, values)))

@@ -5,15 +5,13 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use numpy::PyArray1;
-use pyo3::exceptions::{PyOSError, PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use tt_app::requests::{BodyRef, SweepRequest};
-use tt_app::sweep::SweepError;
 use tt_app::sweep::grid::{parse_grid, parse_list, parse_range};
 use tt_app::sweep::table::sweep_table;
 
-use crate::error::BodyFileError;
 use crate::inputs;
 
 /// How often the main thread looks for a pending KeyboardInterrupt.
@@ -108,9 +106,7 @@ pub(crate) fn sweep<'py>(
     let table = match table {
         Ok(table) => table,
         Err(Ok(interrupt)) => return Err(interrupt),
-        Err(Err(SweepError::Usage(message))) => return Err(PyValueError::new_err(message)),
-        Err(Err(SweepError::BodyFile(message))) => return Err(BodyFileError::new_err(message)),
-        Err(Err(SweepError::Io(message))) => return Err(PyOSError::new_err(message)),
+        Err(Err(error)) => return Err(crate::error::exception(error)),
     };
     let out = PyDict::new(py);
     let index: Vec<i64> = table.rows.iter().map(|(i, _, _)| *i as i64).collect();

@@ -56,7 +56,7 @@ use std::io::{self, BufRead, Write};
 pub use answer::{answer, output_object};
 pub use lines::MAX_LINE_BYTES;
 pub use request::{Request, parse_fields, parse_line, parse_request, parse_values};
-pub use run::{EvalError, eval_request};
+pub use run::eval_request;
 pub use table::table;
 pub use writer::Flush;
 

@@ -11,6 +11,6 @@ pub mod shared;
 pub mod surface;
 
 pub use shared::{
-    FigureError, Written, analysis, below_threshold, cannot_invert, colour, create_output, jellett,
-    number, tippe_top, write_output,
+    Written, analysis, below_threshold, cannot_invert, colour, create_output, jellett, number,
+    tippe_top, write_output,
 };

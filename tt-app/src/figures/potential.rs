@@ -8,13 +8,14 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use tt_model::analysis::{InversionEnds, TippeTopAnalysis};
 
+use crate::Error;
 use crate::figures::plot::backend::{Figure, Scale, image_format, render};
 use crate::figures::plot::caption;
 use crate::figures::plot::chart::{self, Margins, chart};
 use crate::figures::plot::legend::{Mark, legend};
 use crate::figures::plot::ticks::{self, Axis, Quantity, data_axis, significant};
 use crate::figures::plot::trajectory;
-use crate::figures::shared::{self as figures, FigureError, Written, colour, drawing, number};
+use crate::figures::shared::{self as figures, Written, colour, drawing, number};
 use crate::requests::PotentialRequest;
 
 /// The size of the picture (nominal pixels), the height of its caption and
@@ -129,11 +130,11 @@ fn clipped(points: &[(f64, f64)], top: f64) -> Vec<Vec<(f64, f64)>> {
 /// along an inversion, from D_0 to D_1. With `--trajectory`, theta(t) of the
 /// run is marked at the minimum of V for the run's D(t), and `--lambda`
 /// defaults to the run's Jellett integral (which must then be the figure's).
-pub fn potential_command(args: &PotentialRequest) -> Result<Written, FigureError> {
-    let format = image_format("--output", &args.output).map_err(FigureError::Usage)?;
+pub fn potential_command(args: &PotentialRequest) -> Result<Written, Error> {
+    let format = image_format("--output", &args.output).map_err(Error::Usage)?;
     let analysis = figures::analysis(&args.params)?;
     if let Some(reason) = figures::cannot_invert(&analysis) {
-        return Err(FigureError::Usage(format!(
+        return Err(Error::Usage(format!(
             "{reason}: the figure is the potential along an inversion from D_0 to D_1, \
              and there is none to draw (tt surface draws the minimal surface of any top)"
         )));
@@ -143,7 +144,7 @@ pub fn potential_command(args: &PotentialRequest) -> Result<Written, FigureError
         .as_deref()
         .map(|path| trajectory::read(path, &analysis))
         .transpose()
-        .map_err(FigureError::Usage)?;
+        .map_err(Error::Usage)?;
     let run_lambda = run.as_ref().and_then(|r| r.first()).map(|p| p.lambda);
     let lambda = match (args.lambda, run_lambda) {
         (None, Some(l)) if l > 0.0 => l,
@@ -152,7 +153,7 @@ pub fn potential_command(args: &PotentialRequest) -> Result<Written, FigureError
     if let Some(l) = run_lambda
         && (l - lambda).abs() > 1e-6 * lambda.abs()
     {
-        return Err(FigureError::Usage(format!(
+        return Err(Error::Usage(format!(
             "the run's Jellett integral lambda = {} kg m^3/s is not the figure's --lambda = {} kg m^3/s: \
                  V depends on lambda, so the run is drawn against its own (leave out --lambda)",
             number(l),
@@ -163,9 +164,8 @@ pub fn potential_command(args: &PotentialRequest) -> Result<Written, FigureError
         .into_iter()
         .collect();
     let output = figures::create_output(&args.output)?;
-    let data = potential_curves(&analysis, lambda, args.curves as usize).ok_or_else(|| {
-        FigureError::Usage("the potential is not finite at these parameters".into())
-    })?;
+    let data = potential_curves(&analysis, lambda, args.curves as usize)
+        .ok_or_else(|| Error::Usage("the potential is not finite at these parameters".into()))?;
     let (f_low, f_high) = data
         .minimum
         .iter()
@@ -174,7 +174,7 @@ pub fn potential_command(args: &PotentialRequest) -> Result<Written, FigureError
             (lo.min(v), hi.max(v))
         });
     if !(f_low.is_finite() && f_high.is_finite()) {
-        return Err(FigureError::Usage(
+        return Err(Error::Usage(
             "the potential is not finite at these parameters".into(),
         ));
     }

@@ -33,36 +33,10 @@ use plotters::style::RGBColor;
 use tt_model::analysis::TippeTopAnalysis;
 use tt_model::{ContactBody, ParameterError, TippeTop};
 
+use crate::Error;
 use crate::atomic_file::AtomicFile;
 use crate::defaults::values;
 use crate::registry::BodyName;
-
-/// Why a figure could not be made.
-#[derive(Debug, Clone, PartialEq)]
-pub enum FigureError {
-    /// A bad argument (exit status 2).
-    Usage(String),
-    /// Writing the figure failed (exit status 1).
-    Io(String),
-}
-
-impl FigureError {
-    /// The exit status.
-    pub fn exit_code(&self) -> u8 {
-        match self {
-            FigureError::Usage(_) => 2,
-            FigureError::Io(_) => 1,
-        }
-    }
-}
-
-impl fmt::Display for FigureError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            FigureError::Usage(message) | FigureError::Io(message) => f.write_str(message),
-        }
-    }
-}
 
 /// A figure written: the summary line and the notes on what it shows.
 #[derive(Debug, Clone, PartialEq)]
@@ -92,7 +66,7 @@ pub struct Written {
 /// assert!(tt_app::figures::tippe_top(&[("I3".into(), 1.0)]).is_err());
 /// assert!(tt_app::figures::tippe_top(&[("mu".into(), -0.1)]).is_err());
 /// ```
-pub fn tippe_top(params: &[(String, f64)]) -> Result<TippeTop, FigureError> {
+pub fn tippe_top(params: &[(String, f64)]) -> Result<TippeTop, Error> {
     // the defaults of tt simulate, the paper's top
     let body = BodyName::TippeTop;
     let values = values(
@@ -102,10 +76,10 @@ pub fn tippe_top(params: &[(String, f64)]) -> Result<TippeTop, FigureError> {
         body.name(),
         &|name, given| body.entry().default_parameter(name, given),
     )
-    .map_err(|e| FigureError::Usage(e.to_string()))?;
+    .map_err(|e| Error::Usage(e.to_string()))?;
     let numbers: Vec<f64> = values.iter().map(|(_, v)| *v).collect();
     let top = TippeTop::from_parameters_unchecked(&numbers)
-        .map_err(|e| FigureError::Usage(format!("bad parameters: {e}")))?;
+        .map_err(|e| Error::Usage(format!("bad parameters: {e}")))?;
     let given = |name: &str| {
         params
             .iter()
@@ -129,15 +103,15 @@ pub fn tippe_top(params: &[(String, f64)]) -> Result<TippeTop, FigureError> {
             }
             _ => "",
         };
-        FigureError::Usage(format!("bad parameters: {e}{defaulted}"))
+        Error::Usage(format!("bad parameters: {e}{defaulted}"))
     })?;
     Ok(top)
 }
 
 /// The analysis of the `--param` top, or a usage error naming the bad parameter.
-pub fn analysis(params: &[(String, f64)]) -> Result<TippeTopAnalysis, FigureError> {
+pub fn analysis(params: &[(String, f64)]) -> Result<TippeTopAnalysis, Error> {
     let top = tippe_top(params)?;
-    TippeTopAnalysis::new(&top).map_err(|e| FigureError::Usage(format!("bad parameters: {e}")))
+    TippeTopAnalysis::new(&top).map_err(|e| Error::Usage(format!("bad parameters: {e}")))
 }
 
 /// Why the top cannot invert, if it cannot: the paper's condition
@@ -174,18 +148,18 @@ pub fn cannot_invert(analysis: &TippeTopAnalysis) -> Option<String> {
 /// The Jellett integral of a figure: `--lambda`, or 10 lambda_thres (a usage
 /// error where the threshold does not exist, or where 10 lambda_thres is not
 /// a finite number > 0, which extreme parameters can make it).
-pub fn jellett(analysis: &TippeTopAnalysis, lambda: Option<f64>) -> Result<f64, FigureError> {
+pub fn jellett(analysis: &TippeTopAnalysis, lambda: Option<f64>) -> Result<f64, Error> {
     if let Some(l) = lambda {
         return Ok(l);
     }
     let threshold = analysis
         .lambda_threshold()
-        .map_err(|e| FigureError::Usage(format!("{e}; pass --lambda VALUE")))?;
+        .map_err(|e| Error::Usage(format!("{e}; pass --lambda VALUE")))?;
     let lambda = 10.0 * threshold;
     if lambda.is_finite() && lambda > 0.0 {
         Ok(lambda)
     } else {
-        Err(FigureError::Usage(format!(
+        Err(Error::Usage(format!(
             "the default Jellett integral 10 lambda_thres = {lambda:e} kg m^3/s is not a finite number > 0 \
              at these parameters; pass --lambda VALUE"
         )))
@@ -236,12 +210,12 @@ pub fn number(v: f64) -> String {
 
 /// Opens `path` for the figure before anything is computed: an I/O error
 /// (exit status 1) if it cannot be written.
-pub fn create_output(path: &Path) -> Result<AtomicFile, FigureError> {
+pub fn create_output(path: &Path) -> Result<AtomicFile, Error> {
     AtomicFile::create(path).map_err(cannot_write(path))
 }
 
 /// Writes the figure and puts it under its final name.
-pub fn write_output(mut file: AtomicFile, bytes: &[u8]) -> Result<(), FigureError> {
+pub fn write_output(mut file: AtomicFile, bytes: &[u8]) -> Result<(), Error> {
     let path = file.path().to_path_buf();
     file.write_all(bytes)
         .and_then(|()| file.commit())
@@ -249,13 +223,13 @@ pub fn write_output(mut file: AtomicFile, bytes: &[u8]) -> Result<(), FigureErro
 }
 
 /// An I/O error on the output as a sentence.
-fn cannot_write(path: &Path) -> impl Fn(io::Error) -> FigureError + '_ {
-    move |e| FigureError::Io(format!("cannot write {}: {e}", path.display()))
+fn cannot_write(path: &Path) -> impl Fn(io::Error) -> Error + '_ {
+    move |e| Error::Io(format!("cannot write {}: {e}", path.display()))
 }
 
 /// A plotters error as text (drawing into a string: not expected to happen).
-pub(crate) fn drawing<E: fmt::Display>(e: E) -> FigureError {
-    FigureError::Io(format!("cannot draw the figure: {e}"))
+pub(crate) fn drawing<E: fmt::Display>(e: E) -> Error {
+    Error::Io(format!("cannot draw the figure: {e}"))
 }
 
 #[cfg(test)]

@@ -7,13 +7,14 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use tt_model::analysis::{InversionEnds, TippeTopAnalysis};
 
+use crate::Error;
 use crate::figures::plot::backend::{Figure, Scale, image_format, render};
 use crate::figures::plot::caption;
 use crate::figures::plot::chart::{self, Margins, chart};
 use crate::figures::plot::legend::{Mark, legend};
 use crate::figures::plot::ticks::{Axis, Quantity, linear, log_axis, significant};
 use crate::figures::plot::trajectory::{self, Point};
-use crate::figures::shared::{self as figures, FigureError, Written, colour, drawing, number};
+use crate::figures::shared::{self as figures, Written, colour, drawing, number};
 use crate::requests::SurfaceRequest;
 
 /// The size of the picture (nominal pixels), the width of its colour bar,
@@ -67,15 +68,15 @@ pub fn surface_grid(analysis: &TippeTopAnalysis, lambda_max: f64) -> Option<Surf
 /// The inversion at `--lambda` is marked only for a top that can invert.
 /// With `--trajectory`, the run's path `(D(t), lambda(t))` is drawn too, and
 /// `--lambda` defaults to the run's Jellett integral.
-pub fn surface_command(args: &SurfaceRequest) -> Result<Written, FigureError> {
-    let format = image_format("--output", &args.output).map_err(FigureError::Usage)?;
+pub fn surface_command(args: &SurfaceRequest) -> Result<Written, Error> {
+    let format = image_format("--output", &args.output).map_err(Error::Usage)?;
     let analysis = figures::analysis(&args.params)?;
     let run = args
         .trajectory
         .as_deref()
         .map(|path| trajectory::read(path, &analysis))
         .transpose()
-        .map_err(FigureError::Usage)?;
+        .map_err(Error::Usage)?;
     let run_lambda = run.as_ref().and_then(|r| r.first()).map(|p| p.lambda);
     let lambda = match (args.lambda, run_lambda) {
         (None, Some(l)) if l > 0.0 => l,
@@ -84,7 +85,7 @@ pub fn surface_command(args: &SurfaceRequest) -> Result<Written, FigureError> {
     if let Some(run) = &run {
         let top = run.iter().map(|p| p.lambda).fold(0.0, f64::max);
         if top > LAMBDA_TOP * lambda || top <= 0.0 {
-            return Err(FigureError::Usage(format!(
+            return Err(Error::Usage(format!(
                 "the run's Jellett integral (up to {} kg m^3/s) is outside the figure's lambda axis \
                  (0 to {} kg m^3/s, 1.25 times --lambda); leave out --lambda to take the run's",
                 number(top),
@@ -92,7 +93,7 @@ pub fn surface_command(args: &SurfaceRequest) -> Result<Written, FigureError> {
             )));
         }
     }
-    let not_finite = || FigureError::Usage("the surface is not finite at these parameters".into());
+    let not_finite = || Error::Usage("the surface is not finite at these parameters".into());
     let mut notes = Vec::new();
     let inversion = match figures::cannot_invert(&analysis) {
         Some(reason) => {

@@ -6,10 +6,10 @@
 use tt_model::simulate::{EulerEquations, Options, VectorEquations};
 use tt_model::{ContactBody, TippeTop, VectorForm};
 
+use crate::Error;
 use crate::defaults::values;
 use crate::registry::{BodyEntry, BodyName, BodyVisitor};
 use crate::requests::{FormName, SimulateRequest};
-use crate::simulate::error::SimulateError;
 use crate::simulate::form::{Context, EULER_NAMES, Ran, run_form};
 use crate::simulation::Simulation;
 
@@ -22,11 +22,11 @@ pub(crate) struct SimulateBuiltin<'a, 'b> {
 }
 
 impl BodyVisitor for SimulateBuiltin<'_, '_> {
-    type Output = Result<Simulation, SimulateError>;
+    type Output = Result<Simulation, Error>;
 
     fn visit<B: ContactBody>(self, entry: &'static BodyEntry) -> Self::Output {
         if self.args.integration.form == Some(FormName::Vector) {
-            return Err(SimulateError::Usage(format!(
+            return Err(Error::Usage(format!(
                 "--form vector: the {} has only the Euler form",
                 entry.name
             )));
@@ -45,7 +45,7 @@ impl BodyVisitor for SimulateBuiltin<'_, '_> {
 }
 
 /// Runs a body's vector form from an Euler initial state.
-type Runner<B> = fn(B, &[f64], &Options, &mut Context<'_>) -> Result<Ran, SimulateError>;
+type Runner<B> = fn(B, &[f64], &Options, &mut Context<'_>) -> Result<Ran, Error>;
 
 /// The vector form's runner, unless `--form euler` asks for the Euler form.
 fn vector_runner<B: VectorForm>(args: &SimulateRequest) -> Option<Runner<B>> {
@@ -73,7 +73,7 @@ fn simulate_body<B: ContactBody>(
     entry: &'static BodyEntry,
     vector: Option<Runner<B>>,
     context: &mut Context<'_>,
-) -> Result<Simulation, SimulateError> {
+) -> Result<Simulation, Error> {
     let parameters = values(
         B::PARAMETERS,
         &args.params,
@@ -81,14 +81,14 @@ fn simulate_body<B: ContactBody>(
         entry.name,
         &|name, given| entry.default_parameter(name, given),
     )
-    .map_err(SimulateError::Usage)?;
+    .map_err(Error::Usage)?;
     let initial = values(B::STATE, &args.init, "init", entry.name, &|name, given| {
         Some(entry.default_initial(name, given))
     })
-    .map_err(SimulateError::Usage)?;
+    .map_err(Error::Usage)?;
     let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
-    let body = B::from_parameters(&numbers)
-        .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
+    let body =
+        B::from_parameters(&numbers).map_err(|e| Error::Usage(format!("bad parameters: {e}")))?;
     let y0: Vec<f64> = initial.iter().map(|(_, v)| *v).collect();
     context.planar = !B::STATE.contains(&"omega3");
     let options = args.options();

@@ -5,8 +5,8 @@
 
 use std::path::Path;
 
-use super::error::SimulateError;
 use super::form::{Context, EULER_NAMES, run_form};
+use crate::Error;
 use crate::defaults::{file_initial, values};
 
 use crate::body_file::{default_of, load};
@@ -26,8 +26,8 @@ pub(super) fn simulate_file(
     args: &SimulateRequest,
     path: &Path,
     context: &mut Context<'_>,
-) -> Result<Simulation, SimulateError> {
-    let file = load(path).map_err(|d| SimulateError::BodyFile(d.to_string()))?;
+) -> Result<Simulation, Error> {
+    let file = load(path).map_err(|d| Error::BodyFile(d.to_string()))?;
     simulate_loaded(args, &LoadedFile::new(file), context)
 }
 
@@ -36,7 +36,7 @@ pub(super) fn simulate_loaded(
     args: &SimulateRequest,
     loaded: &LoadedFile,
     context: &mut Context<'_>,
-) -> Result<Simulation, SimulateError> {
+) -> Result<Simulation, Error> {
     let file = &loaded.file;
     let name = leak(&file.name);
     let names: &'static [&'static str] = tt_model::interned::list(
@@ -46,24 +46,24 @@ pub(super) fn simulate_loaded(
             .collect::<Vec<_>>(),
     );
     let default = default_of(file);
-    let parameters = values(names, &args.params, "param", name, &|n, _| default(n))
-        .map_err(SimulateError::Usage)?;
+    let parameters =
+        values(names, &args.params, "param", name, &|n, _| default(n)).map_err(Error::Usage)?;
     let numbers: Vec<f64> = parameters.iter().map(|(_, v)| *v).collect();
     let body = loaded
         .body(&numbers)
-        .map_err(|e| SimulateError::Usage(format!("bad parameters: {e}")))?;
+        .map_err(|e| Error::Usage(format!("bad parameters: {e}")))?;
     let state = body.state_names();
     let initial = values(state, &args.init, "init", name, &|n, _| {
         Some(file_initial(&file.initial, n))
     })
-    .map_err(SimulateError::Usage)?;
+    .map_err(Error::Usage)?;
     let y0: Vec<f64> = initial.iter().map(|(_, v)| *v).collect();
     context.body = name;
     context.planar = !state.contains(&"omega3");
     let options = args.options();
     let ran = match (args.integration.form, body.vector()) {
         (Some(FormName::Vector), None) => {
-            return Err(SimulateError::Usage(format!(
+            return Err(Error::Usage(format!(
                 "--form vector: the body {name} has only the Euler form"
             )));
         }

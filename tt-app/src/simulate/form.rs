@@ -7,9 +7,9 @@ use std::io;
 
 use tt_model::simulate::{Dynamics, Options, Outcome, Sample, simulate_streaming};
 
+use crate::Error;
 use crate::figures::plot::panels::Offer;
 use crate::output::Layout;
-use crate::simulate::error::SimulateError;
 use crate::simulate::outputs::Outputs;
 use crate::simulate::sink::{DataWriter, Sink};
 
@@ -44,7 +44,7 @@ pub(crate) fn run_form<D: Dynamics>(
     initial_euler: Vec<(usize, f64)>,
     options: &Options,
     context: &mut Context<'_>,
-) -> Result<Ran, SimulateError> {
+) -> Result<Ran, Error> {
     let names = model.state_names();
     let layout = Layout {
         state: if names.iter().all(|n| EULER_NAMES.contains(n)) {
@@ -69,7 +69,7 @@ pub(crate) fn run_form<D: Dynamics>(
     let plotted = context.outputs.plot.is_some();
     let mut sink = Sink::new(options, data, plotted, initial_euler, context.interrupted);
     let outcome = simulate_streaming(model, y0, options, &mut sink)
-        .map_err(|e| SimulateError::Usage(e.to_string()))?;
+        .map_err(|e| Error::Usage(e.to_string()))?;
     sink.finish(&outcome.last);
     if let Some(data) = sink.data.take() {
         context.data = Some((data, sink.data_error.take()));

@@ -5,10 +5,9 @@
 //! when complete; SIGINT and SIGTERM stop the run at its next step and what
 //! was computed is written ([`signals`]). The output files are `outputs`,
 //! the run of one form of the equations `form`, a built-in body's run
-//! `builtin` and a body file's `file`; the errors [`error`].
+//! `builtin` and a body file's `file`; the errors are [`crate::Error`].
 
 mod builtin;
-pub mod error;
 mod file;
 pub(crate) mod form;
 pub(crate) mod outputs;
@@ -16,12 +15,12 @@ pub(crate) mod progress;
 pub mod signals;
 pub mod sink;
 
+use crate::Error;
 use crate::output::columns::ColumnStore;
 use crate::registry::{self, BodyName};
 use crate::requests::{BodyRef, SimulateRequest};
 pub use crate::simulation::Simulation;
 use builtin::SimulateBuiltin;
-pub use error::SimulateError;
 use form::Context;
 use outputs::{Outputs, finish_outputs};
 use tt_model::simulate::StopReason;
@@ -54,7 +53,7 @@ pub fn exit_code(simulation: &Simulation, ignore_monitors: bool) -> u8 {
 
 /// Everything `tt simulate` does but printing: the run, and the files of
 /// `--output` and `--plot` (written whatever stopped the run).
-pub fn simulate_command(args: &SimulateRequest) -> Result<Simulation, SimulateError> {
+pub fn simulate_command(args: &SimulateRequest) -> Result<Simulation, Error> {
     simulate_interruptible(args, &|| false)
 }
 
@@ -62,7 +61,7 @@ pub fn simulate_command(args: &SimulateRequest) -> Result<Simulation, SimulateEr
 pub fn simulate_interruptible(
     args: &SimulateRequest,
     interrupted: &dyn Fn() -> bool,
-) -> Result<Simulation, SimulateError> {
+) -> Result<Simulation, Error> {
     let outputs = Outputs::create(args)?;
     simulate_with(args, outputs, interrupted).map(|(simulation, _)| simulation)
 }
@@ -77,7 +76,7 @@ pub type NamedColumns = Vec<(String, Vec<f64>)>;
 pub fn simulate_to_columns(
     args: &SimulateRequest,
     interrupted: &dyn Fn() -> bool,
-) -> Result<(Simulation, NamedColumns), SimulateError> {
+) -> Result<(Simulation, NamedColumns), Error> {
     let mut outputs = Outputs::create(args)?;
     outputs.columns = true;
     let (simulation, columns) = simulate_with(args, outputs, interrupted)?;
@@ -92,7 +91,7 @@ fn simulate_with(
     args: &SimulateRequest,
     mut outputs: Outputs,
     interrupted: &dyn Fn() -> bool,
-) -> Result<(Simulation, Option<ColumnStore>), SimulateError> {
+) -> Result<(Simulation, Option<ColumnStore>), Error> {
     let mut context = Context {
         outputs: &mut outputs,
         interrupted,

@@ -5,6 +5,7 @@
 use std::io::{self, Write};
 use std::path::Path;
 
+use crate::Error;
 use crate::atomic_file::AtomicFile;
 use crate::figures::plot;
 use crate::figures::plot::backend::{ImageFormat, image_format};
@@ -14,14 +15,13 @@ use crate::output::csv::CsvWriter;
 use crate::output::json::JsonWriter;
 use crate::output::{Format, Layout};
 use crate::requests::SimulateRequest;
-use crate::simulate::error::SimulateError;
 use crate::simulate::sink::DataWriter;
 use crate::simulation::Simulation;
 
 /// The output format of `--output`, checked before the run.
-fn output_format(path: &Path) -> Result<Format, SimulateError> {
+fn output_format(path: &Path) -> Result<Format, Error> {
     Format::from_path(path).ok_or_else(|| {
-        SimulateError::Usage(format!(
+        Error::Usage(format!(
             "--output {}: unknown extension; use .csv or .json",
             path.display()
         ))
@@ -49,17 +49,17 @@ pub(crate) struct PlotOutput {
 
 impl Outputs {
     /// Checks the paths of `--output` and `--plot` and creates their files.
-    pub(crate) fn create(args: &SimulateRequest) -> Result<Outputs, SimulateError> {
+    pub(crate) fn create(args: &SimulateRequest) -> Result<Outputs, Error> {
         let format = args.output.as_deref().map(output_format).transpose()?;
         let plot_format = args
             .plot
             .as_deref()
             .map(|path| image_format("--plot", path))
             .transpose()
-            .map_err(SimulateError::Usage)?;
+            .map_err(Error::Usage)?;
         let create = |flag: &str, path: &Path| {
             AtomicFile::create(path).map_err(|e| {
-                SimulateError::Io(format!("{flag} {}: cannot be written: {e}", path.display()))
+                Error::Io(format!("{flag} {}: cannot be written: {e}", path.display()))
             })
         };
         let data = match (&args.output, format) {
@@ -85,20 +85,17 @@ impl Outputs {
 
     /// Chooses the plot's panels for a body offering `offer`: a usage error
     /// for a panel it does not have.
-    pub(crate) fn choose_panels(&mut self, offer: &Offer) -> Result<(), SimulateError> {
+    pub(crate) fn choose_panels(&mut self, offer: &Offer) -> Result<(), Error> {
         if let Some(plot) = &mut self.plot {
             plot.panels = offer
                 .choose(plot.requested.as_deref())
-                .map_err(SimulateError::Usage)?;
+                .map_err(Error::Usage)?;
         }
         Ok(())
     }
 
     /// The writer of the data file for a run with columns `layout`.
-    pub(crate) fn data_writer(
-        &mut self,
-        layout: &Layout,
-    ) -> Result<Option<DataWriter>, SimulateError> {
+    pub(crate) fn data_writer(&mut self, layout: &Layout) -> Result<Option<DataWriter>, Error> {
         if std::mem::take(&mut self.columns) {
             return Ok(Some(DataWriter::Columns(ColumnStore::new(layout))));
         }
@@ -107,7 +104,7 @@ impl Outputs {
         };
         let path = file.path().to_path_buf();
         let failed = |e: io::Error| {
-            SimulateError::Io(format!(
+            Error::Io(format!(
                 "--output {}: cannot be written: {e}",
                 path.display()
             ))

@@ -5,10 +5,10 @@
 
 use std::sync::Arc;
 
+use crate::Error;
 use crate::defaults::file_initial;
 use crate::registry::BodyName;
 use crate::requests::{BodyRef, SweepRequest};
-use crate::sweep::error::SweepError;
 use crate::sweep::file::SweepFile;
 
 /// The body of a sweep.
@@ -24,13 +24,13 @@ pub enum SweepBody {
 impl SweepBody {
     /// The body of `args`: `--body-file` read and derived (checked against
     /// `--body-file-hash` if given), or `--body`.
-    pub fn load(args: &SweepRequest) -> Result<SweepBody, SweepError> {
+    pub fn load(args: &SweepRequest) -> Result<SweepBody, Error> {
         match &args.body {
             BodyRef::File(path) => Ok(SweepBody::File(Arc::new(SweepFile::load(
                 path,
                 args.body_file_hash,
             )?))),
-            BodyRef::Loaded(loaded) => Err(SweepError::Usage(format!(
+            BodyRef::Loaded(loaded) => Err(Error::Usage(format!(
                 "a sweep takes a built-in body or a body file, not the description {} held in memory",
                 loaded.file.name
             ))),

@@ -7,6 +7,7 @@ use std::io::{self, Write};
 use std::path::Path;
 use std::time::Instant;
 
+use crate::Error;
 use crate::atomic_file::AtomicFile;
 use crate::figures::plot::backend::{ImageFormat, image_format, render};
 use crate::figures::plot::phase_map::PhaseMap;
@@ -14,23 +15,22 @@ use crate::requests::SweepRequest;
 use crate::simulate::progress::Progress;
 use crate::sweep::body::SweepBody;
 use crate::sweep::classify::{Class, slot};
-use crate::sweep::error::SweepError;
 use crate::sweep::keys::Key;
 use crate::sweep::plan::{self, Plan};
 use crate::sweep::{csv, point, runner, shard};
 
 /// A file opened for writing, or an I/O error naming its flag.
-pub(crate) fn create(flag: &str, path: &Path) -> Result<AtomicFile, SweepError> {
+pub(crate) fn create(flag: &str, path: &Path) -> Result<AtomicFile, Error> {
     AtomicFile::create(path)
-        .map_err(|e| SweepError::Io(format!("{flag} {}: cannot be written: {e}", path.display())))
+        .map_err(|e| Error::Io(format!("{flag} {}: cannot be written: {e}", path.display())))
 }
 
 /// The plot's format, checked before anything runs: the sweep must be a
 /// grid of two axes.
-pub(crate) fn plot_format(plan: &Plan, path: &Path) -> Result<ImageFormat, SweepError> {
-    let format = image_format("--plot", path).map_err(SweepError::Usage)?;
+pub(crate) fn plot_format(plan: &Plan, path: &Path) -> Result<ImageFormat, Error> {
+    let format = image_format("--plot", path).map_err(Error::Usage)?;
     if plan.two_axes().is_none() {
-        return Err(SweepError::Usage(format!(
+        return Err(Error::Usage(format!(
             "--plot {}: the phase diagram needs a sweep over exactly two axes of --grid or --list ({} here)",
             path.display(),
             match &plan.design {
@@ -48,13 +48,13 @@ pub(crate) fn write_plot(
     classes: &[Option<Class>],
     format: ImageFormat,
     mut file: AtomicFile,
-) -> Result<(), SweepError> {
+) -> Result<(), Error> {
     let path = file.path().to_path_buf();
-    let map = PhaseMap::new(plan, classes).map_err(SweepError::Usage)?;
-    let bytes = render(&map, format).map_err(SweepError::Usage)?;
+    let map = PhaseMap::new(plan, classes).map_err(Error::Usage)?;
+    let bytes = render(&map, format).map_err(Error::Usage)?;
     file.write_all(&bytes)
         .and_then(|()| file.commit())
-        .map_err(|e| SweepError::Io(format!("--plot {}: cannot be written: {e}", path.display())))
+        .map_err(|e| Error::Io(format!("--plot {}: cannot be written: {e}", path.display())))
 }
 
 /// How the swept `gamma` sets the moments of inertia, for the summary.
@@ -84,10 +84,10 @@ pub(crate) fn class_counts(counts: &[usize; 5]) -> String {
 }
 
 /// `tt sweep`: runs this part of the sweep, writes its CSV (and plot); the summary.
-pub fn sweep_command(args: &SweepRequest) -> Result<String, SweepError> {
+pub fn sweep_command(args: &SweepRequest) -> Result<String, Error> {
     let body = SweepBody::load(args)?;
-    let plan = Plan::new(args, body).map_err(SweepError::Usage)?;
-    runner::check(&plan).map_err(SweepError::Usage)?;
+    let plan = Plan::new(args, body).map_err(Error::Usage)?;
+    runner::check(&plan).map_err(Error::Usage)?;
     let plot = args
         .plot
         .as_deref()
@@ -103,7 +103,7 @@ pub fn sweep_command(args: &SweepRequest) -> Result<String, SweepError> {
         _ => None,
     };
     let failed = |e: io::Error| {
-        SweepError::Io(format!(
+        Error::Io(format!(
             "--output {}: cannot be written: {e}",
             args.output.display()
         ))

@@ -12,7 +12,7 @@ use std::path::Path;
 use tt_description::file::{self, Diagnostic};
 use tt_symbolic::DerivedBody;
 
-use crate::sweep::error::SweepError;
+use crate::Error;
 use crate::sweep::fingerprint::{fnv1a, hex};
 
 /// A body file as a sweep uses it.
@@ -58,12 +58,12 @@ impl SweepFile {
     /// line cannot hold, a file that cannot be read or derived (its
     /// diagnostic, `path:line:column`), and, given `expected`, a file whose
     /// content has another hash.
-    pub fn load(path: &Path, expected: Option<u64>) -> Result<SweepFile, SweepError> {
+    pub fn load(path: &Path, expected: Option<u64>) -> Result<SweepFile, Error> {
         let shown = path
             .to_str()
             .filter(|p| !p.is_empty() && !p.contains(char::is_whitespace))
             .ok_or_else(|| {
-                SweepError::Usage(format!(
+                Error::Usage(format!(
                     "--body-file {:?}: the sweep's definition line (the first line of its CSV) \
                      cannot hold a path with white space or that is not UTF-8; give the file a \
                      path without",
@@ -72,12 +72,12 @@ impl SweepFile {
             })?
             .to_string();
         let refuse =
-            |message: String| SweepError::BodyFile(Diagnostic::whole(&shown, message).to_string());
+            |message: String| Error::BodyFile(Diagnostic::whole(&shown, message).to_string());
         let bytes =
             std::fs::read(path).map_err(|e| refuse(format!("cannot read the body file: {e}")))?;
         let hash = fnv1a(&bytes);
         if let Some(expected) = expected.filter(|e| *e != hash) {
-            return Err(SweepError::Usage(format!(
+            return Err(Error::Usage(format!(
                 "--body-file {shown}: not the file the sweep was defined with: the FNV-1a hash \
                  of its content is {}, --body-file-hash says {} (the file was changed?)",
                 hex(hash),
@@ -92,7 +92,7 @@ impl SweepFile {
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| "body".to_string());
         let file =
-            file::parse(&source, &shown, &stem).map_err(|d| SweepError::BodyFile(d.to_string()))?;
+            file::parse(&source, &shown, &stem).map_err(|d| Error::BodyFile(d.to_string()))?;
         let parameters: Vec<&'static str> = file.parameters.iter().map(|p| leak(&p.name)).collect();
         let state: Vec<&'static str> = file
             .body

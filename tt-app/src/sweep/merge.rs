@@ -9,13 +9,13 @@ use std::fs::File;
 use std::io::{self, BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
 
+use crate::Error;
 use crate::requests::{MergeRequest, SweepRequest};
 use crate::sweep::body::SweepBody;
 use crate::sweep::classify::Class;
 use crate::sweep::classify::slot;
 use crate::sweep::command::{class_counts, create, plot_format, write_plot};
 use crate::sweep::csv::{self, MARK, index_and_class};
-use crate::sweep::error::SweepError;
 use crate::sweep::plan::{Plan, definition};
 use crate::sweep::shard::Shard;
 
@@ -32,13 +32,13 @@ struct Part {
 }
 
 /// An I/O error reading `path`.
-fn read_error(path: &Path) -> impl Fn(io::Error) -> SweepError + '_ {
-    move |e| SweepError::Io(format!("{}: cannot be read: {e}", path.display()))
+fn read_error(path: &Path) -> impl Fn(io::Error) -> Error + '_ {
+    move |e| Error::Io(format!("{}: cannot be read: {e}", path.display()))
 }
 
 /// A part that is not a sweep's, and why.
-fn not_a_part(path: &Path, why: &str) -> SweepError {
-    SweepError::Usage(format!("{}: not a part of a sweep ({why})", path.display()))
+fn not_a_part(path: &Path, why: &str) -> Error {
+    Error::Usage(format!("{}: not a part of a sweep ({why})", path.display()))
 }
 
 /// Opens a part and reads its definition (the arguments of the whole
@@ -46,7 +46,7 @@ fn not_a_part(path: &Path, why: &str) -> SweepError {
 fn open_part(
     path: &Path,
     parse: DefinitionParser<'_>,
-) -> Result<(SweepRequest, String, Part), SweepError> {
+) -> Result<(SweepRequest, String, Part), Error> {
     let file = File::open(path).map_err(read_error(path))?;
     let mut lines = BufReader::new(file).lines();
     let not_a_part = |why: &str| not_a_part(path, why);
@@ -81,13 +81,13 @@ fn open_part(
 
 /// The plan of the sweep of which the part at `path` is one: its body (a
 /// body file read again, and checked against the hash in the definition).
-fn plan_of(path: &Path, args: &SweepRequest) -> Result<Plan, SweepError> {
+fn plan_of(path: &Path, args: &SweepRequest) -> Result<Plan, Error> {
     let body = SweepBody::load(args).map_err(|e| match e {
-        SweepError::BodyFile(diagnostic) => SweepError::BodyFile(format!(
+        Error::BodyFile(diagnostic) => Error::BodyFile(format!(
             "tt sweep merge: {} is a part of a sweep of a body file, read again to merge:\n{diagnostic}",
             path.display()
         )),
-        SweepError::Usage(m) => SweepError::Usage(format!("{}: {m}", path.display())),
+        Error::Usage(m) => Error::Usage(format!("{}: {m}", path.display())),
         other => other,
     })?;
     Plan::new(args, body).map_err(|e| not_a_part(path, &e))
@@ -95,10 +95,7 @@ fn plan_of(path: &Path, args: &SweepRequest) -> Result<Plan, SweepError> {
 
 /// `tt sweep merge`: checks and joins the parts, their definition lines read
 /// by `parse`; the summary.
-pub fn merge_command(
-    args: &MergeRequest,
-    parse: DefinitionParser<'_>,
-) -> Result<String, SweepError> {
+pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result<String, Error> {
     let mut plan: Option<(Plan, String)> = None;
     let mut parts: Vec<Option<Part>> = Vec::new();
     let mut count = None;
@@ -109,7 +106,7 @@ pub fn merge_command(
             Some((first, first_header)) => {
                 let this = definition(&this);
                 if this != first.definition() || header != *first_header {
-                    return Err(SweepError::Usage(format!(
+                    return Err(Error::Usage(format!(
                         "{} is a part of another sweep than {}: their definitions differ\n  {}\n  {}",
                         path.display(),
                         args.parts[0].display(),
@@ -121,7 +118,7 @@ pub fn merge_command(
         }
         let n = *count.get_or_insert(part.shard.count);
         if part.shard.count != n {
-            return Err(SweepError::Usage(format!(
+            return Err(Error::Usage(format!(
                 "{} is part {} but {} is part {}/{n}: the parts are of different shardings",
                 path.display(),
                 part.shard,
@@ -134,7 +131,7 @@ pub fn merge_command(
         }
         let slot = part.shard.part - 1;
         if let Some(earlier) = &parts[slot] {
-            return Err(SweepError::Usage(format!(
+            return Err(Error::Usage(format!(
                 "part {} is given twice: {} and {}",
                 part.shard,
                 earlier.path.display(),
@@ -144,7 +141,7 @@ pub fn merge_command(
         parts[slot] = Some(part);
     }
     let Some((plan, header)) = plan else {
-        return Err(SweepError::Usage("no parts given".into()));
+        return Err(Error::Usage("no parts given".into()));
     };
     let n = parts.len();
     let missing: Vec<String> = (0..n)
@@ -152,7 +149,7 @@ pub fn merge_command(
         .map(|i| format!("{}/{n}", i + 1))
         .collect();
     if !missing.is_empty() {
-        return Err(SweepError::Usage(format!(
+        return Err(Error::Usage(format!(
             "parts missing: {} (of {n})",
             missing.join(", ")
         )));
@@ -173,7 +170,7 @@ pub fn merge_command(
         _ => None,
     };
     let failed = |e: io::Error| {
-        SweepError::Io(format!(
+        Error::Io(format!(
             "--output {}: cannot be written: {e}",
             args.output.as_deref().unwrap_or(Path::new("")).display()
         ))
@@ -193,7 +190,7 @@ pub fn merge_command(
         for index in 0..plan.runs {
             let part = &mut parts[index % n];
             let short = || {
-                SweepError::Usage(format!(
+                Error::Usage(format!(
                     "{} (part {}) is incomplete: it has no row for run {index}",
                     part.path.display(),
                     part.shard
@@ -206,20 +203,20 @@ pub fn merge_command(
                 .map_err(read_error(&part.path))?
                 .ok_or_else(short)?;
             let (found, class) = index_and_class(&line, plan.keys.len()).ok_or_else(|| {
-                SweepError::Usage(format!(
+                Error::Usage(format!(
                     "{}: a row that is not a sweep's: {line:?}",
                     part.path.display()
                 ))
             })?;
             if found != index {
-                return Err(SweepError::Usage(format!(
+                return Err(Error::Usage(format!(
                     "{} (part {}): expected the row of run {index}, found run {found}",
                     part.path.display(),
                     part.shard
                 )));
             }
             let class = Class::from_name(class).ok_or_else(|| {
-                SweepError::Usage(format!(
+                Error::Usage(format!(
                     "{}: run {index} has an unknown class {class:?}",
                     part.path.display()
                 ))
@@ -235,7 +232,7 @@ pub fn merge_command(
         for part in &mut parts {
             if let Some(extra) = part.lines.next() {
                 let line = extra.map_err(read_error(&part.path))?;
-                return Err(SweepError::Usage(format!(
+                return Err(Error::Usage(format!(
                     "{} (part {}) has rows beyond its runs: {line:?}",
                     part.path.display(),
                     part.shard

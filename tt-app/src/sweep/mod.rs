@@ -4,14 +4,13 @@
 //! invalid), written as one CSV row per run in index order ([`csv`]) and
 //! drawn as a phase diagram ([`crate::figures::plot::phase_map`]); `--shard I/N` runs
 //! one part, `tt sweep merge` joins the parts ([`merge`]). The run itself is
-//! [`command`], its errors [`error`].
+//! [`command`], its errors [`crate::Error`].
 
 pub mod body;
 pub mod boundaries;
 pub mod classify;
 pub mod command;
 pub mod csv;
-pub mod error;
 pub mod file;
 pub mod file_run;
 pub mod fingerprint;
@@ -27,4 +26,3 @@ pub mod shard;
 pub mod table;
 
 pub use command::sweep_command;
-pub use error::SweepError;

@@ -3,9 +3,9 @@
 
 use super::body::SweepBody;
 use super::classify::Record;
-use super::error::SweepError;
 use super::plan::Plan;
 use super::runner;
+use crate::Error;
 use crate::requests::SweepRequest;
 
 /// The rows of a sweep: the swept keys' names (the CSV's columns after
@@ -27,10 +27,10 @@ pub struct SweepTable {
 pub fn sweep_table<E: Send>(
     args: &SweepRequest,
     interrupted: &mut dyn FnMut() -> Option<E>,
-) -> Result<SweepTable, Result<E, SweepError>> {
+) -> Result<SweepTable, Result<E, Error>> {
     let body = SweepBody::load(args).map_err(Err)?;
-    let plan = Plan::new(args, body).map_err(|e| Err(SweepError::Usage(e)))?;
-    runner::check(&plan).map_err(|e| Err(SweepError::Usage(e)))?;
+    let plan = Plan::new(args, body).map_err(|e| Err(Error::Usage(e)))?;
+    runner::check(&plan).map_err(|e| Err(Error::Usage(e)))?;
     let threads = args.threads.map_or_else(
         || std::thread::available_parallelism().map_or(1, |n| n.get()),
         usize::from,
