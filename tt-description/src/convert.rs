@@ -3,7 +3,7 @@
 
 use proc_macro2::TokenStream;
 use quote::ToTokens;
-use tt_symbolic::error::Loc;
+use tt_symbolic::Loc;
 use tt_symbolic::expr::{BinOp, CmpOp, Expr, ExprKind, parse_decimal};
 
 /// The tokens each engine location stands for.

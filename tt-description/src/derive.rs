@@ -6,7 +6,7 @@ use crate::convert::{self, Locations};
 use crate::entry::AttrEntry;
 use quote::ToTokens;
 use syn::Ident;
-use tt_symbolic::description::Entry;
+use tt_symbolic::Entry;
 use tt_symbolic::{DerivedBody, Description};
 
 /// All the errors as one (syn's errors carry several).

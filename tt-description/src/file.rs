@@ -46,11 +46,11 @@ use std::path::Path;
 use std::str::FromStr;
 use syn::parse::{ParseStream, Parser};
 use syn::{Ident, Token};
+use tt_symbolic::Coord;
 use tt_symbolic::dag::Program;
-use tt_symbolic::error::did_you_mean;
+use tt_symbolic::did_you_mean;
 use tt_symbolic::expr::CmpOp;
 use tt_symbolic::tape::Tape;
-use tt_symbolic::var::Coord;
 use tt_symbolic::{DerivedBody, Poly};
 
 /// A parameter of a body file.

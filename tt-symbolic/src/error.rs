@@ -45,8 +45,8 @@ impl std::error::Error for Error {}
 /// "did you mean" hints.
 ///
 /// ```
-/// assert_eq!(tt_symbolic::error::did_you_mean("alpah", ["alpha", "R"]), Some("alpha"));
-/// assert_eq!(tt_symbolic::error::did_you_mean("zzz", ["alpha", "R"]), None);
+/// assert_eq!(tt_symbolic::did_you_mean("alpah", ["alpha", "R"]), Some("alpha"));
+/// assert_eq!(tt_symbolic::did_you_mean("zzz", ["alpha", "R"]), None);
 /// ```
 pub fn did_you_mean<'a>(
     word: &str,

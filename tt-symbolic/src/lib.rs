@@ -14,7 +14,7 @@
 //! * [`solve`]: block-triangular exact linear solve;
 //! * [`limit`]: scaling limits such as alpha R = -l, R -> 0;
 //! * [`dag`]: hash-consed expression DAG and the program the macro emits;
-//! * [`body`]: the whole derivation of a description, which the macro and the body files share;
+//! * [`DerivedBody`]: the whole derivation of a description, which the macro and the body files share;
 //! * [`tape`]: the programs compiled to register instructions, for bodies derived at run time.
 //!
 //! ```
@@ -32,40 +32,45 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod aux;
-pub mod body;
+mod aux;
+mod body;
 pub mod coeff;
 pub mod dag;
-pub mod description;
-pub mod error;
+mod description;
+mod error;
 pub mod expr;
-pub mod friction;
-pub mod inertia;
-pub mod inertial;
+mod friction;
+mod inertia;
+mod inertial;
 pub mod limit;
-pub mod lowest;
-pub mod mechanics;
-pub mod model;
+mod lowest;
+mod mechanics;
+mod model;
 pub mod poly;
 pub mod print;
-pub mod rational;
+mod rational;
 pub mod reduction;
-pub mod sample;
-pub mod shape;
+mod sample;
+mod shape;
 pub mod solve;
 pub mod tape;
-pub mod value;
-pub mod var;
-pub mod vector;
-pub mod vector_form;
+mod value;
+mod var;
+mod vector;
+mod vector_form;
 
+// The public surface: what the macro, the body files, the model crate and
+// users need; the modules behind these are the engine's own.
+pub use aux::is_zero;
 pub use body::DerivedBody;
-pub use description::{Description, Model, Motion};
-pub use error::Error;
+pub use description::{Description, Entry, Model, Motion};
+pub use error::{Error, Loc, did_you_mean};
 pub use expr::Expr;
-pub use mechanics::Derivation;
+pub use mechanics::{Derivation, DerivedQuantity, time_derivative};
+pub use model::Condition;
 pub use poly::Poly;
 pub use rational::RationalFn;
+pub use value::{Scope, Value};
 pub use var::{Coord, Var, VecCoord};
 pub use vector::Vec3;
 pub use vector_form::VectorForm;

@@ -100,7 +100,7 @@ pub struct Model {
     /// The support height H(theta) of the shape's reference point, where the body gives a shape.
     pub support: Option<Poly>,
     /// Where the description holds: functions of theta that must stay
-    /// positive, derived ([`crate::lowest`]) and declared (`domain = (...)`).
+    /// positive, derived (by the lowest-point check) and declared (`domain = (...)`).
     pub domain: Vec<Condition>,
     /// The inertia.
     pub inertia: Inertia,

@@ -32,8 +32,6 @@ pub type SizeRule = (Poly, CmpOp, Poly, String);
 /// An interpreted shape.
 #[derive(Debug, Clone)]
 pub struct Shape {
-    /// Its name (`sphere`, ..., `support`).
-    pub name: String,
     /// The support height H(theta) of the reference point.
     pub support: Poly,
     /// The contact vector from the centre of mass.
@@ -218,7 +216,6 @@ pub fn interpret(
         .sub(&offset)
         .map(|c| aux::simplify(c, &list));
     Ok(Shape {
-        name: name.clone(),
         support,
         contact,
         rules,

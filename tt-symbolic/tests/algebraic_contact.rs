@@ -82,7 +82,7 @@ fn shapes_give_the_contact_vectors_written_by_hand() {
         for i in 0..3 {
             let diff = &s.contact.0[i] - &c.contact.0[i];
             assert!(
-                tt_symbolic::aux::is_zero(&diff, &s.aux),
+                tt_symbolic::is_zero(&diff, &s.aux),
                 "{shape} vs {contact}: component {i} differs by {diff}"
             );
         }

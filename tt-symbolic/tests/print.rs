@@ -5,8 +5,8 @@
 
 use tt_symbolic::print::Equations;
 use tt_symbolic::solve::Solution;
-use tt_symbolic::value::{Scope, Value};
 use tt_symbolic::{Coord, Derivation, Description, Expr, Poly, Var};
+use tt_symbolic::{Scope, Value};
 
 const BODIES: [&str; 3] = [
     "name = TippeTop; params = m, g, R, alpha, I1, I3, mu; contact = R*(alpha*e3 - ez); \

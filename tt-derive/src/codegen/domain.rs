@@ -6,8 +6,8 @@ use super::context::BodyContext;
 use super::emitter::Emitter;
 use proc_macro2::TokenStream;
 use quote::quote;
+use tt_symbolic::Condition;
 use tt_symbolic::dag::Program;
-use tt_symbolic::model::Condition;
 
 /// The names of the conditions' outputs in a program.
 pub(crate) fn output_names(n: usize) -> Vec<String> {

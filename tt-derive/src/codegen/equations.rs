@@ -5,7 +5,7 @@
 
 use proc_macro2::TokenStream;
 use quote::quote;
-use tt_symbolic::mechanics::DerivedQuantity;
+use tt_symbolic::DerivedQuantity;
 use tt_symbolic::print::Equations;
 use tt_symbolic::{Derivation, VectorForm};
 

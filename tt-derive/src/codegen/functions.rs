@@ -16,7 +16,7 @@ pub(crate) fn energy_methods(ctx: &BodyContext<'_>) -> Result<TokenStream, Token
     }
     let d = ctx.d;
     let state_ty = &ctx.state_ty;
-    let rate = match tt_symbolic::mechanics::time_derivative(&d.energy, &d.model) {
+    let rate = match tt_symbolic::time_derivative(&d.energy, &d.model) {
         Ok(rate) => rate,
         Err(e) => {
             let message = e.message;

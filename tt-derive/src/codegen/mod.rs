@@ -25,7 +25,7 @@ use crate::parse::BodyInput;
 use context::BodyContext;
 use proc_macro2::TokenStream;
 use quote::quote;
-use tt_symbolic::mechanics::DerivedQuantity;
+use tt_symbolic::DerivedQuantity;
 use tt_symbolic::{Derivation, Description};
 use vector::VectorContext;
 

@@ -5,8 +5,8 @@ use super::context::state_types;
 use super::emitter::Emitter;
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
+use tt_symbolic::DerivedQuantity;
 use tt_symbolic::dag::Program;
-use tt_symbolic::mechanics::DerivedQuantity;
 use tt_symbolic::{Derivation, Poly};
 
 /// The doc of a quantity's value function and of its rate function.

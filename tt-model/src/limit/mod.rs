@@ -36,7 +36,7 @@ mod numeric;
 pub use numeric::{NumericComparison, NumericOptions, NumericReport, verify_numerically};
 pub use tt_symbolic::reduction::{Comparison, ReductionError, Report, Statement};
 
-use tt_symbolic::mechanics::DerivedQuantity;
+use tt_symbolic::DerivedQuantity;
 use tt_symbolic::{Derivation, Description};
 
 use crate::ContactBody;

@@ -3,8 +3,8 @@
 
 use std::f64::consts::PI;
 
+use tt_symbolic::Scope;
 use tt_symbolic::reduction::{ReductionError, Statement};
-use tt_symbolic::value::Scope;
 use tt_symbolic::{Poly, Var};
 
 use crate::ContactBody;
