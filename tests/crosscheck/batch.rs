@@ -120,6 +120,67 @@ fn the_default_batch_is_the_rates_state_by_state() {
     }
 }
 
+/// A prepared body's `DIM` is the length of the state its `rhs` takes: the
+/// body's `STATE` for the Euler form (a rolling body's four coordinates, not
+/// its six unknowns), 8 for the vector form.
+#[test]
+fn every_prepared_body_has_its_states_dimension() {
+    fn euler<B: ContactBody>() {
+        assert_eq!(
+            <B::Prepared as PreparedBody>::DIM,
+            B::STATE.len(),
+            "{:?}",
+            B::STATE
+        );
+    }
+    fn vector<B: VectorForm>() {
+        euler::<B>();
+        assert_eq!(<B::VectorPrepared as PreparedBody>::DIM, 8);
+    }
+    vector::<tt_model::TippeTop>();
+    vector::<tt_model::GlidingHst>();
+    euler::<tt_model::EccentricCylinder>();
+    vector::<tt_model::RollingTippeTop>();
+    vector::<tt_model::SpinningEgg>();
+    vector::<tt_model::EulerDisk>();
+    vector::<tt_model::EulerDiskGliding>();
+}
+
+#[test]
+fn rolling_bodies_batches_are_their_rates_state_by_state() {
+    let mut r = rng(0xb47c_4011);
+    let top = tt_model::RollingTippeTop {
+        m: 0.02,
+        g: 9.81,
+        R: 0.02,
+        alpha: 0.3,
+        I1: 3.008e-6,
+        I3: 3.2e-6,
+    };
+    let disk = tt_model::EulerDisk {
+        m: 0.1,
+        g: 9.81,
+        R: 0.04,
+        I1: 4e-5,
+        I3: 8e-5,
+    };
+    for n in LENGTHS {
+        // theta in (0.2, 2.9), the rates of size 1 to 100
+        let states: Vec<Vec<f64>> = (0..n)
+            .map(|_| {
+                vec![
+                    r.random_range(0.2..2.9),
+                    r.random_range(-1.0..1.0),
+                    r.random_range(-100.0..100.0),
+                    r.random_range(-100.0..100.0),
+                ]
+            })
+            .collect();
+        assert_batch_is_one_by_one(&top.prepare(), &states, "rolling tippe top");
+        assert_batch_is_one_by_one(&disk.prepare(), &states, "Euler's disk");
+    }
+}
+
 #[test]
 fn batches_of_the_wrong_length_are_refused() {
     let top = random_tippe_top(&mut rng(44)).prepare_vector();

@@ -21,7 +21,9 @@ pub(crate) fn prepared_items(ctx: &BodyContext<'_>) -> TokenStream {
          evaluation of the rates does only the work that depends on the state."
     );
     let write_rhs = write_rhs(ctx);
-    let dim = unknown_idents.len();
+    // the state's length (not the number of unknowns: a rolling body solves
+    // for F_x and F_y besides its rates)
+    let dim = ctx.dim();
     quote! {
         #[doc = #prepared_doc]
         #[derive(Debug, Clone, Copy, PartialEq)]
@@ -59,7 +61,7 @@ pub(crate) fn prepared_items(ctx: &BodyContext<'_>) -> TokenStream {
                 observer: &mut dyn ::tt_model::simulate::Observer,
             ) -> ::core::result::Result<::tt_model::simulate::Outcome, ::tt_model::simulate::InputError> {
                 // the solver for the dimension of this body's state alone
-                ::tt_model::simulate::run_with_dimension::<M, { <#state_ty>::DIM }>(model, y0, options, observer)
+                ::tt_model::simulate::run_with_dimension::<M, #dim>(model, y0, options, observer)
             }
 
             #[inline]
