@@ -15,3 +15,10 @@ mod robustness;
 mod simulate;
 mod sweep;
 mod trust;
+mod trust_data;
+
+mod trust_events;
+
+mod trust_inputs;
+
+mod trust_meaning;
