@@ -29,6 +29,10 @@ pub(crate) struct Dense<'r, M: Dynamics + ?Sized, Y: Buffer, I: Interpolation<f6
     pub(crate) y_curr: &'r Y,
     /// Whether to apply the DOP853 correction.
     pub(crate) correct: bool,
+    /// `f(y_prev)` if the caller has it (the previous step's `f(y_curr)`).
+    rates_prev: Option<&'r [f64]>,
+    /// `f(y_curr)`, once the correction has evaluated it.
+    rates_curr: Option<Y>,
     /// `d + ... ` ingredients, computed on first use: `(d, c3)`.
     hermite: Option<(Y, Y)>,
 }
@@ -40,6 +44,7 @@ impl<'r, M: Dynamics + ?Sized, Y: Buffer, I: Interpolation<f64, Y> + ?Sized> Den
         (t_prev, y_prev): (f64, &'r Y),
         (t_curr, y_curr): (f64, &'r Y),
         correct: bool,
+        rates_prev: Option<&'r [f64]>,
     ) -> Self {
         Dense {
             interpolator,
@@ -49,8 +54,16 @@ impl<'r, M: Dynamics + ?Sized, Y: Buffer, I: Interpolation<f64, Y> + ?Sized> Den
             y_prev,
             y_curr,
             correct,
+            rates_prev,
+            rates_curr: None,
             hermite: None,
         }
+    }
+
+    /// `f(y_curr)` if the correction evaluated it: the next step's
+    /// `rates_prev`, which saves it one evaluation.
+    pub(crate) fn rates_curr(&self) -> Option<&Y> {
+        self.rates_curr.as_ref()
     }
 
     /// The state at `t` (clamped to the step); `None` if the solver cannot
@@ -72,7 +85,12 @@ impl<'r, M: Dynamics + ?Sized, Y: Buffer, I: Interpolation<f64, Y> + ?Sized> Den
         let (d, c3) = self.hermite.get_or_insert_with(|| {
             let mut f0 = self.y_prev.clone();
             let mut f1 = self.y_curr.clone();
-            self.system.diff(self.t_prev, self.y_prev, &mut f0);
+            match self.rates_prev {
+                Some(rates) if rates.len() == f0.as_ref().len() => {
+                    f0.as_mut().copy_from_slice(rates)
+                }
+                _ => self.system.diff(self.t_prev, self.y_prev, &mut f0),
+            }
             self.system.diff(self.t_curr, self.y_curr, &mut f1);
             let mut d = self.y_curr.clone();
             for (d, y0) in d.as_mut().iter_mut().zip(self.y_prev.as_ref()) {
@@ -82,6 +100,7 @@ impl<'r, M: Dynamics + ?Sized, Y: Buffer, I: Interpolation<f64, Y> + ?Sized> Den
             for ((c, f0), f1) in c3.as_mut().iter_mut().zip(f0.as_ref()).zip(f1.as_ref()) {
                 *c = 2.0 * *c - h * (f0 + f1);
             }
+            self.rates_curr = Some(f1);
             (d, c3)
         });
         let w = s * (1.0 - s);

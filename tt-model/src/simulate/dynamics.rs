@@ -72,6 +72,14 @@ pub trait Dynamics {
         self.euler_state(y).theta
     }
 
+    /// A quantity with the sign of `theta - pi/2` and the same zeros, which
+    /// the run evaluates several times a step to find where the symmetry
+    /// axis first passes the horizontal; by default `theta - pi/2`, and a
+    /// form may give a cheaper one (the vector form: `-e3 . ez`).
+    fn past_horizontal(&self, y: &[f64]) -> f64 {
+        self.theta(y) - std::f64::consts::FRAC_PI_2
+    }
+
     /// The model's state vector at the Euler state `state`, for
     /// [`crate::simulate::simulate`] from an [`EulerState`]; by default
     /// [`InputError::NoEulerMap`]. Both forms of a generated body have it;

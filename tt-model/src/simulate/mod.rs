@@ -42,6 +42,7 @@ mod recorder;
 mod roots;
 mod run;
 mod sample;
+mod scan;
 mod solver_state;
 mod system;
 mod vector;

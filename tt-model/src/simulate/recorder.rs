@@ -2,8 +2,6 @@
 //! `k * dt` for the [`Observer`], updates the monitors, and locates and acts
 //! on the events.
 
-use std::f64::consts::FRAC_PI_2;
-
 use differential_equations::control::ControlFlag;
 use differential_equations::interpolate::Interpolation;
 use differential_equations::solout::Solout;
@@ -15,6 +13,7 @@ use crate::simulate::domain::{condition_value, left_domain, outside};
 use crate::simulate::dynamics::state_name;
 use crate::simulate::monitors::Monitoring;
 use crate::simulate::roots::locate;
+use crate::simulate::scan::{INTERIOR_POINTS, first_bracket};
 use crate::simulate::system::{Buffer, System};
 use crate::simulate::{Dynamics, InputError, Method, Observer, Options, Sample, StopReason};
 
@@ -22,12 +21,16 @@ use crate::simulate::{Dynamics, InputError, Method, Observer, Options, Sample, S
 /// dip of the g_n denominator through 0 (see [`Recorder::denominator_dip`]).
 const DIP_SCAN: usize = 32;
 
+/// The points of a step at which the event functions are evaluated: its
+/// ends and [`INTERIOR_POINTS`] between them.
+const POINTS: usize = INTERIOR_POINTS + 2;
+
 /// The event quantities at one state, cheap enough for every step.
 #[derive(Debug, Clone, Copy)]
 struct Events {
     g_n: f64,
     denominator: f64,
-    /// `theta - pi/2`.
+    /// [`Dynamics::past_horizontal`]: the sign of `theta - pi/2`.
     theta: f64,
     /// The first violated domain condition, if any.
     outside: Option<usize>,
@@ -53,6 +56,18 @@ pub(crate) struct Recorder<'a, M: Dynamics + ?Sized> {
     last_y: Vec<f64>,
     /// Scratch space for the rates at an accepted state.
     rates: Vec<f64>,
+    /// `f` at the last accepted state, if the dense output evaluated it,
+    /// and its time (NaN if none).
+    rates_prev: Vec<f64>,
+    rates_prev_t: f64,
+    /// Where the rates at the end of a step are put, to become `rates_prev`.
+    rates_next: Vec<f64>,
+    /// The domain conditions' values at the last accepted state.
+    previous_domain: Vec<f64>,
+    /// The domain conditions' values at a step's scan points, point by point.
+    scan_domain: Vec<f64>,
+    /// The domain conditions' values at the end of the step being scanned.
+    next_domain: Vec<f64>,
     /// The event quantities at the last accepted step.
     previous: Events,
     /// The sample being made (see [`Recorder::record`]).
@@ -105,6 +120,16 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             last_t: 0.0,
             last_y: y0.to_vec(),
             rates: vec![0.0; y0.len()],
+            rates_prev: Vec::with_capacity(y0.len()),
+            rates_prev_t: f64::NAN,
+            rates_next: Vec::with_capacity(y0.len()),
+            previous_domain: {
+                let mut values = vec![0.0; model.domain_conditions().len()];
+                model.domain(y0, &mut values);
+                values
+            },
+            scan_domain: vec![0.0; POINTS * model.domain_conditions().len()],
+            next_domain: vec![0.0; model.domain_conditions().len()],
             previous: events,
             denominator_positive,
             stop: None,
@@ -255,7 +280,9 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         None
     }
 
-    /// One accepted step `[t_prev, t_curr]`.
+    /// One accepted step `[t_prev, t_curr]`: its events, located on the
+    /// dense output ([`Recorder::scan`]), then its samples before the first
+    /// event that stops the run.
     fn step<Y: Buffer, I: Interpolation<f64, Y> + ?Sized>(
         &mut self,
         (t_prev, y_prev): (f64, &Y),
@@ -266,154 +293,32 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             // the solver's first call, at the initial state
             return ControlFlag::Continue;
         }
-        let previous = self.previous;
         self.accepted += 1;
         let y = y_curr.as_ref();
         let events = events(self.model, y);
-        let model = self.model;
+        let rates_prev = std::mem::take(&mut self.rates_prev);
+        let have_rates = self.rates_prev_t == t_prev && !rates_prev.is_empty();
         let mut dense = Dense::new(
             interpolator,
             self.system,
             (t_prev, y_prev),
             (t_curr, y_curr),
             self.correct_dense_output,
+            have_rates.then_some(&rates_prev[..]),
         );
 
         // The end of the valid part of this step and why it ends there.
-        let mut end = t_curr;
-        let mut stop: Option<StopReason> = None;
-        if let Some(quantity) = self.non_finite(y, &events) {
-            // Keep the samples strictly before the step's end.
-            end = t_prev;
-            stop = Some(StopReason::NonFinite {
-                quantity,
-                t: t_prev,
-            });
-        } else {
-            if self.denominator_changed(events.denominator) {
-                let sign = if self.denominator_positive { 1.0 } else { -1.0 };
-                let t = locate(
-                    |t| {
-                        dense.at(t).map_or(f64::NAN, |y| {
-                            sign * model.normal_force_denominator(y.as_ref())
-                        })
-                    },
-                    t_prev,
-                    t_curr,
-                    sign * previous.denominator,
-                    sign * events.denominator,
-                );
-                end = t;
-                stop = Some(StopReason::InvalidModel {
-                    t,
-                    state: Vec::new(),
-                });
-            }
-            // g_n reaching 0 before the denominator does (g_n also changes
-            // sign where the denominator does, through its pole: look only
-            // before that).
-            let t_right = if stop.is_some() {
-                t_prev + (end - t_prev) * (1.0 - 1e-9)
-            } else {
-                t_curr
-            };
-            let g_right = if stop.is_some() {
-                dense
-                    .at(t_right)
-                    .map_or(f64::NAN, |y| model.normal_force(y.as_ref()))
-            } else {
-                events.g_n
-            };
-            if g_right <= 0.0 && previous.g_n > 0.0 {
-                let t = locate(
-                    |t| {
-                        dense
-                            .at(t)
-                            .map_or(f64::NAN, |y| model.normal_force(y.as_ref()))
-                    },
-                    t_prev,
-                    t_right,
-                    previous.g_n,
-                    g_right,
-                );
-                // g_n also changes sign through its pole: a sign change
-                // after the denominator dipped through 0 is not a lift-off
-                let scale = previous.denominator.abs().max(events.denominator.abs());
-                let dip = self.denominator_dip(&mut dense, t_prev, t, previous.denominator, scale);
-                end = dip.unwrap_or(t);
-                let state = Vec::new();
-                stop = Some(match dip {
-                    Some(t) => StopReason::InvalidModel { t, state },
-                    None => StopReason::LiftOff { t, state },
-                });
-            }
-        }
-
-        // A domain condition failing before any other event: each failing
-        // one located on its own value (positive inside), the earliest kept.
-        if events.outside.is_some() && previous.outside.is_none() {
-            let t_right = if stop.is_some() { end } else { t_curr };
-            let mut first: Option<(f64, usize)> = None;
-            for index in 0..model.domain_conditions().len() {
-                let value_right = if stop.is_some() {
-                    dense
-                        .at(t_right)
-                        .map_or(f64::NAN, |y| condition_value(model, y.as_ref(), index))
-                } else {
-                    condition_value(model, y, index)
-                };
-                let value_left = condition_value(model, y_prev.as_ref(), index);
-                let crossed = value_right <= 0.0 || value_right.is_nan();
-                let t = if crossed && value_left > 0.0 {
-                    locate(
-                        |t| {
-                            dense
-                                .at(t)
-                                .map_or(f64::NAN, |y| condition_value(model, y.as_ref(), index))
-                        },
-                        t_prev,
-                        t_right,
-                        value_left,
-                        value_right,
-                    )
-                } else if stop.is_none() && model.domain_conditions()[index].violated(value_right) {
-                    // violated at the step's end without a sign change (a
-                    // strict condition at exactly 0)
-                    t_curr
-                } else {
-                    continue;
-                };
-                if first.is_none_or(|(t_first, _)| t < t_first) {
-                    first = Some((t, index));
-                }
-            }
-            if let Some((t, index)) = first {
-                end = t;
-                stop = Some(left_domain(model, index, t, Vec::new()));
-            }
-        }
-
-        // theta crossing pi/2, first time only.
-        if self.theta_crossing.is_none()
-            && events.theta.is_finite()
-            && (previous.theta > 0.0) != (events.theta > 0.0)
-        {
-            let sign = if previous.theta > 0.0 { 1.0 } else { -1.0 };
-            let t = locate(
-                |t| {
-                    dense
-                        .at(t)
-                        .map_or(f64::NAN, |y| sign * (model.theta(y.as_ref()) - FRAC_PI_2))
-                },
+        let (end, stop) = match self.non_finite(y, &events) {
+            // keep the samples strictly before the step's end
+            Some(quantity) => (
                 t_prev,
-                t_curr,
-                sign * previous.theta,
-                sign * events.theta,
-            );
-            if t <= end {
-                self.theta_crossing = Some(t);
-            }
-        }
+                Some(StopReason::NonFinite {
+                    quantity,
+                    t: t_prev,
+                }),
+            ),
+            None => self.scan(&mut dense, t_prev, (t_curr, y), &events),
+        };
 
         // The samples in (t_prev, end] (before the event time if there is one).
         while self.next < self.count {
@@ -430,10 +335,17 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             self.next += 1;
         }
 
-        match stop {
+        // f at this step's end, for the next step's dense output
+        let have_next = dense.rates_curr().is_some_and(|rates| {
+            self.rates_next.clear();
+            self.rates_next.extend_from_slice(rates.as_ref());
+            true
+        });
+        let flag = match stop {
             None => {
                 self.set_last(t_curr, y);
                 self.previous = events;
+                self.previous_domain.copy_from_slice(&self.next_domain);
                 if self.observer.interrupted() {
                     self.stop = Some(StopReason::Interrupted { t: t_curr });
                     return ControlFlag::Terminate;
@@ -454,8 +366,245 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
                 self.stop = Some(reason);
                 ControlFlag::Terminate
             }
+        };
+        self.rates_prev = rates_prev;
+        if have_next {
+            std::mem::swap(&mut self.rates_prev, &mut self.rates_next);
+            self.rates_prev_t = t_curr;
+        } else {
+            self.rates_prev_t = f64::NAN;
         }
+        flag
     }
+
+    /// The first event of the step `[t_prev, t_curr]` that stops the run,
+    /// and its time (`t_curr` and `None` if there is none); records theta's
+    /// first crossing of pi/2 before it.
+    ///
+    /// Every event function (the denominator of g_n on its valid side, g_n,
+    /// each domain condition, theta - pi/2) is evaluated at the step's ends
+    /// and at [`INTERIOR_POINTS`] points between them on the dense output;
+    /// [`first_bracket`] finds where each first turns bad, a sign change
+    /// between those points or a minimum between them that crosses 0, and
+    /// [`locate`] narrows it to the event time. The earliest wins; g_n is
+    /// looked at only before the denominator's event (it changes sign
+    /// through its pole too), and a domain condition wins a tie.
+    fn scan<Y: Buffer, I: Interpolation<f64, Y> + ?Sized>(
+        &mut self,
+        dense: &mut Dense<'_, M, Y, I>,
+        t_prev: f64,
+        (t_curr, y): (f64, &[f64]),
+        events: &Events,
+    ) -> (f64, Option<StopReason>) {
+        let model = self.model;
+        let previous = self.previous;
+        let sign = if self.denominator_positive { 1.0 } else { -1.0 };
+        let m = model.domain_conditions().len();
+
+        // The event functions at the scan points: the ends, the middle, and
+        // the quarters where some function comes near its bad side.
+        let h = t_curr - t_prev;
+        let mut ts = [0.0; POINTS];
+        let mut gs = [0.0; POINTS];
+        let mut ds = [0.0; POINTS];
+        let mut thetas = [0.0; POINTS];
+        let domain = &mut self.scan_domain;
+        macro_rules! fill {
+            ($k:expr, $t:expr, $state:expr) => {{
+                let (k, state): (usize, &[f64]) = ($k, $state);
+                ts[k] = $t;
+                gs[k] = model.normal_force(state);
+                ds[k] = sign * model.normal_force_denominator(state);
+                thetas[k] = model.past_horizontal(state);
+                model.domain(state, &mut domain[k * m..(k + 1) * m]);
+            }};
+        }
+        fill!(POINTS - 1, t_curr, y);
+        let middle = POINTS / 2;
+        let interior = |k: usize| t_prev + h * k as f64 / (POINTS - 1) as f64;
+        let mut n = match dense.at(interior(middle)) {
+            Some(state) => {
+                fill!(middle, interior(middle), state.as_ref());
+                3
+            }
+            None => 2,
+        };
+        ts[0] = t_prev;
+        gs[0] = previous.g_n;
+        ds[0] = sign * previous.denominator;
+        thetas[0] = previous.theta;
+        domain[..m].copy_from_slice(&self.previous_domain);
+        self.next_domain
+            .copy_from_slice(&domain[(POINTS - 1) * m..POINTS * m]);
+        let crossing_open = self.theta_crossing.is_none();
+        let near = n == 3
+            && (near_bad(gs[0], gs[middle], gs[POINTS - 1])
+                || near_bad(ds[0], ds[middle], ds[POINTS - 1])
+                || (crossing_open
+                    && near_bad(
+                        thetas[0].abs(),
+                        thetas[middle] * thetas[0].signum(),
+                        thetas[POINTS - 1] * thetas[0].signum(),
+                    ))
+                || (0..m).any(|i| {
+                    near_bad(
+                        domain[i],
+                        domain[middle * m + i],
+                        domain[(POINTS - 1) * m + i],
+                    )
+                }));
+        if near {
+            let mut complete = true;
+            for k in (1..POINTS - 1).filter(|&k| k != middle) {
+                match dense.at(interior(k)) {
+                    Some(state) => fill!(k, interior(k), state.as_ref()),
+                    None => complete = false,
+                }
+            }
+            if complete {
+                n = POINTS;
+            }
+        }
+        if n < POINTS {
+            // keep the points computed, in time order
+            let keep: &[usize] = if n == 3 {
+                &[0, middle, POINTS - 1]
+            } else {
+                &[0, POINTS - 1]
+            };
+            for (to, &from) in keep.iter().enumerate() {
+                ts[to] = ts[from];
+                gs[to] = gs[from];
+                ds[to] = ds[from];
+                thetas[to] = thetas[from];
+                domain.copy_within(from * m..(from + 1) * m, to * m);
+            }
+        }
+        let (ts, gs, ds, thetas) = (&ts[..n], &gs[..n], &ds[..n], &thetas[..n]);
+        let not_positive = |v: f64| !(v > 0.0);
+
+        let mut end = t_curr;
+        let mut stop: Option<StopReason> = None;
+
+        // The denominator of g_n leaving its valid sign.
+        let mut denominator = |t: f64| {
+            dense.at(t).map_or(f64::NAN, |y| {
+                sign * model.normal_force_denominator(y.as_ref())
+            })
+        };
+        if let Some(b) = first_bracket(ts, ds, not_positive, &mut denominator) {
+            let t = locate(&mut denominator, b.a, b.b, b.va, b.vb);
+            end = t;
+            stop = Some(StopReason::InvalidModel {
+                t,
+                state: Vec::new(),
+            });
+        }
+
+        // g_n reaching 0 before the denominator does.
+        let mut g_n = |t: f64| {
+            dense
+                .at(t)
+                .map_or(f64::NAN, |y| model.normal_force(y.as_ref()))
+        };
+        if let Some(mut b) = first_bracket(ts, gs, not_positive, &mut g_n) {
+            let t_right = if stop.is_some() {
+                t_prev + (end - t_prev) * (1.0 - 1e-9)
+            } else {
+                t_curr
+            };
+            let before = if b.a >= t_right {
+                false
+            } else if b.b > t_right {
+                b.b = t_right;
+                b.vb = g_n(t_right);
+                not_positive(b.vb)
+            } else {
+                true
+            };
+            if before {
+                let t = locate(&mut g_n, b.a, b.b, b.va, b.vb);
+                // g_n also changes sign through its pole: a sign change
+                // after the denominator dipped through 0 is not a lift-off
+                let scale = previous.denominator.abs().max(events.denominator.abs());
+                let dip = self.denominator_dip(dense, t_prev, t, previous.denominator, scale);
+                end = dip.unwrap_or(t);
+                let state = Vec::new();
+                stop = Some(match dip {
+                    Some(t) => StopReason::InvalidModel { t, state },
+                    None => StopReason::LiftOff { t, state },
+                });
+            }
+        }
+
+        // A domain condition failing before any other event: each located
+        // on its own value (positive inside), the earliest kept.
+        let mut first: Option<(f64, usize)> = None;
+        for (index, condition) in model.domain_conditions().iter().enumerate() {
+            let values: [f64; POINTS] = std::array::from_fn(|k| {
+                if k < n {
+                    self.scan_domain[k * m + index]
+                } else {
+                    0.0
+                }
+            });
+            let mut value = |t: f64| {
+                dense
+                    .at(t)
+                    .map_or(f64::NAN, |y| condition_value(model, y.as_ref(), index))
+            };
+            let Some(b) = first_bracket(ts, &values[..n], |v| condition.violated(v), &mut value)
+            else {
+                continue;
+            };
+            let t = if not_positive(b.vb) && b.va > 0.0 {
+                locate(&mut value, b.a, b.b, b.va, b.vb)
+            } else {
+                b.b
+            };
+            if t <= end && first.is_none_or(|(t_first, _)| t < t_first) {
+                first = Some((t, index));
+            }
+        }
+        if let Some((t, index)) = first {
+            end = t;
+            stop = Some(left_domain(model, index, t, Vec::new()));
+        }
+
+        // theta crossing pi/2, first time only.
+        if self.theta_crossing.is_none() && thetas[0] != 0.0 {
+            let side = thetas[0].signum();
+            let signed: [f64; POINTS] = std::array::from_fn(|k| side * thetas[k.min(n - 1)]);
+            let mut theta = |t: f64| {
+                dense
+                    .at(t)
+                    .map_or(f64::NAN, |y| side * model.past_horizontal(y.as_ref()))
+            };
+            let finite = |v: f64| v.is_finite() && v <= 0.0;
+            if let Some(b) = first_bracket(ts, &signed[..n], finite, &mut theta) {
+                let t = locate(&mut theta, b.a, b.b, b.va, b.vb);
+                if t <= end {
+                    self.theta_crossing = Some(t);
+                }
+            }
+        }
+        (end, stop)
+    }
+}
+
+/// How many times its variation over a step (the change between the ends
+/// and the middle's deviation from their mean) an event function must stay
+/// above its bad side at the ends and the middle of a step for the quarters
+/// not to be looked at.
+const NEAR: f64 = 4.0;
+
+/// Whether an event function with values `a`, `m`, `b` at the start, middle
+/// and end of a step comes near its bad side (or is there, or is not finite).
+fn near_bad(a: f64, m: f64, b: f64) -> bool {
+    let low = a.min(m).min(b);
+    let high = a.max(m).max(b);
+    let bend = (m - 0.5 * (a + b)).abs();
+    !(low > NEAR * (high - low + bend))
 }
 
 /// The event quantities of `model` at `y`.
@@ -463,7 +612,7 @@ fn events<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Events {
     Events {
         g_n: model.normal_force(y),
         denominator: model.normal_force_denominator(y),
-        theta: model.theta(y) - FRAC_PI_2,
+        theta: model.past_horizontal(y),
         outside: outside(model, y),
     }
 }

@@ -427,7 +427,16 @@ mod tests {
         denominator: fn(f64) -> f64,
         theta: fn(f64) -> f64,
         rate: fn(f64) -> f64,
+        /// The value of the one domain condition, [`CLOCK_DOMAIN`].
+        domain: fn(f64) -> f64,
     }
+
+    /// The clock's domain condition.
+    static CLOCK_DOMAIN: [crate::DomainCondition; 1] = [crate::DomainCondition {
+        text: "h(t) > 0",
+        failure: "h reaches 0",
+        strict: true,
+    }];
 
     impl Default for Clock {
         fn default() -> Self {
@@ -436,6 +445,7 @@ mod tests {
                 denominator: |_| 1.0,
                 theta: |_| 0.1,
                 rate: |_| 1.0,
+                domain: |_| 1.0,
             }
         }
     }
@@ -470,6 +480,12 @@ mod tests {
         }
         fn state_names(&self) -> &[&str] {
             &["clock"]
+        }
+        fn domain_conditions(&self) -> &'static [crate::DomainCondition] {
+            &CLOCK_DOMAIN
+        }
+        fn domain(&self, y: &[f64], out: &mut [f64]) {
+            out[0] = (self.domain)(y[0]);
         }
     }
 
@@ -553,6 +569,83 @@ mod tests {
         let (last, before) = outcome.samples.split_last().unwrap();
         assert!(before.iter().all(|s| s.g_n > 0.0));
         assert!(last.g_n.is_nan());
+    }
+
+    /// The clock's steps are long (its rate is constant): these dips last
+    /// 2e-3 and lie inside one step, whose ends are on the good side.
+    fn clock_steps_are_long() {
+        let outcome = run_clock(&Clock::default());
+        assert!(outcome.stats.accepted_steps <= 10, "{:?}", outcome.stats);
+    }
+
+    #[test]
+    fn a_lift_off_inside_one_step_is_found() {
+        clock_steps_are_long();
+        let clock = Clock {
+            g_n: |t| (t - 0.55).powi(2) - 1e-6,
+            ..Clock::default()
+        };
+        let outcome = run_clock(&clock);
+        let StopReason::LiftOff { t, .. } = &outcome.stop else {
+            panic!("{:?}", outcome.stop)
+        };
+        assert!((t - 0.549).abs() < 1e-9, "{t}");
+        assert!(outcome.samples.iter().all(|s| s.g_n > 0.0 || s.t == *t));
+    }
+
+    #[test]
+    fn leaving_the_domain_inside_one_step_is_found() {
+        clock_steps_are_long();
+        let clock = Clock {
+            domain: |t| (t - 0.35).powi(2) - 1e-6,
+            // g_n dips later: the domain comes first
+            g_n: |t| (t - 0.55).powi(2) - 1e-6,
+            ..Clock::default()
+        };
+        let outcome = run_clock(&clock);
+        let StopReason::LeftDomain { t, condition, .. } = &outcome.stop else {
+            panic!("{:?}", outcome.stop)
+        };
+        assert!((t - 0.349).abs() < 1e-9, "{t}");
+        assert_eq!(condition, "h(t) > 0");
+    }
+
+    #[test]
+    fn a_lift_off_before_leaving_the_domain_in_the_same_step_wins() {
+        let clock = Clock {
+            domain: |t| (t - 0.352).powi(2) - 1e-6,
+            g_n: |t| (t - 0.35).powi(2) - 1e-6,
+            ..Clock::default()
+        };
+        let outcome = run_clock(&clock);
+        let StopReason::LiftOff { t, .. } = &outcome.stop else {
+            panic!("{:?}", outcome.stop)
+        };
+        assert!((t - 0.349).abs() < 1e-9, "{t}");
+    }
+
+    #[test]
+    fn a_dip_that_stays_above_zero_is_no_event() {
+        let clock = Clock {
+            g_n: |t| (t - 0.55).powi(2) + 1e-6,
+            domain: |t| (t - 0.35).powi(2) + 1e-9,
+            ..Clock::default()
+        };
+        let outcome = run_clock(&clock);
+        assert_eq!(outcome.stop, StopReason::Completed);
+    }
+
+    #[test]
+    fn theta_passing_pi_2_and_back_inside_one_step_is_a_crossing() {
+        clock_steps_are_long();
+        let clock = Clock {
+            theta: |t| std::f64::consts::FRAC_PI_2 - (t - 0.55).powi(2) + 1e-6,
+            ..Clock::default()
+        };
+        let outcome = run_clock(&clock);
+        assert_eq!(outcome.stop, StopReason::Completed);
+        let t = outcome.theta_crosses_half_pi.expect("crossed");
+        assert!((t - 0.549).abs() < 1e-9, "{t}");
     }
 
     #[test]

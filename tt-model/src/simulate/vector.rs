@@ -172,6 +172,10 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
         (y[3] * y[3] + y[4] * y[4]).sqrt().atan2(y[5])
     }
 
+    fn past_horizontal(&self, y: &[f64]) -> f64 {
+        -y[5]
+    }
+
     /// The vector state of the body at `state` (the generated
     /// `euler_to_vector` of its own coordinates: a rolling body's `nu_x`,
     /// `nu_y` must be 0).
