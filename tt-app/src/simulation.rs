@@ -2,7 +2,7 @@
 //! made from, its outcome, the samples kept for the plot, the monitors'
 //! verdict), below the command that makes it and the files that write it.
 
-use tt_model::simulate::{MonitorWarning, Options, Outcome, Sample};
+use tt_model::simulate::{Check, MonitorWarning, Options, Outcome, Sample};
 
 /// A run that was made: what it was made from and its outcome.
 #[derive(Debug, Clone)]
@@ -26,4 +26,13 @@ pub struct Simulation {
     pub notes: Vec<String>,
     /// The outputs that could not be written (the run itself is complete).
     pub output_errors: Vec<String>,
+    /// The comparison with the rerun at a tighter tolerance, if asked for.
+    pub check: Option<Check>,
+}
+
+impl Simulation {
+    /// Whether the run was checked against its rerun and they disagree.
+    pub fn check_disagrees(&self) -> bool {
+        self.check.as_ref().is_some_and(|c| !c.agrees)
+    }
 }

@@ -248,6 +248,16 @@ pub struct SimulateArgs {
     /// trusted (the warnings are still printed).
     #[arg(long)]
     pub ignore_monitors: bool,
+    /// Run again at rtol and atol 100 times smaller and compare the two:
+    /// their samples (relative to each coordinate's largest magnitude), how
+    /// and when they stop, when theta crosses pi/2. Prints the differences;
+    /// exits with 4 if they disagree by more than --check-tolerance.
+    #[arg(long)]
+    pub check: bool,
+    /// The largest difference at which --check calls the runs in agreement:
+    /// relative to each coordinate's scale, and to --t-end for event times.
+    #[arg(long, value_name = "X", default_value_t = tt_model::simulate::CHECK_TOLERANCE, requires = "check", value_parser = tt_app::inputs::parse_positive, allow_negative_numbers = true)]
+    pub check_tolerance: f64,
 }
 
 /// The arguments of `tt eval`.

@@ -18,9 +18,9 @@ use crate::sweep_args::{SweepAction, SweepCommand, parse_definition};
 
 /// `tt simulate`: runs, writes, prints; the exit status: 0 for a complete
 /// run that can be trusted, 1 if an output could not be written, 2 for a
-/// bad argument, 3 if the run stopped early, 4 if the monitors show that
-/// the result cannot be trusted (0 with `--ignore-monitors`), 130 / 143
-/// after SIGINT / SIGTERM.
+/// bad argument, 3 if the run stopped early, 4 if it disagrees with its
+/// rerun (`--check`) or the monitors show that the result cannot be trusted
+/// (0 with `--ignore-monitors`), 130 / 143 after SIGINT / SIGTERM.
 pub fn simulate(request: &SimulateRequest) -> ExitCode {
     signals::install();
     let interrupted = || signals::received().is_some();
@@ -62,7 +62,18 @@ fn print_summary(simulation: &Simulation) -> Result<(), Error> {
         }
         _ => {}
     }
+    if let Some(check) = &simulation.check {
+        // on stdout with the summary; a broken pipe is not an error
+        let _ = writeln!(stdout, "check: {check}");
+    }
     let mut stderr = io::stderr().lock();
+    if simulation.check_disagrees() {
+        let _ = writeln!(
+            stderr,
+            "tt simulate: warning: the run disagrees with its rerun at a 100 times tighter \
+             tolerance: its result depends on the tolerance (try a smaller --rtol)"
+        );
+    }
     let stop = &simulation.outcome.stop;
     if let StopReason::Interrupted { .. } = stop {
         let _ = writeln!(

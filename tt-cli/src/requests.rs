@@ -90,6 +90,7 @@ impl SimulateArgs {
             panels: self.panels.clone(),
             degrees: self.degrees,
             ignore_monitors: self.ignore_monitors,
+            check: self.check.then_some(self.check_tolerance),
         }
     }
 }

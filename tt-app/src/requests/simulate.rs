@@ -80,6 +80,10 @@ pub struct SimulateRequest {
     pub degrees: bool,
     /// Exit with 0 even if the monitors show that the result cannot be trusted.
     pub ignore_monitors: bool,
+    /// Rerun at tolerances `tt_model::simulate::CHECK_FACTOR` times tighter
+    /// and compare, the runs agreeing within this (relative) difference:
+    /// `Some(tt_model::simulate::CHECK_TOLERANCE)` by default with `--check`.
+    pub check: Option<f64>,
 }
 
 impl SimulateRequest {

@@ -114,6 +114,7 @@ fn simulate_body<B: ContactBody>(
         warnings,
         notes,
         output_errors: Vec::new(),
+        check: ran.check,
     })
 }
 

@@ -94,5 +94,6 @@ pub(super) fn simulate_loaded(
         warnings,
         notes: Vec::new(),
         output_errors: Vec::new(),
+        check: ran.check,
     })
 }

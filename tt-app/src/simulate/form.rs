@@ -5,7 +5,10 @@
 
 use std::io;
 
-use tt_model::simulate::{Dynamics, Options, Outcome, Sample, simulate_streaming};
+use tt_model::simulate::{
+    Check, Dynamics, Observer, Options, Outcome, Sample, Thinned, check_options, compare,
+    reference_run, simulate_streaming,
+};
 
 use crate::Error;
 use crate::figures::plot::panels::Offer;
@@ -21,6 +24,8 @@ pub(crate) struct Context<'a> {
     pub(crate) body: &'static str,
     /// Whether the body is planar (no phi_dot, omega3, nu_y).
     pub(crate) planar: bool,
+    /// The agreement tolerance of a check against a rerun, if asked for.
+    pub(crate) check: Option<f64>,
     /// The data writer after the run, with its first error.
     pub(crate) data: Option<(DataWriter, Option<io::Error>)>,
 }
@@ -29,6 +34,25 @@ pub(crate) struct Context<'a> {
 pub(crate) struct Ran {
     pub(crate) outcome: Outcome,
     pub(crate) plot: Vec<Sample>,
+    pub(crate) check: Option<Check>,
+}
+
+/// The observer of a checked run: the sink, and the samples kept for the
+/// comparison.
+struct Checked<'s, 'a> {
+    sink: &'s mut Sink<'a>,
+    thinned: Thinned,
+}
+
+impl Observer for Checked<'_, '_> {
+    fn sample(&mut self, sample: &Sample) {
+        self.thinned.keep(sample);
+        self.sink.sample(sample);
+    }
+
+    fn interrupted(&mut self) -> bool {
+        self.sink.interrupted()
+    }
 }
 
 /// The names of the Euler coordinates.
@@ -65,11 +89,38 @@ pub(crate) fn run_form<D: Dynamics>(
         jellett: model.jellett(y0).is_some(),
         quantities: layout.quantities.clone(),
     })?;
+    if context.check.is_some() {
+        check_options(options).map_err(|e| Error::Usage(e.to_string()))?;
+    }
     let data = context.outputs.data_writer(&layout)?;
     let plotted = context.outputs.plot.is_some();
     let mut sink = Sink::new(options, data, plotted, initial_euler, context.interrupted);
-    let outcome = simulate_streaming(model, y0, options, &mut sink)
-        .map_err(|e| Error::Usage(e.to_string()))?;
+    let usage = |e: tt_model::simulate::InputError| Error::Usage(e.to_string());
+    let (outcome, check) = match context.check {
+        None => (
+            simulate_streaming(model, y0, options, &mut sink).map_err(usage)?,
+            None,
+        ),
+        Some(tolerance) => {
+            let mut checked = Checked {
+                sink: &mut sink,
+                thinned: Thinned::new(options),
+            };
+            let outcome = simulate_streaming(model, y0, options, &mut checked).map_err(usage)?;
+            let thinned = checked.thinned;
+            // an interrupted run, or an interrupted rerun, is not checked
+            let check = if outcome.stop.kind() == "interrupted" {
+                None
+            } else {
+                let (reference, samples) =
+                    reference_run(model, y0, options, context.interrupted).map_err(usage)?;
+                let runs = ((&outcome, &thinned), (&reference, &samples));
+                (reference.stop.kind() != "interrupted")
+                    .then(|| compare(model, options, runs.0, runs.1, tolerance))
+            };
+            (outcome, check)
+        }
+    };
     sink.finish(&outcome.last);
     if let Some(data) = sink.data.take() {
         context.data = Some((data, sink.data_error.take()));
@@ -77,5 +128,6 @@ pub(crate) fn run_form<D: Dynamics>(
     Ok(Ran {
         outcome,
         plot: std::mem::take(&mut sink.plot),
+        check,
     })
 }

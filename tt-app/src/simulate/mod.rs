@@ -34,14 +34,18 @@ pub const EXIT_UNTRUSTED: u8 = 4;
 
 /// The exit status of a run that was made: 0 for a complete run that can be
 /// trusted, 1 if an output could not be written, 3 if the run stopped early,
-/// 4 if the monitors show that the result cannot be trusted (0 with
-/// `ignore_monitors`), 130 / 143 after SIGINT / SIGTERM.
+/// 4 if the run disagrees with its rerun at a tighter tolerance (with
+/// `--check`, whatever else happened) or if the monitors show that the
+/// result cannot be trusted (0 with `ignore_monitors`), 130 / 143 after
+/// SIGINT / SIGTERM.
 pub fn exit_code(simulation: &Simulation, ignore_monitors: bool) -> u8 {
     let outcome = &simulation.outcome;
     if !simulation.output_errors.is_empty() {
         1
     } else if let StopReason::Interrupted { .. } = outcome.stop {
         signals::received().map_or(130, signals::Signal::exit_code)
+    } else if simulation.check_disagrees() {
+        EXIT_UNTRUSTED
     } else if !outcome.stop.completed() {
         EXIT_STOPPED_EARLY
     } else if !simulation.warnings.is_empty() && !ignore_monitors {
@@ -97,6 +101,7 @@ fn simulate_with(
         interrupted,
         body: args.body.builtin().map_or("", BodyName::name),
         planar: false,
+        check: args.check,
         data: None,
     };
     let mut simulation = match &args.body {

@@ -164,3 +164,69 @@ fn leaving_the_domain_inside_one_step_stops_the_run_where_it_happens() {
         assert!((t - first).abs() < 1e-5, "{times:?}");
     }
 }
+
+#[test]
+fn check_catches_a_loose_tolerance_the_monitors_pass() {
+    // rtol 1e-3 over 5 s: theta(5) = 0.2603 (vector) or 0.5363 (Euler)
+    // against 0.5416; the monitors pass both
+    for form in ["vector", "euler"] {
+        let args = ["simulate", "--t-end", "5", "--rtol", "1e-3", "--form", form];
+        let unchecked = tt(&args);
+        assert_eq!(unchecked.status.code(), Some(0), "{}", stderr(&unchecked));
+        let mut checked_args = args.to_vec();
+        checked_args.push("--check");
+        let output = tt(&checked_args);
+        assert_eq!(output.status.code(), Some(4), "{form}: {}", stderr(&output));
+        let summary = stdout(&output);
+        let line = summary
+            .lines()
+            .find(|l| l.starts_with("check:"))
+            .expect("a check line");
+        assert!(
+            line.contains("DISAGREES with its rerun at rtol 1e-5"),
+            "{line}"
+        );
+        assert!(stderr(&output).contains("warning: the run disagrees"));
+    }
+    // the default tolerance agrees with its rerun
+    let output = tt(&["simulate", "--t-end", "1", "--check"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(stdout(&output).contains("check: the run agrees with its rerun at rtol 1e-12"));
+}
+
+#[test]
+fn check_catches_an_inversion_that_is_a_lift_off() {
+    // alpha = 0.45, gamma = 0.8: rtol 1e-3 says inverted, every rtol <= 1e-4
+    // leaves the plane near 5.55 s
+    let output = tt(&[
+        "simulate",
+        "--param",
+        "alpha=0.45",
+        "--param",
+        "I1=2.56e-6",
+        "--rtol",
+        "1e-3",
+        "--check",
+    ]);
+    assert_eq!(output.status.code(), Some(4), "{}", stderr(&output));
+    let summary = stdout(&output);
+    assert!(
+        summary.contains("stop: the run reached its end time"),
+        "{summary}"
+    );
+    assert!(
+        summary.contains("the rerun stops with lift_off at t = 5.55"),
+        "{summary}"
+    );
+}
+
+#[test]
+fn a_check_double_precision_cannot_serve_is_refused() {
+    let output = tt(&["simulate", "--rtol", "1e-14", "--check"]);
+    assert_eq!(output.status.code(), Some(2), "{}", stderr(&output));
+    assert!(stderr(&output).contains("--check reruns at rtol 1.0e-16"));
+    let output = tt(&["simulate", "--check-tolerance", "1e-2"]);
+    assert_eq!(output.status.code(), Some(2));
+    let output = tt(&["simulate", "--check", "--check-tolerance", "-1"]);
+    assert_eq!(output.status.code(), Some(2));
+}

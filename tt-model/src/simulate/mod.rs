@@ -27,6 +27,7 @@
 //! ```
 
 mod body_forms;
+mod check;
 mod dense;
 mod domain;
 mod dynamics;
@@ -47,6 +48,10 @@ mod solver_state;
 mod system;
 mod vector;
 
+pub use check::{
+    CHECK_FACTOR, CHECK_SAMPLES, CHECK_TOLERANCE, Check, Thinned, check_options, compare,
+    reference_run,
+};
 pub use dynamics::Dynamics;
 pub use euler::EulerEquations;
 pub use fixed::FixedRun;

@@ -169,6 +169,14 @@ pub enum InputError {
         /// The relative tolerance.
         rtol: f64,
     },
+    /// `rtol` is too small for a check at a tolerance
+    /// [`crate::simulate::CHECK_FACTOR`] times tighter.
+    CheckRtolTooSmall {
+        /// The relative tolerance.
+        rtol: f64,
+        /// The smallest that can be checked.
+        smallest: f64,
+    },
     /// `rtol` is 1 or more: no digit would be right.
     RtolTooLarge {
         /// The relative tolerance.
@@ -253,6 +261,12 @@ impl fmt::Display for InputError {
                 f,
                 "rtol = {rtol:e} is below what double precision can deliver; \
                  use at least {MIN_RTOL:.1e} (ten machine epsilons)"
+            ),
+            InputError::CheckRtolTooSmall { rtol, smallest } => write!(
+                f,
+                "--check reruns at rtol {:.1e}, below what double precision can deliver; \
+                 check runs of rtol {smallest:.1e} or more (this one has {rtol:e})",
+                rtol / crate::simulate::CHECK_FACTOR
             ),
             InputError::RtolTooLarge { rtol } => {
                 write!(
