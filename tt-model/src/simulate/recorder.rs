@@ -13,7 +13,7 @@ use crate::simulate::domain::{condition_value, left_domain, outside};
 use crate::simulate::dynamics::state_name;
 use crate::simulate::monitors::Monitoring;
 use crate::simulate::roots::locate;
-use crate::simulate::scan::{INTERIOR_POINTS, first_bracket};
+use crate::simulate::scan::{INTERIOR_POINTS, first_bracket, not_above};
 use crate::simulate::system::{Buffer, System};
 use crate::simulate::{Dynamics, InputError, Method, Observer, Options, Sample, StopReason};
 
@@ -481,7 +481,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             }
         }
         let (ts, gs, ds, thetas) = (&ts[..n], &gs[..n], &ds[..n], &thetas[..n]);
-        let not_positive = |v: f64| !(v > 0.0);
+        let not_positive = |v: f64| not_above(v, 0.0);
 
         let mut end = t_curr;
         let mut stop: Option<StopReason> = None;
@@ -604,7 +604,7 @@ fn near_bad(a: f64, m: f64, b: f64) -> bool {
     let low = a.min(m).min(b);
     let high = a.max(m).max(b);
     let bend = (m - 0.5 * (a + b)).abs();
-    !(low > NEAR * (high - low + bend))
+    not_above(low, NEAR * (high - low + bend))
 }
 
 /// The event quantities of `model` at `y`.

@@ -15,6 +15,12 @@ const MINIMUM_ITERATIONS: usize = 40;
 /// below this fraction of the smallest sampled value.
 const UNRESOLVED_MINIMUM: f64 = 0.5;
 
+/// Whether `a > b` fails, NaN included (neither is above the other).
+#[inline]
+pub(crate) fn not_above(a: f64, b: f64) -> bool {
+    !matches!(a.partial_cmp(&b), Some(std::cmp::Ordering::Greater))
+}
+
 /// An interval `[a, b]` with the event function good at `a` (value `va`)
 /// and bad at `b` (value `vb`): what [`crate::simulate::roots::locate`]
 /// narrows to the event time.
@@ -125,7 +131,7 @@ fn dip(
             }
         }
     }
-    if !(p_min < UNRESOLVED_MINIMUM * smallest) {
+    if not_above(UNRESOLVED_MINIMUM * smallest, p_min) {
         return None;
     }
     // the samples around the polynomial's minimum
@@ -195,7 +201,7 @@ fn parabola_minimum(p0: (f64, f64), p1: (f64, f64), p2: (f64, f64)) -> Option<(f
     let d01 = (v1 - v0) / (t1 - t0);
     let d12 = (v2 - v1) / (t2 - t1);
     let curvature = (d12 - d01) / (t2 - t0);
-    if !(curvature > 0.0) {
+    if not_above(curvature, 0.0) {
         return None;
     }
     // v(t) = v1 + slope (t - t1) + curvature (t - t1)^2
@@ -246,8 +252,7 @@ fn search_minimum(
             let (ga, gva) = seen
                 .iter()
                 .copied()
-                .filter(|&(s, _)| s < t)
-                .next_back()
+                .rfind(|&(s, _)| s < t)
                 .unwrap_or((a, va));
             return Some(Bracket {
                 a: ga,
@@ -281,7 +286,7 @@ mod tests {
     }
 
     fn not_positive(v: f64) -> bool {
-        !(v > 0.0)
+        not_above(v, 0.0)
     }
 
     #[test]
@@ -297,7 +302,7 @@ mod tests {
     fn the_first_of_two_sign_changes_is_bracketed() {
         // bad on (0.3, 0.45) and after 0.8: positive at both ends of no
         // interval but the first
-        let f = |t: f64| (t - 0.3) * (t - 0.45) * (t - 0.8) * -1.0 + 1e-3;
+        let f = |t: f64| 1e-3 - (t - 0.3) * (t - 0.45) * (t - 0.8);
         let (ts, vs) = points(f, 0.0, 1.0);
         let bracket = first_bracket(&ts, &vs, not_positive, f).expect("found");
         assert!(bracket.b <= 0.5, "{bracket:?}");
