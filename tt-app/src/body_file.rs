@@ -196,6 +196,15 @@ impl BodySet for FileBody {
             *last = Some((params, body));
         }
         let (_, body) = last.as_ref().expect("built above");
+        let conditions = body.domain_conditions();
+        if !conditions.is_empty() {
+            use tt_model::simulate::Dynamics;
+            let mut values = vec![0.0; conditions.len()];
+            body.euler().domain(&y, &mut values);
+            if let Some(c) = tt_model::DomainCondition::first_violated(conditions, &values) {
+                return Err(c.outside());
+            }
+        }
         let outputs = body.outputs_of(&y);
         if let Some((name, _)) = body
             .output_names()

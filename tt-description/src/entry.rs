@@ -42,16 +42,49 @@ pub fn attr_entries(attr: &syn::Attribute) -> syn::Result<Vec<AttrEntry>> {
         .map(|list| list.into_iter().collect())
 }
 
-/// Names a parameter may not have: they mean something in descriptions.
-pub const RESERVED: [&str; 8] = ["e1", "e2", "e3", "ez", "x", "y", "theta", "none"];
+/// Names a parameter may not have: they mean something in descriptions
+/// (the frame vectors and the angle, the state's coordinates and their
+/// rates, the solved forces, the kinematic vectors of declared quantities).
+/// `a` is not among them (the semi-axis of a spheroid is called so): a
+/// declared quantity of a body with a parameter `a` may not use the name.
+pub const RESERVED: [&str; 25] = [
+    "e1", "e2", "e3", "ez", "x", "y", "theta", "none", "theta_dot", "phi_dot", "omega3", "nu_x",
+    "nu_y", "theta_ddot", "phi_ddot", "omega3_dot", "nu_x_dot", "nu_y_dot", "g_n", "F_x", "F_y",
+    "L", "omega", "v_A", "s",
+];
 
-/// The error for a parameter named like a frame vector or angle, if `name` is one.
+/// What a reserved name means in a description.
+fn meaning(name: &str) -> &'static str {
+    match name {
+        "e1" | "e2" | "e3" | "ez" | "x" | "y" => "a frame vector",
+        "theta" => "the angle between ez and e3",
+        "none" => "the friction law without friction",
+        "theta_dot" | "phi_dot" | "omega3" | "nu_x" | "nu_y" => "a coordinate of the state",
+        "theta_ddot" | "phi_ddot" | "omega3_dot" | "nu_x_dot" | "nu_y_dot" => {
+            "the rate of a coordinate of the state"
+        }
+        "g_n" => "the normal force",
+        "F_x" | "F_y" => "a component of the horizontal contact force",
+        "L" => "the angular momentum about the centre of mass",
+        "omega" => "the angular velocity",
+        "v_A" => "the velocity of the contact point",
+        _ => "the centre of mass's height as a vector",
+    }
+}
+
+/// The error for a parameter named like something a description already
+/// gives a meaning (a frame vector, the angle, a coordinate of the state, ...),
+/// if `name` is one.
 pub fn reserved_name(name: &Ident) -> Option<syn::Error> {
     let text = name.to_string();
     RESERVED.contains(&text.as_str()).then(|| {
         syn::Error::new_spanned(
             name,
-            format!("a parameter may not be called `{text}`: in a description that name means the frame vector or angle {text}"),
+            format!(
+                "a parameter may not be called `{text}`: in a description that name means {} ({text}); \
+                 give the parameter another name",
+                meaning(&text)
+            ),
         )
     })
 }

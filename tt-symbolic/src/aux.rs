@@ -297,6 +297,51 @@ pub fn d_dtheta(p: &Poly, list: &[Aux]) -> Poly {
     chain_rule(p, list, &|q| Ok(q.d_dtheta())).unwrap_or_default()
 }
 
+/// `p` as text for a user, abbreviated like [`crate::poly::abbreviate`],
+/// with every auxiliary written as what it is (`sqrt(...)`, `1/(...)`)
+/// rather than by its internal name.
+pub fn shown(p: &Poly, list: &[Aux]) -> String {
+    let text = crate::poly::abbreviate(&simplify(p, list));
+    named(&text, list)
+}
+
+/// `text` with each internal auxiliary name `auxN` replaced by the
+/// auxiliary's meaning, in parentheses.
+pub fn named(text: &str, list: &[Aux]) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find("aux") {
+        let before_ok = rest[..at]
+            .chars()
+            .next_back()
+            .is_none_or(|c| !(c.is_alphanumeric() || c == '_'));
+        let digits: String = rest[at + 3..]
+            .chars()
+            .take_while(|c| c.is_ascii_digit())
+            .collect();
+        let after = &rest[at + 3 + digits.len()..];
+        let after_ok = after
+            .chars()
+            .next()
+            .is_none_or(|c| !(c.is_alphanumeric() || c == '_'));
+        out.push_str(&rest[..at]);
+        match digits.parse::<usize>().ok().and_then(|k| list.get(k)) {
+            Some(def) if before_ok && after_ok => {
+                out.push('(');
+                out.push_str(&def.meaning);
+                out.push(')');
+            }
+            _ => {
+                out.push_str("aux");
+                out.push_str(&digits);
+            }
+        }
+        rest = after;
+    }
+    out.push_str(rest);
+    out
+}
+
 /// Evaluates `p` in floating point, computing the auxiliaries from `env`.
 pub fn eval(p: &Poly, list: &[Aux], env: &dyn Fn(&Var) -> f64) -> f64 {
     let mut values: Vec<f64> = Vec::with_capacity(list.len());
@@ -402,6 +447,19 @@ mod tests {
             let fd = (at(t + h, &f) - at(t - h, &f)) / (2.0 * h);
             assert!((fd - at(t, &df)).abs() < 1e-8, "{fd} vs {}", at(t, &df));
         }
+    }
+
+    #[test]
+    fn auxiliaries_are_shown_by_their_meaning() {
+        let mut list = Vec::new();
+        let q = &Poly::int(2) + &c();
+        let r = reciprocal_of(&mut list, &q, "2 + cos(theta)").unwrap();
+        let w = sqrt_of(&mut list, &q, "2 + cos(theta)");
+        let text = shown(&(&(&r * &w) + &Poly::param("aux1x")), &list);
+        assert!(!text.contains("aux0") && !text.contains("aux1*"), "{text}");
+        assert!(text.contains("(1/(2 + cos(theta)))"), "{text}");
+        assert!(text.contains("(sqrt(2 + cos(theta)))"), "{text}");
+        assert!(text.contains("aux1x"), "a parameter named like one is kept: {text}");
     }
 
     #[test]

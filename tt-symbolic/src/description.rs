@@ -502,6 +502,7 @@ impl Description {
                     aux,
                 };
                 crate::lowest::analyse(&mut model, &scope, &self.domain)?;
+                crate::precision::add_range_rules(&mut model);
                 Ok(model)
             }
             _ => Err(errors),

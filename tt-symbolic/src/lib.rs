@@ -47,6 +47,7 @@ mod lowest;
 mod mechanics;
 mod model;
 pub mod poly;
+mod precision;
 pub mod print;
 mod rational;
 pub mod reduction;

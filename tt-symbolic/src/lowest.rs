@@ -23,7 +23,7 @@ use crate::aux;
 use crate::error::Error;
 use crate::expr::{CmpOp, Expr, ExprKind};
 use crate::model::{Condition, Model, Rule};
-use crate::poly::{Poly, abbreviate, ratio};
+use crate::poly::{Poly, ratio};
 use crate::sample;
 use crate::value::Scope;
 use crate::var::Var;
@@ -38,6 +38,64 @@ pub fn support_and_curvature(model: &Model) -> (Poly, Poly) {
     let d2 = aux::d_dtheta(&aux::d_dtheta(&h, &model.aux), &model.aux);
     let kappa = aux::simplify(&(&h + &d2), &model.aux);
     (h, kappa)
+}
+
+/// `a . e1` times sin(theta): non-negative where the contact point lies on
+/// the side the axis leans to, whichever way the frame turns.
+fn a1_side(a1: &Poly) -> Poly {
+    a1 * &Poly::var(Var::Sin)
+}
+
+/// The divisors (auxiliaries `1/q`, `q` depending on theta) of `list`, each
+/// with the sign `q` has where the description holds: the sign it has at most
+/// of the sampled points where every one of `conditions` holds (a flag: strict).
+fn divisors(list: &[aux::Aux], points: &[sample::Point], conditions: &[(&Poly, bool)]) -> Vec<(usize, i64)> {
+    let mut out = Vec::new();
+    for (k, def) in list.iter().enumerate() {
+        if def.kind != aux::AuxKind::Inverse || !depends_on_state(&def.base) {
+            continue;
+        }
+        let (mut above, mut below) = (0usize, 0usize);
+        for pt in points {
+            let env = |v: &Var| pt.value(v);
+            let holds = conditions.iter().all(|(c, strict)| {
+                let x = aux::eval(c, list, &env);
+                x.is_finite() && (x > 0.0 || (!strict && x >= -1e-12))
+            });
+            if !holds {
+                continue;
+            }
+            let q = aux::eval(&def.base, list, &env);
+            if q > 0.0 {
+                above += 1;
+            } else if q < 0.0 {
+                below += 1;
+            }
+        }
+        out.push((k, if below > above { -1 } else { 1 }));
+    }
+    out
+}
+
+/// `value` with the divisors cleared: multiplied by `(sign q)^K`, K its
+/// degree in `1/q`, a factor positive where the divisor condition holds, so
+/// that its sign there is unchanged and it has no pole where `q` vanishes.
+fn clear_divisors(value: &Poly, divisors: &[(usize, i64)], list: &[aux::Aux]) -> Poly {
+    let mut p = value.clone();
+    for (k, sign) in divisors.iter().rev() {
+        let v = Var::Aux(*k as u16);
+        let big = p.degree_in(&v);
+        if big == 0 {
+            continue;
+        }
+        let base = &list[*k].base;
+        let mut out = Poly::zero();
+        for (j, coeff) in p.collect_in(&v) {
+            out += &(&coeff * &base.pow(big - j));
+        }
+        p = if *sign < 0 && big % 2 == 1 { -&out } else { out };
+    }
+    aux::simplify(&p, list)
 }
 
 fn depends_on_state(p: &Poly) -> bool {
@@ -61,7 +119,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
                  H + H'' = {} (H = -a . ez, the height of the centre of mass) is negative at every sampled theta; \
                  down is along ez = -sin(theta) e1 + cos(theta) e3 reversed, so a sphere of radius R about the \
                  centre of mass touches at a = -R*ez",
-                abbreviate(&kappa)
+                aux::shown(&kappa, &list)
             ),
         ));
     } else if !aux::is_zero(&a1, &list) && sample::below_everywhere(&a1, &list, &points) {
@@ -71,7 +129,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
                 "this contact point lies on the upper side of the tilted body: a . e1 = {} is negative, but the \
                  lowest point of a body tilted by theta lies towards +e1 (down, -ez = sin(theta) e1 - cos(theta) e3, \
                  leans that way); reverse the sign of the e1 term (a disk of radius R touches at a = R*e1)",
-                abbreviate(&a1)
+                aux::shown(&a1, &list)
             ),
         ));
     } else if sample::below_everywhere(&h, &list, &points) {
@@ -80,7 +138,7 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
             format!(
                 "with this contact vector the centre of mass is below the plane: its height -a . ez = {} is negative \
                  at every sampled theta; a points from the centre of mass down to the contact point",
-                abbreviate(&h)
+                aux::shown(&h, &list)
             ),
         ));
     }
@@ -99,27 +157,51 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
             });
         }
     };
-    let body = model.shape.clone().unwrap_or_else(|| "body".into());
+    // a divisor of the description that depends on theta: where it vanishes
+    // the contact point runs off to infinity (the profile ends). It comes
+    // first, and is cleared from the conditions below, so that their values
+    // do not change sign through its pole and blame the wrong cause.
+    let divisors = divisors(&list, &points, &[(&h, true), (&kappa, false), (&a1_side(&a1), false)]);
+    for (k, sign) in &divisors {
+        let def = &list[*k];
+        let written = def
+            .meaning
+            .strip_prefix("1/(")
+            .and_then(|m| m.strip_suffix(')'))
+            .unwrap_or(&def.meaning)
+            .to_string();
+        let value = if *sign < 0 { -&def.base } else { def.base.clone() };
+        model.domain.push(Condition {
+            value: clear_divisors(&value, &divisors, &list),
+            strict: true,
+            text: format!("{written} {} 0", if *sign < 0 { "<" } else { ">" }),
+            failure: format!(
+                "the body's profile ends: its contact point runs off to infinity where the divisor {written} \
+                 of the description vanishes"
+            ),
+        });
+    }
+    let shown = |p: &Poly| aux::shown(p, &list);
     if depends_on_state(&h) {
         model.domain.push(Condition {
-            value: h.clone(),
+            value: clear_divisors(&h, &divisors, &list),
             strict: true,
-            text: format!("-a . ez = {} > 0", abbreviate(&h)),
+            text: format!("-a . ez = {} > 0", shown(&h)),
             failure: "the centre of mass comes down to the plane".into(),
         });
     } else {
         rule(
             &h,
             CmpOp::Gt,
-            format!("{h} > 0 (the height of the centre of mass above the plane)"),
+            format!("{} > 0 (the height of the centre of mass above the plane)", shown(&h)),
             model,
         );
     }
     if depends_on_state(&kappa) {
         model.domain.push(Condition {
-            value: kappa.clone(),
+            value: clear_divisors(&kappa, &divisors, &list),
             strict: false,
-            text: format!("H + H'' = {} >= 0", abbreviate(&kappa)),
+            text: format!("H + H'' = {} >= 0", shown(&kappa)),
             failure: "the contact point stops being the lowest point (the profile's radius of curvature turns negative)"
                 .into(),
         });
@@ -127,10 +209,31 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
         rule(
             &kappa,
             CmpOp::Ge,
-            format!("{kappa} >= 0 (the radius of curvature at the contact point)"),
+            format!("{} >= 0 (the radius of curvature at the contact point)", shown(&kappa)),
             model,
         );
     }
+    // the contact point on the side the axis leans to: a . e1 >= 0 for
+    // sin(theta) > 0 (the value carries the factor sin(theta), so that the
+    // condition keeps its meaning where the frame turns over)
+    if depends_on_state(&a1) && !aux::is_zero(&a1, &list) {
+        model.domain.push(Condition {
+            value: clear_divisors(&a1_side(&a1), &divisors, &list),
+            strict: false,
+            text: format!("a . e1 = {} >= 0", shown(&a1)),
+            failure: "the contact point crosses the axis to the upper side of the body, where it is no longer \
+                      the lowest point"
+                .into(),
+        });
+    } else if !a1.is_zero() && !aux::is_zero(&a1, &list) {
+        rule(
+            &a1,
+            CmpOp::Ge,
+            format!("{} >= 0 (the contact point on the side the axis leans to)", shown(&a1)),
+            model,
+        );
+    }
+    let body = model.shape.clone().unwrap_or_else(|| "body".into());
     // off the axis at theta = 0 or pi: the body lands flat there
     let off_axis = |cos: f64| {
         !points.is_empty()

@@ -17,7 +17,7 @@
 use crate::description::Description;
 use crate::error::Error;
 use crate::model::{FrictionTerm, Model, Motion};
-use crate::poly::{Poly, abbreviate, ratio};
+use crate::poly::{Poly, ratio};
 use crate::rational::RationalFn;
 use crate::solve::{Equation, Solution, solve};
 use crate::var::{Coord, Var};
@@ -368,8 +368,8 @@ impl Derivation {
                             "`{}` is declared conserved, but its rate along the flow does not vanish: d{}/dt = ({}) / ({})",
                             q.name,
                             q.name,
-                            abbreviate(&residue),
-                            abbreviate(&rate.den)
+                            crate::aux::shown(&residue, &self.model.aux),
+                            crate::aux::shown(&rate.den, &self.model.aux)
                         ),
                     ));
                     continue;

@@ -102,6 +102,16 @@ impl Scope<'_> {
 
     fn symbol(&self, name: &str, e: &Expr) -> Result<Value, Error> {
         if let Some((_, v)) = self.extra.iter().find(|(n, _)| *n == name) {
+            if self.params.iter().any(|p| p == name) {
+                return Err(Error::at(
+                    e.loc,
+                    format!(
+                        "`{name}` is ambiguous here: a parameter of `{}` and, in a declared quantity, \
+                         a vector of the motion ({name}); write the quantity without it or rename the parameter",
+                        self.body
+                    ),
+                ));
+            }
             return Ok(v.clone());
         }
         if self.params.iter().any(|p| p == name) {

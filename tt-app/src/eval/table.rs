@@ -10,8 +10,9 @@ const CHUNK_ROWS: usize = 4096;
 /// The outputs of `body` at every row of `states` (row-major, a row per
 /// state, [`ContactBody::STATE`] in order): row-major, [`ContactBody::OUTPUTS`]
 /// in order, rows evaluated in parallel. An error names the first row (from 0)
-/// holding a value that is not finite, or where an output is not finite (the
-/// model is not defined there), with the message of `tt eval`.
+/// holding a value that is not finite, outside the body's domain, or where an
+/// output is not finite (the model is not defined there), with the message of
+/// `tt eval`.
 ///
 /// ```
 /// use tt_model::{ContactBody, TippeTop};
@@ -22,6 +23,10 @@ const CHUNK_ROWS: usize = 4096;
 /// top.outputs(&state, &mut one);
 /// assert_eq!(table, one);
 /// assert!(tt_app::eval::table(&top, &state[..5]).is_err());
+/// // the paper's top with its centre of mass below its tip is outside the domain
+/// let gliding = tt_model::GlidingHst { m: 0.1, g: 9.81, l: 0.05, I1: 1e-4, I3: 5e-5, mu: 0.3 };
+/// let err = tt_app::eval::table(&gliding, &[0.1, 0.0, 0.0, 10.0, 0.0, 0.0, 2.0, 0.0, 0.0, 10.0, 0.0, 0.0]).unwrap_err();
+/// assert!(err.starts_with("row 1: the state is outside the body's domain"), "{err}");
 /// ```
 pub fn table<B: ContactBody + Sync>(body: &B, states: &[f64]) -> Result<Vec<f64>, String> {
     let width = B::STATE.len();
@@ -39,6 +44,13 @@ pub fn table<B: ContactBody + Sync>(body: &B, states: &[f64]) -> Result<Vec<f64>
             i / width,
             B::STATE[i % width]
         ));
+    }
+    if let Some((row, message)) = states
+        .par_chunks(width)
+        .enumerate()
+        .find_map_first(|(row, state)| super::answer::outside_domain(body, state).map(|m| (row, m)))
+    {
+        return Err(format!("row {row}: {message}"));
     }
     let rows = states.len() / width;
     let mut table = vec![0.0; rows * outputs];
