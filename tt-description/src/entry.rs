@@ -48,9 +48,31 @@ pub fn attr_entries(attr: &syn::Attribute) -> syn::Result<Vec<AttrEntry>> {
 /// `a` is not among them (the semi-axis of a spheroid is called so): a
 /// declared quantity of a body with a parameter `a` may not use the name.
 pub const RESERVED: [&str; 25] = [
-    "e1", "e2", "e3", "ez", "x", "y", "theta", "none", "theta_dot", "phi_dot", "omega3", "nu_x",
-    "nu_y", "theta_ddot", "phi_ddot", "omega3_dot", "nu_x_dot", "nu_y_dot", "g_n", "F_x", "F_y",
-    "L", "omega", "v_A", "s",
+    "e1",
+    "e2",
+    "e3",
+    "ez",
+    "x",
+    "y",
+    "theta",
+    "none",
+    "theta_dot",
+    "phi_dot",
+    "omega3",
+    "nu_x",
+    "nu_y",
+    "theta_ddot",
+    "phi_ddot",
+    "omega3_dot",
+    "nu_x_dot",
+    "nu_y_dot",
+    "g_n",
+    "F_x",
+    "F_y",
+    "L",
+    "omega",
+    "v_A",
+    "s",
 ];
 
 /// What a reserved name means in a description.

@@ -228,7 +228,8 @@ impl fmt::Display for ParameterError {
             } => {
                 write!(
                     f,
-                    "the parameter {parameter} = {value} breaks the rule {rule}"
+                    "the parameter {parameter} = {} breaks the rule {rule}",
+                    Shown(*value)
                 )
             }
         }
@@ -236,6 +237,21 @@ impl fmt::Display for ParameterError {
 }
 
 impl std::error::Error for ParameterError {}
+
+/// A parameter's value as a message shows it: as written for everyday
+/// magnitudes, in exponent notation for very large or small ones.
+struct Shown(f64);
+
+impl fmt::Display for Shown {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a != 0.0 && a.is_finite() && !(1e-4..1e9).contains(&a) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
 
 /// [`PreparedBody::rhs_batch`] for any prepared body: a state at a time
 /// through [`PreparedBody::rhs`].

@@ -459,7 +459,10 @@ mod tests {
         assert!(!text.contains("aux0") && !text.contains("aux1*"), "{text}");
         assert!(text.contains("(1/(2 + cos(theta)))"), "{text}");
         assert!(text.contains("(sqrt(2 + cos(theta)))"), "{text}");
-        assert!(text.contains("aux1x"), "a parameter named like one is kept: {text}");
+        assert!(
+            text.contains("aux1x"),
+            "a parameter named like one is kept: {text}"
+        );
     }
 
     #[test]

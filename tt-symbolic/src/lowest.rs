@@ -49,7 +49,11 @@ fn a1_side(a1: &Poly) -> Poly {
 /// The divisors (auxiliaries `1/q`, `q` depending on theta) of `list`, each
 /// with the sign `q` has where the description holds: the sign it has at most
 /// of the sampled points where every one of `conditions` holds (a flag: strict).
-fn divisors(list: &[aux::Aux], points: &[sample::Point], conditions: &[(&Poly, bool)]) -> Vec<(usize, i64)> {
+fn divisors(
+    list: &[aux::Aux],
+    points: &[sample::Point],
+    conditions: &[(&Poly, bool)],
+) -> Vec<(usize, i64)> {
     let mut out = Vec::new();
     for (k, def) in list.iter().enumerate() {
         if def.kind != aux::AuxKind::Inverse || !depends_on_state(&def.base) {
@@ -93,7 +97,11 @@ fn clear_divisors(value: &Poly, divisors: &[(usize, i64)], list: &[aux::Aux]) ->
         for (j, coeff) in p.collect_in(&v) {
             out += &(&coeff * &base.pow(big - j));
         }
-        p = if *sign < 0 && big % 2 == 1 { -&out } else { out };
+        p = if *sign < 0 && big % 2 == 1 {
+            -&out
+        } else {
+            out
+        };
     }
     aux::simplify(&p, list)
 }
@@ -161,7 +169,11 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
     // the contact point runs off to infinity (the profile ends). It comes
     // first, and is cleared from the conditions below, so that their values
     // do not change sign through its pole and blame the wrong cause.
-    let divisors = divisors(&list, &points, &[(&h, true), (&kappa, false), (&a1_side(&a1), false)]);
+    let divisors = divisors(
+        &list,
+        &points,
+        &[(&h, true), (&kappa, false), (&a1_side(&a1), false)],
+    );
     for (k, sign) in &divisors {
         let def = &list[*k];
         let written = def
@@ -170,7 +182,11 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
             .and_then(|m| m.strip_suffix(')'))
             .unwrap_or(&def.meaning)
             .to_string();
-        let value = if *sign < 0 { -&def.base } else { def.base.clone() };
+        let value = if *sign < 0 {
+            -&def.base
+        } else {
+            def.base.clone()
+        };
         model.domain.push(Condition {
             value: clear_divisors(&value, &divisors, &list),
             strict: true,
@@ -193,7 +209,10 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
         rule(
             &h,
             CmpOp::Gt,
-            format!("{} > 0 (the height of the centre of mass above the plane)", shown(&h)),
+            format!(
+                "{} > 0 (the height of the centre of mass above the plane)",
+                shown(&h)
+            ),
             model,
         );
     }
@@ -209,7 +228,10 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
         rule(
             &kappa,
             CmpOp::Ge,
-            format!("{} >= 0 (the radius of curvature at the contact point)", shown(&kappa)),
+            format!(
+                "{} >= 0 (the radius of curvature at the contact point)",
+                shown(&kappa)
+            ),
             model,
         );
     }
@@ -229,7 +251,10 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
         rule(
             &a1,
             CmpOp::Ge,
-            format!("{} >= 0 (the contact point on the side the axis leans to)", shown(&a1)),
+            format!(
+                "{} >= 0 (the contact point on the side the axis leans to)",
+                shown(&a1)
+            ),
             model,
         );
     }

@@ -80,8 +80,16 @@ pub fn add_range_rules(model: &mut Model) {
             continue;
         }
         for (op, bound, text) in [
-            (CmpOp::Le, ten_to(100), format!("{value} <= 1e100 ({what}; {WHY})")),
-            (CmpOp::Ge, ten_to(-100), format!("{value} >= 1e-100 ({what}; {WHY})")),
+            (
+                CmpOp::Le,
+                ten_to(100),
+                format!("{value} <= 1e100 ({what}; {WHY})"),
+            ),
+            (
+                CmpOp::Ge,
+                ten_to(-100),
+                format!("{value} >= 1e-100 ({what}; {WHY})"),
+            ),
         ] {
             if !rules.iter().any(|q: &Rule| q.text == text) {
                 rules.push(Rule {
