@@ -153,7 +153,7 @@ fn json() -> impl Strategy<Value = Value> {
 }
 
 /// A valid request for `body`: paper-like parameters and a state away from
-/// the Euler-angle singularity.
+/// the Euler-angle singularity, inside the body's domain.
 fn valid_request(body: BodyName) -> impl Strategy<Value = Value> {
     let (parameters, state) = names(body);
     let params = prop::collection::vec(0.1..1.0f64, parameters.len());
@@ -181,6 +181,8 @@ fn valid_request(body: BodyName) -> impl Strategy<Value = Value> {
             .zip(&s)
             .map(|(n, &u)| {
                 let v = match *n {
+                    // the gliding top's centre of mass is above its tip only for theta < pi/2
+                    "theta" if body == BodyName::GlidingHst => 0.9 + 0.6 * u,
                     "theta" => 1.5 + 1.2 * u,
                     "omega3" => 150.0 * u,
                     _ => u,

@@ -132,10 +132,11 @@ fn a_rejected_trial_step_does_not_stop_a_run() {
 }
 
 #[test]
-fn rates_too_large_for_the_solvers_own_first_step_still_start_a_run() {
-    // g = 1e150: the weighted norm of the initial rates overflows, and
-    // differential-equations' estimate of the first step comes out as 0
-    // ("Initial step size (0.0) cannot be zero"); ours steps at once.
+fn rates_too_large_for_the_solvers_own_first_step_are_refused_up_front() {
+    // g = 1e150: the weighted norm of the initial rates would overflow (and
+    // differential-equations' estimate of the first step come out as 0); such
+    // a gravity is beyond the range double precision carries through the
+    // equations, refused before any step
     let output = tt(&[
         "simulate",
         "--param",
@@ -145,13 +146,10 @@ fn rates_too_large_for_the_solvers_own_first_step_still_start_a_run() {
         "--max-steps",
         "10000",
     ]);
-    let summary = stdout(&output);
-    assert!(!summary.contains("solver"), "{summary}");
-    let accepted: usize = summary
-        .split_once(" accepted")
-        .and_then(|(before, _)| before.rsplit_once('(')?.1.parse().ok())
-        .unwrap_or_else(|| panic!("the summary gives the accepted steps: {summary}"));
-    assert!(accepted >= 1, "{summary}");
+    let err = stderr(&output);
+    assert_eq!(output.status.code(), Some(2), "{err}");
+    assert!(!err.contains("solver"), "{err}");
+    assert!(err.contains("the parameter g = 1e150 breaks the rule |g| <= 1e100"), "{err}");
 }
 
 #[test]
