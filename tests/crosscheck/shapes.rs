@@ -467,9 +467,11 @@ fn a_fast_spun_egg_rises_and_a_slow_one_stays_on_its_side() {
 /// The energy of a rolling egg and of a frictionless one, declared conserved:
 /// the macro proves it through the square root of the support height (the
 /// description would not compile otherwise); checked here along the flow.
+/// (The semi-axis is `ae`: in a quantity `a` is the contact vector, and a
+/// parameter of that name would make it ambiguous.)
 #[derive(ContactBody, Debug, Clone, Copy)]
 #[body(
-    shape = spheroid(a, b),
+    shape = spheroid(ae, b),
     centre_of_mass = h * e3,
     inertia = axisymmetric(I1, I3),
     friction = rolling,
@@ -478,7 +480,7 @@ fn a_fast_spun_egg_rises_and_a_slow_one_stays_on_its_side() {
 struct RollingEgg {
     m: f64,
     g: f64,
-    a: f64,
+    ae: f64,
     b: f64,
     h: f64,
     I1: f64,
@@ -487,7 +489,7 @@ struct RollingEgg {
 
 #[derive(ContactBody, Debug, Clone, Copy)]
 #[body(
-    shape = spheroid(a, b),
+    shape = spheroid(ae, b),
     centre_of_mass = h * e3,
     inertia = axisymmetric(I1, I3),
     friction = none,
@@ -496,7 +498,7 @@ struct RollingEgg {
 struct SmoothEgg {
     m: f64,
     g: f64,
-    a: f64,
+    ae: f64,
     b: f64,
     h: f64,
     I1: f64,
@@ -509,7 +511,7 @@ fn the_energy_of_a_rolling_and_of_a_frictionless_egg_is_conserved() {
     let rolling = RollingEgg {
         m: 0.05,
         g: 9.81,
-        a: 0.02,
+        ae: 0.02,
         b: 0.03,
         h: 0.004,
         I1: 1.3e-5,
@@ -518,7 +520,7 @@ fn the_energy_of_a_rolling_and_of_a_frictionless_egg_is_conserved() {
     let smooth = SmoothEgg {
         m: 0.05,
         g: 9.81,
-        a: 0.02,
+        ae: 0.02,
         b: 0.03,
         h: 0.004,
         I1: 1.3e-5,

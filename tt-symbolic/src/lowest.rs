@@ -81,9 +81,11 @@ fn divisors(
     out
 }
 
-/// `value` with the divisors cleared: multiplied by `(sign q)^K`, K its
-/// degree in `1/q`, a factor positive where the divisor condition holds, so
-/// that its sign there is unchanged and it has no pole where `q` vanishes.
+/// `value` with the divisors cleared: multiplied by `(sign q)^K`, K the order
+/// of its pole at `q = 0` (its degree in `1/q`, less the factors of a
+/// one-term `q` that divide out), a factor positive where the divisor
+/// condition holds, so that its sign there is unchanged and it has no pole
+/// where `q` vanishes.
 fn clear_divisors(value: &Poly, divisors: &[(usize, i64)], list: &[aux::Aux]) -> Poly {
     let mut p = value.clone();
     for (k, sign) in divisors.iter().rev() {
@@ -97,7 +99,24 @@ fn clear_divisors(value: &Poly, divisors: &[(usize, i64)], list: &[aux::Aux]) ->
         for (j, coeff) in p.collect_in(&v) {
             out += &(&coeff * &base.pow(big - j));
         }
-        p = if *sign < 0 && big % 2 == 1 {
+        // the degree in 1/q may exceed the order of the pole (1/q^2 * q is
+        // 1/q): a one-term divisor without sin(theta) is divided out again
+        // where it divides exactly, so that the value is finite and not zero
+        // at the pole, and does not reach 0 at the same time as q
+        let mut order = big;
+        if let Some((m, c)) = base.as_term()
+            && !m.factors().iter().any(|(v, _)| *v == Var::Sin)
+        {
+            while order > 0 {
+                let (quotient, rest) = out.divide_by_term(m, c);
+                if !rest.is_zero() || quotient.is_zero() {
+                    break;
+                }
+                out = quotient;
+                order -= 1;
+            }
+        }
+        p = if *sign < 0 && order % 2 == 1 {
             -&out
         } else {
             out
@@ -328,5 +347,100 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
         Ok(())
     } else {
         Err(errors)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Description;
+
+    fn model(params: &str, body: &str) -> Model {
+        let text = format!(
+            "name = B; params = m, g, {params}, I1, I3, mu; {body}; \
+             inertia = axisymmetric(I1, I3); friction = viscous(mu)"
+        );
+        Description::parse(&text).unwrap().check().unwrap()
+    }
+
+    /// The value of `c` at `theta` with the parameters `values`.
+    fn value(model: &Model, c: &Condition, theta: f64, values: &[(&str, f64)]) -> f64 {
+        aux::eval(&c.value, &model.aux, &|v| match v {
+            Var::Sin => theta.sin(),
+            Var::Cos => theta.cos(),
+            Var::Theta => theta,
+            Var::Param(p) => values
+                .iter()
+                .find(|(n, _)| **n == **p)
+                .map_or(1.0, |(_, x)| *x),
+            Var::Reciprocal(p) => {
+                1.0 / values
+                    .iter()
+                    .find(|(n, _)| **n == **p)
+                    .map_or(1.0, |(_, x)| *x)
+            }
+            _ => f64::NAN,
+        })
+    }
+
+    fn side(model: &Model) -> &Condition {
+        model
+            .domain
+            .iter()
+            .find(|c| c.text.starts_with("a . e1 = "))
+            .expect("a . e1 >= 0 is a condition of the domain")
+    }
+
+    #[test]
+    fn a_contact_point_across_the_axis_is_outside_the_domain() {
+        let ring = model("R, r", "contact = -R*e1 - r*ez");
+        let at = [("R", 0.04), ("r", 0.05)];
+        // a . e1 = r sin(theta) - R: negative at 0.1, positive near pi/2
+        assert!(value(&ring, side(&ring), 0.1, &at) < 0.0);
+        assert!(value(&ring, side(&ring), 1.4, &at) > 0.0);
+        // the tippe top's point is on its own side at every theta, the frame
+        // turned over included (theta < 0 or > pi)
+        let top = model("R, alpha", "contact = R*(alpha*e3 - ez)");
+        let at = [("R", 0.02), ("alpha", 0.3)];
+        for theta in [0.0, 1e-9, 0.1, 3.0, std::f64::consts::PI, -0.1, 3.3] {
+            assert!(
+                value(&top, side(&top), theta, &at) >= 0.0,
+                "theta = {theta}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_divisor_of_theta_comes_first_and_leaves_no_pole_in_the_others() {
+        let para = model(
+            "f, h",
+            "shape = support(f*sin(theta)^2/cos(theta)); centre_of_mass = h*e3",
+        );
+        assert_eq!(para.domain[0].text, "cos(theta) > 0");
+        assert!(para.domain[0].failure.contains("profile ends"));
+        let at = [("f", 0.02), ("h", 0.01)];
+        let half = std::f64::consts::FRAC_PI_2;
+        for c in &para.domain {
+            assert!(!c.text.contains("aux"), "{}", c.text);
+        }
+        for c in &para.domain[1..] {
+            // no sign change through the pole at pi/2 (each value cleared of 1/cos)
+            let (below, above) = (
+                value(&para, c, half - 1e-3, &at),
+                value(&para, c, half + 1e-3, &at),
+            );
+            assert!(
+                below.is_finite() && above.is_finite(),
+                "{}: {below}, {above}",
+                c.text
+            );
+            assert!(
+                below * above > 0.0 || below == 0.0,
+                "{}: {below}, {above}",
+                c.text
+            );
+        }
+        // and the divisor's own condition fails past pi/2
+        assert!(value(&para, &para.domain[0], half + 1e-3, &at) < 0.0);
     }
 }

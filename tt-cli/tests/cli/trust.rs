@@ -149,7 +149,10 @@ fn rates_too_large_for_the_solvers_own_first_step_are_refused_up_front() {
     let err = stderr(&output);
     assert_eq!(output.status.code(), Some(2), "{err}");
     assert!(!err.contains("solver"), "{err}");
-    assert!(err.contains("the parameter g = 1e150 breaks the rule |g| <= 1e100"), "{err}");
+    assert!(
+        err.contains("the parameter g = 1e150 breaks the rule |g| <= 1e100"),
+        "{err}"
+    );
 }
 
 #[test]
