@@ -100,6 +100,10 @@ pub fn describe(file: &BodyFile, path: &Path) -> Result<String, String> {
         )
     });
     lines.push(format!(
+        "derivation: {} units of work (of its budget: docs/engine.md)",
+        file.work
+    ));
+    lines.push(format!(
         "vector form: {}",
         if file.body.vector.is_some() {
             "yes"

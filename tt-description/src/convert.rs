@@ -4,24 +4,26 @@
 use proc_macro2::TokenStream;
 use quote::ToTokens;
 use tt_symbolic::Loc;
-use tt_symbolic::expr::{BinOp, CmpOp, Expr, ExprKind, parse_decimal};
+use tt_symbolic::expr::{BinOp, CmpOp, Expr, ExprKind, MAX_DEPTH, parse_decimal, too_deep_message};
 
-/// The tokens each engine location stands for.
+/// The tokens each engine location stands for: the syntax they come from,
+/// written out as tokens only for a message (a location per node, so that
+/// recording them is linear in the size of the description).
 #[derive(Default)]
-pub struct Locations {
-    tokens: Vec<TokenStream>,
+pub struct Locations<'a> {
+    tokens: Vec<&'a dyn ToTokens>,
 }
 
-impl Locations {
+impl<'a> Locations<'a> {
     /// A new location for `t`.
-    pub fn add(&mut self, t: &dyn ToTokens) -> Loc {
-        self.tokens.push(t.to_token_stream());
+    pub fn add(&mut self, t: &'a dyn ToTokens) -> Loc {
+        self.tokens.push(t);
         (self.tokens.len() - 1) as Loc
     }
 
     /// The tokens at `loc`.
-    pub fn tokens(&self, loc: Loc) -> Option<&TokenStream> {
-        self.tokens.get(loc as usize)
+    pub fn tokens(&self, loc: Loc) -> Option<TokenStream> {
+        self.tokens.get(loc as usize).map(|t| t.to_token_stream())
     }
 }
 
@@ -42,8 +44,25 @@ fn unsupported(e: &dyn ToTokens, what: &str) -> syn::Error {
     )
 }
 
-/// Converts a Rust expression.
-pub fn expr(e: &syn::Expr, locs: &mut Locations) -> syn::Result<Expr> {
+/// Converts a Rust expression; one deeper than
+/// [`tt_symbolic::expr::MAX_DEPTH`] is refused at the level past the limit.
+pub fn expr<'a>(e: &'a syn::Expr, locs: &mut Locations<'a>) -> syn::Result<Expr> {
+    convert(e, locs, 0)
+}
+
+fn convert<'a>(e: &'a syn::Expr, locs: &mut Locations<'a>, depth: usize) -> syn::Result<Expr> {
+    // parentheses and invisible groups add no level (the engine drops them)
+    let level = depth + usize::from(!matches!(e, syn::Expr::Paren(_) | syn::Expr::Group(_)));
+    if level > MAX_DEPTH + 1 {
+        // the node itself, not all it contains: its tokens may be a long chain
+        let at = match e {
+            syn::Expr::Binary(b) => b.op.to_token_stream(),
+            syn::Expr::MethodCall(m) => m.method.to_token_stream(),
+            _ => e.to_token_stream().into_iter().take(1).collect(),
+        };
+        return Err(syn::Error::new_spanned(at, too_deep_message()));
+    }
+    let expr = |e: &'a syn::Expr, locs: &mut Locations<'a>| convert(e, locs, level);
     let loc = locs.add(e);
     let kind = match e {
         syn::Expr::Lit(l) => match &l.lit {

@@ -17,6 +17,36 @@ pub fn combine(errors: impl IntoIterator<Item = syn::Error>) -> Option<syn::Erro
     })
 }
 
+/// The key of the derivation's budget, `budget = N` (docs/engine.md).
+pub const BUDGET_KEY: &str = "budget";
+
+/// The budget an entry `budget = N` gives: a whole number of units, at least 1.
+fn budget(entry: &AttrEntry) -> syn::Result<u64> {
+    let bad = || {
+        syn::Error::new_spanned(
+            &entry.value,
+            format!(
+                "the budget is a whole number of units of work, such as budget = 500_000_000 \
+                 (the default is {}; docs/engine.md)",
+                tt_symbolic::budget::DEFAULT
+            ),
+        )
+    };
+    let syn::Expr::Lit(syn::ExprLit { lit, .. }) = &entry.value else {
+        return Err(bad());
+    };
+    let value = match lit {
+        syn::Lit::Int(i) => i.base10_parse::<u64>().ok(),
+        syn::Lit::Float(f) => f
+            .base10_parse::<f64>()
+            .ok()
+            .filter(|x| x.fract() == 0.0 && *x < 1e19)
+            .map(|x| x as u64),
+        _ => None,
+    };
+    value.filter(|n| *n >= 1).ok_or_else(bad)
+}
+
 /// The engine's errors at the tokens they are about; those about the whole
 /// description at `whole`.
 fn to_syn(errors: &[tt_symbolic::Error], locs: &Locations, whole: &dyn ToTokens) -> syn::Error {
@@ -52,13 +82,24 @@ fn file_only(entry: &AttrEntry) -> Option<syn::Error> {
 
 /// Derives the body `name` with the parameters `params` from `entries`, the
 /// one path of both the derive and body files. `whole` is what errors about
-/// the description as a whole point at.
+/// the description as a whole point at. The derivation runs within the
+/// budget of the entry `budget = N`, or [`tt_symbolic::budget::DEFAULT`].
 pub fn derive(
     name: &str,
     params: &[&Ident],
     entries: &[AttrEntry],
     whole: &dyn ToTokens,
 ) -> syn::Result<DerivedBody> {
+    derive_counted(name, params, entries, whole).map(|(body, _)| body)
+}
+
+/// [`derive`], with the units of the budget the derivation used.
+pub fn derive_counted(
+    name: &str,
+    params: &[&Ident],
+    entries: &[AttrEntry],
+    whole: &dyn ToTokens,
+) -> syn::Result<(DerivedBody, u64)> {
     let mut errors: Vec<syn::Error> = params
         .iter()
         .filter_map(|p| crate::reserved_name(p))
@@ -66,9 +107,24 @@ pub fn derive(
     let mut locs = Locations::default();
     let whole_loc = locs.add(whole);
     let mut converted = Vec::new();
+    let mut budget_entry: Option<&AttrEntry> = None;
+    let mut limit = tt_symbolic::budget::DEFAULT;
     for entry in entries {
         if let Some(e) = file_only(entry) {
             errors.push(e);
+            continue;
+        }
+        if entry.key == BUDGET_KEY {
+            if let Some(first) = budget_entry {
+                let mut e = syn::Error::new_spanned(&entry.key, "`budget` is given twice");
+                e.combine(syn::Error::new_spanned(&first.key, "first given here"));
+                errors.push(e);
+            }
+            budget_entry = Some(entry);
+            match budget(entry) {
+                Ok(n) => limit = n,
+                Err(e) => errors.push(e),
+            }
             continue;
         }
         let key_loc = locs.add(&entry.key);
@@ -87,5 +143,5 @@ pub fn derive(
     let params: Vec<String> = params.iter().map(|f| f.to_string()).collect();
     let description = Description::from_entries(name, params, converted, whole_loc)
         .map_err(|errs| to_syn(&errs, &locs, whole))?;
-    DerivedBody::derive(description).map_err(|errs| to_syn(&errs, &locs, whole))
+    DerivedBody::derive_within(description, limit).map_err(|errs| to_syn(&errs, &locs, whole))
 }

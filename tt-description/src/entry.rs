@@ -38,6 +38,10 @@ impl Parse for AttrEntry {
 
 /// The `key = value` entries of a `#[body(...)]` attribute.
 pub fn attr_entries(attr: &syn::Attribute) -> syn::Result<Vec<AttrEntry>> {
+    // sizes and nesting first: syn's parser recurses through them
+    if let syn::Meta::List(list) = &attr.meta {
+        crate::limits::check_tokens(list.tokens.clone())?;
+    }
     attr.parse_args_with(Punctuated::<AttrEntry, Token![,]>::parse_terminated)
         .map(|list| list.into_iter().collect())
 }

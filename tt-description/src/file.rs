@@ -53,6 +53,8 @@ use tt_symbolic::expr::CmpOp;
 use tt_symbolic::tape::Tape;
 use tt_symbolic::{DerivedBody, Poly};
 
+pub use crate::limits::MAX_FILE_BYTES;
+
 /// A parameter of a body file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parameter {
@@ -95,6 +97,9 @@ pub struct BodyFile {
     pub initial: Vec<InitialValue>,
     /// The derived body.
     pub body: DerivedBody,
+    /// The units of the derivation's budget its derivation used
+    /// ([`tt_symbolic::budget`]; docs/engine.md).
+    pub work: u64,
 }
 
 /// One mistake in a body file, located.
@@ -212,11 +217,68 @@ impl BodyFile {
     }
 }
 
-/// Reads and derives the body file at `path` (its name: the file's stem).
+/// The bytes of the body file at `path`: a regular file (a symbolic link
+/// to one is followed) of at most [`MAX_FILE_BYTES`]; a FIFO, a device, a
+/// folder or a larger file is refused with a sentence, before it is read
+/// (so `/dev/zero` or a pipe neither fills the memory nor blocks).
+///
+/// ```
+/// let e = tt_description::file::read_bytes(std::path::Path::new("/dev/zero")).unwrap_err();
+/// assert!(e.contains("not a regular file"), "{e}");
+/// ```
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let cannot = |e: std::io::Error| format!("cannot read the body file: {e}");
+    let kind = |meta: &std::fs::Metadata| -> Result<(), String> {
+        if meta.is_file() {
+            if meta.len() > MAX_FILE_BYTES {
+                return Err(too_large(meta.len()));
+            }
+            return Ok(());
+        }
+        let what = if meta.is_dir() {
+            "a folder"
+        } else {
+            "a device, a FIFO or a socket"
+        };
+        Err(format!(
+            "cannot read the body file: it is not a regular file but {what}; a body file is a \
+             text file of at most 1 MiB"
+        ))
+    };
+    // the kind first: opening a FIFO would block, reading a device never end
+    kind(&std::fs::metadata(path).map_err(cannot)?)?;
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    kind(&file.metadata().map_err(cannot)?)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        // it grew while read
+        return Err(too_large(bytes.len() as u64));
+    }
+    Ok(bytes)
+}
+
+fn too_large(bytes: u64) -> String {
+    format!(
+        "cannot read the body file: it is {bytes} bytes, more than the limit of {MAX_FILE_BYTES} \
+         (1 MiB); a body file is a description of a few KB"
+    )
+}
+
+/// Reads and derives the body file at `path` (its name: the file's stem);
+/// the file is read as [`read_bytes`] reads it.
 pub fn read(path: &Path) -> Result<BodyFile, Diagnostic> {
     let shown = path.display().to_string();
-    let source = std::fs::read_to_string(path)
-        .map_err(|e| Diagnostic::whole(&shown, format!("cannot read the body file: {e}")))?;
+    let bytes = read_bytes(path).map_err(|message| Diagnostic::whole(&shown, message))?;
+    let source = String::from_utf8(bytes).map_err(|_| {
+        Diagnostic::whole(
+            &shown,
+            "cannot read the body file: stream did not contain valid UTF-8".to_string(),
+        )
+    })?;
     let name = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -516,13 +578,39 @@ fn file(input: ParseStream<'_>) -> syn::Result<Raw> {
 /// Reads and derives a body file's text; `path` is how messages name the
 /// file, `name` is the body's name.
 pub fn parse(source: &str, path: &str, name: &str) -> Result<BodyFile, Diagnostic> {
+    // the parser and the engine recurse through an expression's levels,
+    // which the limits bound (crate::limits); a stack of its own makes the
+    // bound hold whatever thread the caller runs on (a test's has 2 MiB)
+    std::thread::scope(|scope| {
+        match std::thread::Builder::new()
+            .name("tt-description".into())
+            .stack_size(PARSER_STACK)
+            .spawn_scoped(scope, || parse_here(source, path, name))
+        {
+            Ok(thread) => thread
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+            // no thread to be had: on this one
+            Err(_) => parse_here(source, path, name),
+        }
+    })
+}
+
+/// The stack [`parse`] reads a file on: 64 MiB (reserved, not used).
+const PARSER_STACK: usize = 64 << 20;
+
+fn parse_here(source: &str, path: &str, name: &str) -> Result<BodyFile, Diagnostic> {
     let fail = |e: syn::Error| Diagnostic::new(path, source, e);
+    if source.len() as u64 > MAX_FILE_BYTES {
+        return Err(Diagnostic::whole(path, too_large(source.len() as u64)));
+    }
     let tokens = TokenStream::from_str(&strip_comments(source)).map_err(|e| {
         fail(syn::Error::new(
             e.span(),
             format!("this is not a token of the description language: {e}"),
         ))
     })?;
+    crate::limits::check_tokens(tokens.clone()).map_err(fail)?;
     let raw = file.parse2(tokens.clone()).map_err(fail)?;
     let Some((_, parameters)) = &raw.parameters else {
         let message = "the body file has no `parameters = (...)`: list the body's parameters, \
@@ -556,7 +644,7 @@ pub fn parse(source: &str, path: &str, name: &str) -> Result<BodyFile, Diagnosti
         return Err(fail(e));
     }
     let names: Vec<&Ident> = parameters.iter().map(|p| &p.name).collect();
-    let body = crate::derive(name, &names, &raw.entries, &tokens).map_err(fail)?;
+    let (body, work) = crate::derive_counted(name, &names, &raw.entries, &tokens).map_err(fail)?;
     let checks = [
         check_defaults(&body, parameters),
         check_initial(&body, init),
@@ -583,6 +671,7 @@ pub fn parse(source: &str, path: &str, name: &str) -> Result<BodyFile, Diagnosti
             })
             .collect(),
         body,
+        work,
     })
 }
 

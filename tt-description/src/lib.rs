@@ -18,7 +18,9 @@
 //! ([`tt_symbolic::DerivedBody::derive`]), mapping each of the engine's errors
 //! back to the token it is about: a body file is refused exactly where the
 //! macro would refuse the same attribute, with the same message. [`text`]
-//! writes a description back as a body file.
+//! writes a description back as a body file. [`limits`] bounds a
+//! description's size and nesting before anything parses it, and the
+//! derivation runs within a budget of work (`budget = N`, docs/engine.md).
 //!
 //! ```
 //! let source = "parameters = (m = 0.05 [kg], g = 9.81 [m/s^2], a = 0.02, b = 0.03, I1 = 1.1e-5, I3 = 8e-6, mu = 0.3)\n\
@@ -38,7 +40,8 @@ pub mod convert;
 mod derive;
 mod entry;
 pub mod file;
+pub mod limits;
 pub mod text;
 
-pub use derive::{combine, derive};
+pub use derive::{BUDGET_KEY, combine, derive, derive_counted};
 pub use entry::{AttrEntry, CRATE_KEY, RESERVED, attr_entries, reserved_name};

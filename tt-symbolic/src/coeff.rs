@@ -57,6 +57,15 @@ fn reduced(num: i128, den: i128) -> Coeff {
     BigRational::new_raw(BigInt::from(num / g), BigInt::from(den / g))
 }
 
+/// The units of the derivation's budget ([`crate::budget`]) an operation on
+/// big coefficients costs: the square of their size in 64-bit words, as
+/// the reduction by their gcd does.
+fn spend_big(a: &Coeff, b: &Coeff) {
+    let bits = a.numer().bits() + a.denom().bits() + b.numer().bits() + b.denom().bits();
+    let words = (1 + bits / 64) as usize;
+    crate::budget::spend(words.saturating_mul(words));
+}
+
 /// `a * b`, exact.
 ///
 /// ```
@@ -70,7 +79,10 @@ pub fn mul(a: &Coeff, b: &Coeff) -> Coeff {
             i128::from(an) * i128::from(bn),
             i128::from(ad) * i128::from(bd),
         ),
-        _ => a * b,
+        _ => {
+            spend_big(a, b);
+            a * b
+        }
     }
 }
 
@@ -89,7 +101,10 @@ pub fn add(a: &Coeff, b: &Coeff) -> Coeff {
             let num = i128::from(an) * i128::from(bd) + i128::from(bn) * i128::from(ad);
             reduced(num, i128::from(ad) * i128::from(bd))
         }
-        _ => a + b,
+        _ => {
+            spend_big(a, b);
+            a + b
+        }
     }
 }
 
@@ -106,7 +121,10 @@ pub fn sub(a: &Coeff, b: &Coeff) -> Coeff {
             let num = i128::from(an) * i128::from(bd) - i128::from(bn) * i128::from(ad);
             reduced(num, i128::from(ad) * i128::from(bd))
         }
-        _ => a - b,
+        _ => {
+            spend_big(a, b);
+            a - b
+        }
     }
 }
 

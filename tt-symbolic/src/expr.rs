@@ -8,6 +8,57 @@ use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 use std::fmt;
 
+/// How deep an expression may be: operations inside one another, each term
+/// of a sum and each factor of a product counting one level (`a + b + c` is
+/// two deep, `((a))` one). Every pass over an expression recurses through
+/// its levels, so a deeper one is refused where it is read, with a sentence,
+/// rather than overflow the stack; descriptions are a few levels deep.
+pub const MAX_DEPTH: usize = 256;
+
+/// The depth of `e`, counted as [`MAX_DEPTH`] counts it (a lone number or
+/// symbol is depth 0); computed without recursion.
+///
+/// ```
+/// use tt_symbolic::Expr;
+/// use tt_symbolic::expr::depth;
+/// assert_eq!(depth(&Expr::parse("a").unwrap()), 0);
+/// assert_eq!(depth(&Expr::parse("a + b + c").unwrap()), 2);
+/// assert_eq!(depth(&Expr::parse("sqrt(1 + a*b)").unwrap()), 3);
+/// ```
+pub fn depth(e: &Expr) -> usize {
+    let mut deepest = 0;
+    let mut stack = vec![(e, 0usize)];
+    while let Some((e, d)) = stack.pop() {
+        deepest = deepest.max(d);
+        match &e.kind {
+            ExprKind::Number(_) | ExprKind::Symbol(_) => {}
+            ExprKind::Neg(a) | ExprKind::Named(_, a) => stack.push((a, d + 1)),
+            ExprKind::Binary(_, a, b) | ExprKind::Compare(_, a, b) => {
+                stack.push((a, d + 1));
+                stack.push((b, d + 1));
+            }
+            ExprKind::Call(_, args) | ExprKind::List(args) => {
+                stack.extend(args.iter().map(|a| (a, d + 1)));
+            }
+        }
+    }
+    deepest
+}
+
+/// The error for an expression deeper than [`MAX_DEPTH`], at `loc`.
+pub fn too_deep(loc: Loc) -> Error {
+    Error::at(loc, too_deep_message())
+}
+
+/// The sentence of [`too_deep`].
+pub fn too_deep_message() -> String {
+    format!(
+        "this expression is nested too deeply: more than {MAX_DEPTH} operations inside one another \
+         (each call, sign and power, each term of a sum and each factor of a product counts one); \
+         descriptions are a few levels deep: split it into parts"
+    )
+}
+
 /// A binary operator.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BinOp {
@@ -110,6 +161,9 @@ impl Expr {
         let mut p = Parser::new(text)?;
         let e = p.expr()?;
         p.expect_end()?;
+        if depth(&e) > MAX_DEPTH {
+            return Err(too_deep(e.loc));
+        }
         Ok(e)
     }
 
@@ -210,6 +264,8 @@ struct Parser {
     toks: Vec<(Tok, Loc)>,
     pos: usize,
     end: Loc,
+    /// How many `unary` calls are running (parentheses, signs, powers).
+    nesting: usize,
 }
 
 /// Reads a decimal literal such as `12`, `0.3` or `2.5e-3` exactly; `None`
@@ -304,6 +360,7 @@ impl Parser {
             toks,
             pos: 0,
             end: text.len() as Loc,
+            nesting: 0,
         })
     }
 
@@ -337,6 +394,7 @@ impl Parser {
 
     fn expr(&mut self) -> Result<Expr, Error> {
         let mut lhs = self.term()?;
+        let mut terms = 1;
         loop {
             let loc = self.loc();
             let op = if self.eat('+') {
@@ -346,6 +404,11 @@ impl Parser {
             } else {
                 return Ok(lhs);
             };
+            terms += 1;
+            if terms > MAX_DEPTH + 1 {
+                // a long chain is as deep as it is long: refuse it before building it
+                return Err(too_deep(loc));
+            }
             let rhs = self.term()?;
             lhs = Expr::new(ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)), loc);
         }
@@ -353,6 +416,7 @@ impl Parser {
 
     fn term(&mut self) -> Result<Expr, Error> {
         let mut lhs = self.unary()?;
+        let mut factors = 1;
         loop {
             let loc = self.loc();
             let op = if self.eat('*') {
@@ -362,12 +426,28 @@ impl Parser {
             } else {
                 return Ok(lhs);
             };
+            factors += 1;
+            if factors > MAX_DEPTH + 1 {
+                // a long chain is as deep as it is long: refuse it before building it
+                return Err(too_deep(loc));
+            }
             let rhs = self.unary()?;
             lhs = Expr::new(ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)), loc);
         }
     }
 
     fn unary(&mut self) -> Result<Expr, Error> {
+        // every nested level of the recursive descent passes here
+        if self.nesting >= MAX_DEPTH {
+            return Err(too_deep(self.loc()));
+        }
+        self.nesting += 1;
+        let e = self.unary_inner();
+        self.nesting -= 1;
+        e
+    }
+
+    fn unary_inner(&mut self) -> Result<Expr, Error> {
         let loc = self.loc();
         if self.eat('-') {
             let e = self.unary()?;
@@ -513,6 +593,31 @@ mod tests {
         );
         assert_eq!(parse_decimal("12"), Some(int(12)));
         assert_eq!(parse_decimal("1e2"), Some(int(100)));
+    }
+
+    #[test]
+    fn deep_and_long_expressions_are_refused_without_recursing_per_level() {
+        // at the limit: read; one more level: refused at a location, no overflow
+        let chain = |n: usize, op: &str| format!("a{}", format!(" {op} a").repeat(n));
+        for op in ["+", "-", "*", "/"] {
+            assert_eq!(
+                depth(&Expr::parse(&chain(MAX_DEPTH, op)).unwrap()),
+                MAX_DEPTH
+            );
+            let e = Expr::parse(&chain(MAX_DEPTH + 1, op)).unwrap_err();
+            assert!(e.message.contains("nested too deeply"), "{e}");
+            // 10^5 terms: refused at the first term past the limit
+            let e = Expr::parse(&chain(100_000, op)).unwrap_err();
+            assert_eq!(e.loc, Some((2 + 4 * MAX_DEPTH) as Loc), "{op}");
+        }
+        let nested = |n: usize| format!("{}a{}", "(".repeat(n), ")".repeat(n));
+        assert!(Expr::parse(&nested(MAX_DEPTH - 1)).is_ok());
+        for n in [MAX_DEPTH + 1, 100_000] {
+            let e = Expr::parse(&nested(n)).unwrap_err();
+            assert!(e.message.contains("nested too deeply"), "{e}");
+        }
+        let e = Expr::parse(&format!("{}a", "-".repeat(100_000))).unwrap_err();
+        assert!(e.message.contains("nested too deeply"), "{e}");
     }
 
     #[test]

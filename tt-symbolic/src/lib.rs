@@ -34,6 +34,7 @@
 
 mod aux;
 mod body;
+pub mod budget;
 pub mod coeff;
 pub mod dag;
 mod description;

@@ -350,6 +350,7 @@ impl Derivation {
         let mut out = Vec::new();
         let mut common = None;
         for (q, value) in values {
+            crate::budget::at(q.loc, "deriving the rate of");
             let rate_poly = match time_derivative(&value, &self.model) {
                 Ok(r) => r,
                 Err(e) => {

@@ -199,6 +199,7 @@ impl Poly {
 
     /// Adds `c * m`, rewriting `sin^2 = 1 - cos^2` so that the normal form holds.
     pub fn add_term(&mut self, m: Monomial, c: Coeff) {
+        crate::budget::spend(1);
         if c.is_zero() {
             return;
         }
@@ -247,6 +248,7 @@ impl Poly {
         if c.is_zero() {
             return Poly::zero();
         }
+        crate::budget::spend(self.len());
         Poly {
             terms: self
                 .terms
@@ -456,6 +458,7 @@ impl Poly {
     /// `self = op(self, rhs)` monomial by monomial, for `op` a sum or a
     /// difference. Both are in normal form, so no term needs rewriting.
     fn combine(&mut self, rhs: &Poly, op: fn(&Coeff, &Coeff) -> Coeff) {
+        crate::budget::spend(rhs.len());
         let zero = int(0);
         for (m, c) in &rhs.terms {
             match self.terms.get_mut(m) {
@@ -481,6 +484,7 @@ impl Poly {
 /// monomials to combine and cancelled terms to drop.
 fn merge(a: &Poly, b: &Poly, op: fn(&Coeff, &Coeff) -> Coeff) -> Poly {
     use std::cmp::Ordering;
+    crate::budget::spend(a.len() + b.len());
     let zero = int(0);
     let mut out: Vec<(Monomial, Coeff)> = Vec::with_capacity(a.len() + b.len());
     let (mut ia, mut ib) = (a.terms.iter().peekable(), b.terms.iter().peekable());

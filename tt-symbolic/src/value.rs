@@ -81,8 +81,19 @@ impl Scope<'_> {
                 Value::Scalar(p) => Value::Scalar(-&p),
                 Value::Vector(v) => Value::Vector(v.scale(&Poly::int(-1))),
             }),
-            ExprKind::Binary(op, a, b) => self.binary(*op, a, b, e),
-            ExprKind::Call(name, args) => self.call(name, args, e),
+            ExprKind::Binary(op, a, b) => {
+                // the place a derivation that outgrows its budget is stopped at
+                let outer = crate::budget::at(e.loc, "expanding");
+                let value = self.binary(*op, a, b, e);
+                crate::budget::restore(outer);
+                value
+            }
+            ExprKind::Call(name, args) => {
+                let outer = crate::budget::at(e.loc, "expanding");
+                let value = self.call(name, args, e);
+                crate::budget::restore(outer);
+                value
+            }
             ExprKind::Compare(..) => Err(Error::at(
                 e.loc,
                 "a comparison is a rule on the parameters: it belongs only in requires = (...)",

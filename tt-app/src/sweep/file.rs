@@ -73,8 +73,8 @@ impl SweepFile {
             .to_string();
         let refuse =
             |message: String| Error::BodyFile(Diagnostic::whole(&shown, message).to_string());
-        let bytes =
-            std::fs::read(path).map_err(|e| refuse(format!("cannot read the body file: {e}")))?;
+        // a regular file of at most 1 MiB, refused otherwise before it is read
+        let bytes = file::read_bytes(path).map_err(refuse)?;
         let hash = fnv1a(&bytes);
         if let Some(expected) = expected.filter(|e| *e != hash) {
             return Err(Error::Usage(format!(
