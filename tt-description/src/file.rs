@@ -176,6 +176,9 @@ fn locate(e: &syn::Error, source: &str) -> Located {
     }
 }
 
+/// The most characters of a source line a message shows.
+const WINDOW: usize = 120;
+
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         for (i, e) in self.errors.iter().enumerate() {
@@ -192,14 +195,29 @@ impl fmt::Display for Diagnostic {
             let text = self.source.lines().nth(e.line - 1).unwrap_or("");
             writeln!(f, "{pad}--> {}:{}:{}", self.path, e.line, e.column)?;
             writeln!(f, "{pad} |")?;
-            writeln!(f, "{number} | {text}")?;
+            // a long line is shown around the caret, cut with `...`
+            let chars: Vec<char> = text.chars().collect();
+            let at = (e.column - 1).min(chars.len());
+            let start = if chars.len() > WINDOW {
+                at.saturating_sub(WINDOW / 3)
+            } else {
+                0
+            };
+            let end = (start + WINDOW).min(chars.len()).max(at);
+            let (before, after) = (
+                if start > 0 { "..." } else { "" },
+                if end < chars.len() { "..." } else { "" },
+            );
+            let shown: String = chars[start..end].iter().collect();
+            writeln!(f, "{number} | {before}{shown}{after}")?;
             // tabs stay tabs under the line, so that the caret lines up
-            let lead: String = text
-                .chars()
-                .take(e.column - 1)
-                .map(|c| if c == '\t' { '\t' } else { ' ' })
-                .collect();
-            writeln!(f, "{pad} | {lead}{}", "^".repeat(e.width))?;
+            let lead: String = " ".repeat(before.len())
+                + &chars[start..at]
+                    .iter()
+                    .map(|c| if *c == '\t' { '\t' } else { ' ' })
+                    .collect::<String>();
+            let width = e.width.min(end.saturating_sub(at)).max(1);
+            writeln!(f, "{pad} | {lead}{}", "^".repeat(width))?;
         }
         Ok(())
     }

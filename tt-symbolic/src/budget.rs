@@ -28,9 +28,9 @@ use crate::error::Loc;
 use std::cell::Cell;
 
 /// The budget of a derivation unless the description says otherwise
-/// (`budget = N`): 10 million units, about 3 s of work. The built-in
-/// bodies use at most 34 thousand (docs/engine.md gives each body's use).
-pub const DEFAULT: u64 = 10_000_000;
+/// (`budget = N`): 10^8 units, one to two seconds of work. The built-in
+/// bodies use at most a few million (docs/engine.md gives each body's use).
+pub const DEFAULT: u64 = 100_000_000;
 
 thread_local! {
     /// Units left before the running computation is abandoned; `u64::MAX`

@@ -58,12 +58,13 @@ fn reduced(num: i128, den: i128) -> Coeff {
 }
 
 /// The units of the derivation's budget ([`crate::budget`]) an operation on
-/// big coefficients costs: the square of their size in 64-bit words, as
-/// the reduction by their gcd does.
+/// big coefficients costs: 8 times the square of their size in 64-bit
+/// words, as the reduction by their gcd does (measured: a unit of this
+/// costs about what a unit of the polynomials' does).
 fn spend_big(a: &Coeff, b: &Coeff) {
     let bits = a.numer().bits() + a.denom().bits() + b.numer().bits() + b.denom().bits();
     let words = (1 + bits / 64) as usize;
-    crate::budget::spend(words.saturating_mul(words));
+    crate::budget::spend(words.saturating_mul(words).saturating_mul(8));
 }
 
 /// `a * b`, exact.

@@ -199,7 +199,8 @@ impl Poly {
 
     /// Adds `c * m`, rewriting `sin^2 = 1 - cos^2` so that the normal form holds.
     pub fn add_term(&mut self, m: Monomial, c: Coeff) {
-        crate::budget::spend(1);
+        // the budget's units: a lookup in the map, monomials compared factor by factor
+        crate::budget::spend((1 + m.0.len()) * (1 + self.len().ilog2_or_zero()));
         if c.is_zero() {
             return;
         }
@@ -454,11 +455,28 @@ impl SubAssign<&Poly> for Poly {
     }
 }
 
+/// `ilog2`, 0 for 0.
+trait Log2 {
+    fn ilog2_or_zero(self) -> usize;
+}
+
+impl Log2 for usize {
+    fn ilog2_or_zero(self) -> usize {
+        self.checked_ilog2().unwrap_or(0) as usize
+    }
+}
+
 impl Poly {
+    /// The work of a pass over the terms, in units of the budget: a unit per
+    /// term and per factor of its monomial.
+    fn weight(&self) -> usize {
+        self.terms.keys().map(|m| 1 + m.0.len()).sum()
+    }
+
     /// `self = op(self, rhs)` monomial by monomial, for `op` a sum or a
     /// difference. Both are in normal form, so no term needs rewriting.
     fn combine(&mut self, rhs: &Poly, op: fn(&Coeff, &Coeff) -> Coeff) {
-        crate::budget::spend(rhs.len());
+        crate::budget::spend(rhs.weight() * (1 + self.len().ilog2_or_zero()));
         let zero = int(0);
         for (m, c) in &rhs.terms {
             match self.terms.get_mut(m) {
@@ -484,7 +502,7 @@ impl Poly {
 /// monomials to combine and cancelled terms to drop.
 fn merge(a: &Poly, b: &Poly, op: fn(&Coeff, &Coeff) -> Coeff) -> Poly {
     use std::cmp::Ordering;
-    crate::budget::spend(a.len() + b.len());
+    crate::budget::spend(a.weight() + b.weight());
     let zero = int(0);
     let mut out: Vec<(Monomial, Coeff)> = Vec::with_capacity(a.len() + b.len());
     let (mut ia, mut ib) = (a.terms.iter().peekable(), b.terms.iter().peekable());

@@ -31,6 +31,7 @@ fn write(test: &str, name: &str, text: &str) -> PathBuf {
 
 /// Runs `tt args`, killed after 120 s (a hang is a failure, not a wait).
 fn tt_bounded(args: &[&str]) -> Output {
+    use std::io::Read;
     let mut child = Command::new(env!("CARGO_BIN_EXE_tt"))
         .args(args)
         .stdin(Stdio::null())
@@ -38,16 +39,33 @@ fn tt_bounded(args: &[&str]) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("start tt");
+    // read both pipes while waiting: a long message must not block the child
+    let drain = |mut pipe: Box<dyn Read + Send>| {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            let _ = pipe.read_to_end(&mut bytes);
+            bytes
+        })
+    };
+    let out = drain(Box::new(child.stdout.take().expect("stdout")));
+    let err = drain(Box::new(child.stderr.take().expect("stderr")));
     let start = Instant::now();
-    while child.try_wait().expect("wait for tt").is_none() {
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait for tt") {
+            break status;
+        }
         if start.elapsed() > Duration::from_secs(120) {
             let _ = child.kill();
-            let out = child.wait_with_output().expect("collect tt");
-            panic!("tt {args:?} did not finish: {}", stderr(&out));
+            let _ = child.wait();
+            panic!("tt {args:?} did not finish in 120 s");
         }
         std::thread::sleep(Duration::from_millis(20));
+    };
+    Output {
+        status,
+        stdout: out.join().expect("stdout read"),
+        stderr: err.join().expect("stderr read"),
     }
-    child.wait_with_output().expect("collect tt")
 }
 
 /// Exit status 2 (not a signal), `expected` in the message, and the
@@ -140,9 +158,9 @@ fn expressions_that_grow_stop_within_the_budget_with_a_sentence() {
         let path = write(test, &format!("grow{i}.body"), &with_shape(shape));
         let path_text = path.to_str().expect("a UTF-8 path");
         let first = tt_bounded(&["describe", "--body-file", path_text]);
-        refused_at_a_token(&first, &path, "outgrew its budget of 10000000 units");
+        refused_at_a_token(&first, &path, "outgrew its budget of 100000000 units");
         assert!(
-            stderr(&first).contains("budget = 100000000"),
+            stderr(&first).contains("budget = 1000000000"),
             "{}",
             stderr(&first)
         );
@@ -164,7 +182,7 @@ fn the_budget_is_overridden_in_the_description() {
     let out = tt_bounded(&["describe", "--body-file", small.to_str().unwrap()]);
     refused_at_a_token(&out, &small, "outgrew its budget of 1000 units");
     // the same body within the default budget, and within a larger one
-    for budget in ["", "budget = 20_000_000\n"] {
+    for budget in ["", "budget = 200_000_000\n"] {
         let path = write(test, "fits.body", &format!("{}{budget}", with_shape(egg)));
         let out = tt_bounded(&["describe", "--body-file", path.to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
