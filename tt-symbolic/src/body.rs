@@ -44,8 +44,8 @@ impl DerivedBody {
     ///
     /// ```
     /// use tt_symbolic::{Description, DerivedBody};
-    /// let text = "name = Bulb; params = m, g, R, c, I1, I3, mu; \
-    ///             shape = support(R + c*cos(theta).powi(2)); \
+    /// let text = "name = Top; params = m, g, R, alpha, I1, I3, mu; \
+    ///             contact = R*(alpha*e3 - ez); \
     ///             inertia = axisymmetric(I1, I3); friction = viscous(mu)";
     /// let (_, used) = DerivedBody::derive_within(Description::parse(text).unwrap(), 10_000_000).unwrap();
     /// let errors = DerivedBody::derive_within(Description::parse(text).unwrap(), used / 2).unwrap_err();

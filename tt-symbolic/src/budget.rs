@@ -15,7 +15,7 @@
 //!
 //! ```
 //! use tt_symbolic::budget;
-//! let p = tt_symbolic::Poly::param("a") + tt_symbolic::Poly::param("b");
+//! let p = &tt_symbolic::Poly::param("a") + &tt_symbolic::Poly::param("b");
 //! // (a + b)^20 makes a few hundred terms: well inside a budget of 10^5 ...
 //! let (q, used) = budget::within(100_000, || p.pow(20)).unwrap();
 //! assert_eq!(q.len(), 21);
