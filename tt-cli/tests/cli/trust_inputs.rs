@@ -268,3 +268,43 @@ fn body_files_that_are_not_regular_files_or_too_large_are_refused_before_reading
     assert!(text.len() > 1 << 20);
     check(large.to_str().unwrap(), "more than the limit of 1048576");
 }
+
+#[test]
+fn a_merge_part_whose_definition_names_dev_zero_is_refused_before_reading_it() {
+    // 7.8 GB before the hash check, before: the body file is read as any body file is
+    let test = "merge_dev_zero";
+    let egg = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/bodies/egg.body");
+    let body = temp_path(test, "egg.body");
+    std::fs::copy(&egg, &body).unwrap();
+    let part = temp_path(test, "p1.csv");
+    let out = tt_bounded(&[
+        "sweep",
+        "--body-file",
+        body.to_str().unwrap(),
+        "--list",
+        "mu=0.3",
+        "--t-end",
+        "0.05",
+        "--output",
+        part.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = std::fs::read_to_string(&part).unwrap();
+    let (first, rest) = text.split_once('\n').unwrap();
+    assert!(first.contains(body.to_str().unwrap()), "{first}");
+    let edited = temp_path(test, "p2.csv");
+    let first = first.replace(body.to_str().unwrap(), "/dev/zero");
+    std::fs::write(&edited, format!("{first}\n{rest}")).unwrap();
+    let merged = temp_path(test, "merged.csv");
+    let out = tt_bounded(&[
+        "sweep",
+        "merge",
+        edited.to_str().unwrap(),
+        "--output",
+        merged.to_str().unwrap(),
+    ]);
+    let message = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{message}");
+    assert!(message.contains("not a regular file"), "{message}");
+    assert!(!merged.exists());
+}
