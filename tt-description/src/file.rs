@@ -1100,6 +1100,42 @@ mod tests {
         );
     }
 
+    /// Descriptions at the limits derive on this thread (a test's: 2 MiB of
+    /// stack), the attribute's way (no thread of its own): every pass over
+    /// an expression at the limits fits in it.
+    #[test]
+    fn an_attribute_at_the_limits_derives_on_a_small_stack() {
+        let fields: Vec<Ident> = ["m", "g", "a", "b", "I1", "I3", "mu"]
+            .iter()
+            .map(|f| Ident::new(f, Span::call_site()))
+            .collect();
+        let fields: Vec<&Ident> = fields.iter().collect();
+        let derive = |text: &str| {
+            let attrs = syn::Attribute::parse_outer
+                .parse_str(text)
+                .map_err(|e| e.to_string())?;
+            let entries = crate::attr_entries(&attrs[0]).map_err(|e| e.to_string())?;
+            crate::derive("Egg", &fields, &entries, &attrs[0]).map_err(|e| e.to_string())
+        };
+        let with_mass = |mass: &str| {
+            format!(
+                "#[body(shape = spheroid(a, b), inertia = axisymmetric(I1, I3), friction = viscous(mu), mass = {mass})]"
+            )
+        };
+        let max = tt_symbolic::expr::MAX_DEPTH;
+        // a sum as deep as allowed, inside parentheses as deep as allowed
+        let parens = crate::limits::MAX_NESTING - 2;
+        let sum = format!("m{}", " + 0*m".repeat(max / 2 - 1));
+        let deep = format!("{}{sum}{}", "(".repeat(parens), ")".repeat(parens));
+        assert!(derive(&with_mass(&deep)).is_ok());
+        // a chain of products as deep as allowed
+        let product = format!("m{}", " * 1".repeat(max));
+        assert!(derive(&with_mass(&product)).is_ok());
+        // one level more: refused with the sentence
+        let e = derive(&with_mass(&format!("m{}", " * 1".repeat(max + 1)))).unwrap_err();
+        assert!(e.contains("nested too deeply"), "{e}");
+    }
+
     /// `init` and `parameters` reach the derivation only from `#[body(...)]`,
     /// which refuses them at their key.
     #[test]
