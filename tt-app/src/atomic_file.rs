@@ -15,8 +15,9 @@
 //!
 //! A new file gets the permissions a plain `File::create` would give
 //! (0666 less the umask); a replaced file keeps its permissions. A symbolic
-//! link at the target is followed: the file it points to is replaced, the
-//! link stays.
+//! link at the target is refused: writing through it would replace the file
+//! it points to, which may be anything (the commands say so before any work,
+//! [`crate::paths::check_outputs`]).
 //!
 //! ```
 //! use std::io::Write;
@@ -49,7 +50,7 @@ use tempfile::NamedTempFile;
 pub struct AtomicFile {
     /// The temporary file behind its buffer, removed when dropped.
     temp: NamedTempFile<BufWriter<File>>,
-    /// The final path, a symbolic link resolved.
+    /// The final path (never a symbolic link).
     target: PathBuf,
     /// The final path as given.
     path: PathBuf,
@@ -59,8 +60,9 @@ impl AtomicFile {
     /// Checks that `path` can be written and opens a temporary file in its
     /// folder. Fails (with the operating system's error where there is one)
     /// if the folder does not exist or is not writable, if `path` is a
-    /// folder, ends in a separator or names something other than a regular
-    /// file, or if it is a file that cannot be opened for writing.
+    /// folder, ends in a separator, is a symbolic link or names something
+    /// other than a regular file, or if it is a file that cannot be opened
+    /// for writing.
     pub fn create(path: impl AsRef<Path>) -> io::Result<AtomicFile> {
         let path = path.as_ref();
         if path.as_os_str().is_empty() {
@@ -75,10 +77,13 @@ impl AtomicFile {
                 "the path ends in a separator: it names a folder",
             ));
         }
-        let target = match fs::symlink_metadata(path) {
-            Ok(meta) if meta.file_type().is_symlink() => fs::canonicalize(path)?,
-            _ => path.to_path_buf(),
-        };
+        if fs::symlink_metadata(path).is_ok_and(|meta| meta.file_type().is_symlink()) {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                "it is a symbolic link: writing through it would replace the file it points to",
+            ));
+        }
+        let target = path.to_path_buf();
         let existing = match fs::metadata(&target) {
             Ok(meta) if meta.is_dir() => {
                 // The operating system's own words where it has them
@@ -303,21 +308,20 @@ mod tests {
 
     #[cfg(unix)]
     #[test]
-    fn a_symbolic_link_is_followed() {
+    fn a_symbolic_link_is_refused() {
         let dir = tempfile::tempdir().unwrap();
         let real = dir.path().join("real.svg");
         fs::write(&real, b"old").unwrap();
         let link = dir.path().join("link.svg");
         std::os::unix::fs::symlink(&real, &link).unwrap();
-        let mut file = AtomicFile::create(&link).unwrap();
-        file.write_all(b"new").unwrap();
-        file.commit().unwrap();
-        assert!(
-            fs::symlink_metadata(&link)
-                .unwrap()
-                .file_type()
-                .is_symlink()
-        );
-        assert_eq!(fs::read(&real).unwrap(), b"new");
+        let error = AtomicFile::create(&link).unwrap_err();
+        assert_eq!(error.kind(), io::ErrorKind::InvalidInput, "{error}");
+        assert!(error.to_string().contains("symbolic link"), "{error}");
+        assert_eq!(fs::read(&real).unwrap(), b"old");
+        // a dangling link as well, and nothing is left behind
+        let dangling = dir.path().join("dangling.svg");
+        std::os::unix::fs::symlink(dir.path().join("none"), &dangling).unwrap();
+        assert!(AtomicFile::create(&dangling).is_err());
+        assert_eq!(names(dir.path()), ["dangling.svg", "link.svg", "real.svg"]);
     }
 }

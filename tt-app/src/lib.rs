@@ -36,6 +36,7 @@ pub mod figures;
 pub mod inputs;
 pub mod loaded_file;
 pub mod output;
+pub mod paths;
 pub mod registry;
 pub mod requests;
 pub mod simulate;

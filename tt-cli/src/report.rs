@@ -11,7 +11,7 @@ use tt_app::figures::Written;
 use tt_app::requests::SimulateRequest;
 use tt_app::simulate::{Simulation, exit_code, signals, simulate_interruptible};
 use tt_app::sweep::merge::merge_command;
-use tt_app::sweep::sweep_command;
+use tt_app::sweep::{Swept, sweep_interruptible};
 use tt_model::simulate::StopReason;
 
 use crate::sweep_args::{SweepAction, SweepCommand, parse_definition};
@@ -72,6 +72,14 @@ fn print_summary(simulation: &Simulation) -> Result<(), Error> {
     } else if !stop.completed() {
         let _ = writeln!(stderr, "tt simulate: stopped early: {stop}");
     }
+    if let Some(signal) = signals::during_write(stop) {
+        let _ = writeln!(
+            stderr,
+            "tt simulate: {} arrived while the outputs were written, after the run ({stop}); \
+             the outputs are complete",
+            signal.name()
+        );
+    }
     for warning in &simulation.warnings {
         let _ = writeln!(stderr, "tt simulate: warning: {warning}");
     }
@@ -103,16 +111,28 @@ pub fn figure(name: &str, command: impl FnOnce() -> Result<Written, Error>) -> E
     }
 }
 
-/// `tt sweep` and `tt sweep merge`: the exit status (0 done, 2 bad usage, 1 I/O).
+/// `tt sweep` and `tt sweep merge`: the exit status (0 done, 2 bad usage, 1
+/// I/O, 130 / 143 after SIGINT / SIGTERM: the finished rows written).
 pub fn sweep(command: &SweepCommand) -> ExitCode {
     let result = match &command.action {
-        Some(SweepAction::Merge(args)) => merge_command(&args.request(), &parse_definition),
-        None => sweep_command(&command.run.request()),
+        Some(SweepAction::Merge(args)) => {
+            merge_command(&args.request(), &parse_definition).map(|summary| Swept {
+                summary,
+                stopped: None,
+            })
+        }
+        None => {
+            signals::install();
+            sweep_interruptible(&command.run.request(), &signals::received)
+        }
     };
     match result {
-        Ok(summary) => {
-            let _ = io::stdout().lock().write_all(summary.as_bytes());
-            ExitCode::SUCCESS
+        Ok(swept) => {
+            let _ = io::stdout().lock().write_all(swept.summary.as_bytes());
+            if let Some((_, message)) = &swept.stopped {
+                let _ = writeln!(io::stderr(), "tt sweep: {message}");
+            }
+            ExitCode::from(swept.exit_code())
         }
         Err(error) => fail("sweep", &error),
     }

@@ -112,6 +112,7 @@ impl SweepArgs {
             threads: self.threads,
             output: self.output.clone(),
             plot: self.plot.clone(),
+            resume: self.resume.clone(),
         }
     }
 }

@@ -117,6 +117,12 @@ pub struct SweepArgs {
     /// Draw the phase diagram to PATH (.svg or .png; a sweep over two axes of --grid or --list).
     #[arg(long, value_name = "PATH")]
     pub plot: Option<PathBuf>,
+    /// Go on with a part of this sweep written before (by a sweep stopped
+    /// with Ctrl-C or SIGTERM): its rows are checked and kept, only the runs
+    /// after them are made. It may be the --output itself, replaced only
+    /// when the new file is complete.
+    #[arg(long, value_name = "PART.csv")]
+    pub resume: Option<PathBuf>,
 }
 
 /// A sweep's definition line read back as arguments.

@@ -132,6 +132,12 @@ fn clipped(points: &[(f64, f64)], top: f64) -> Vec<Vec<(f64, f64)>> {
 /// defaults to the run's Jellett integral (which must then be the figure's).
 pub fn potential_command(args: &PotentialRequest) -> Result<Written, Error> {
     let format = image_format("--output", &args.output).map_err(Error::Usage)?;
+    let inputs: Vec<(&str, &std::path::Path)> = args
+        .trajectory
+        .iter()
+        .map(|p| ("--trajectory", p.as_path()))
+        .collect();
+    crate::paths::check_outputs(&[("--output", &args.output)], &inputs)?;
     let analysis = figures::analysis(&args.params)?;
     if let Some(reason) = figures::cannot_invert(&analysis) {
         return Err(Error::Usage(format!(

@@ -70,6 +70,12 @@ pub fn surface_grid(analysis: &TippeTopAnalysis, lambda_max: f64) -> Option<Surf
 /// `--lambda` defaults to the run's Jellett integral.
 pub fn surface_command(args: &SurfaceRequest) -> Result<Written, Error> {
     let format = image_format("--output", &args.output).map_err(Error::Usage)?;
+    let inputs: Vec<(&str, &std::path::Path)> = args
+        .trajectory
+        .iter()
+        .map(|p| ("--trajectory", p.as_path()))
+        .collect();
+    crate::paths::check_outputs(&[("--output", &args.output)], &inputs)?;
     let analysis = figures::analysis(&args.params)?;
     let run = args
         .trajectory

@@ -58,6 +58,13 @@ pub fn summary(simulation: &Simulation) -> String {
     ));
     lines.push(format!("wall time: {:.3} ms", 1e3 * stats.wall_time));
     lines.push(format!("stop: {}", outcome.stop));
+    if let Some(signal) = crate::simulate::signals::during_write(&outcome.stop) {
+        lines.push(format!(
+            "signal: {} arrived after the run reached its stop, while the outputs were written; \
+             they were written whole",
+            signal.name()
+        ));
+    }
     for warning in &simulation.warnings {
         lines.push(format!("warning: {warning}"));
     }

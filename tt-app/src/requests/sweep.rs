@@ -38,6 +38,9 @@ pub struct SweepRequest {
     pub output: PathBuf,
     /// The phase diagram's file (.svg or .png).
     pub plot: Option<PathBuf>,
+    /// A part of this sweep written before (interrupted): its rows are kept,
+    /// only the runs after them are made.
+    pub resume: Option<PathBuf>,
 }
 
 impl Default for SweepRequest {
@@ -58,6 +61,7 @@ impl Default for SweepRequest {
             threads: None,
             output: PathBuf::from("sweep.csv"),
             plot: None,
+            resume: None,
         }
     }
 }

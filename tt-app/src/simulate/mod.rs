@@ -35,13 +35,16 @@ pub const EXIT_UNTRUSTED: u8 = 4;
 /// The exit status of a run that was made: 0 for a complete run that can be
 /// trusted, 1 if an output could not be written, 3 if the run stopped early,
 /// 4 if the monitors show that the result cannot be trusted (0 with
-/// `ignore_monitors`), 130 / 143 after SIGINT / SIGTERM.
+/// `ignore_monitors`), 130 / 143 after SIGINT / SIGTERM (also one that
+/// arrived while the outputs were written).
 pub fn exit_code(simulation: &Simulation, ignore_monitors: bool) -> u8 {
     let outcome = &simulation.outcome;
     if !simulation.output_errors.is_empty() {
         1
     } else if let StopReason::Interrupted { .. } = outcome.stop {
         signals::received().map_or(130, signals::Signal::exit_code)
+    } else if let Some(signal) = signals::during_write(&outcome.stop) {
+        signal.exit_code()
     } else if !outcome.stop.completed() {
         EXIT_STOPPED_EARLY
     } else if !simulation.warnings.is_empty() && !ignore_monitors {

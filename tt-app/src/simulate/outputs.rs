@@ -14,7 +14,9 @@ use crate::output::columns::ColumnStore;
 use crate::output::csv::CsvWriter;
 use crate::output::json::JsonWriter;
 use crate::output::{Format, Layout};
-use crate::requests::SimulateRequest;
+use crate::paths::check_outputs;
+use crate::requests::{BodyRef, SimulateRequest};
+use crate::simulate::signals;
 use crate::simulate::sink::DataWriter;
 use crate::simulation::Simulation;
 
@@ -48,8 +50,18 @@ pub(crate) struct PlotOutput {
 }
 
 impl Outputs {
-    /// Checks the paths of `--output` and `--plot` and creates their files.
+    /// Checks the paths of `--output` and `--plot` (known formats, not the
+    /// body file, not a link, not one file twice) and creates their files.
     pub(crate) fn create(args: &SimulateRequest) -> Result<Outputs, Error> {
+        let outputs: Vec<(&str, &Path)> = [("--output", &args.output), ("--plot", &args.plot)]
+            .into_iter()
+            .filter_map(|(flag, path)| Some((flag, path.as_deref()?)))
+            .collect();
+        let inputs: Vec<(&str, &Path)> = match &args.body {
+            BodyRef::File(path) => vec![("--body-file", path.as_path())],
+            _ => Vec::new(),
+        };
+        check_outputs(&outputs, &inputs)?;
         let format = args.output.as_deref().map(output_format).transpose()?;
         let plot_format = args
             .plot
@@ -148,9 +160,11 @@ pub(crate) fn finish_outputs(
                 let path = file.path().to_path_buf();
                 let result = match error {
                     Some(e) => Err(e),
-                    None => json
-                        .finish(simulation, &mut file)
-                        .and_then(|()| file.commit()),
+                    None => {
+                        signals::test_hook();
+                        json.finish(simulation, &mut file)
+                            .and_then(|()| file.commit())
+                    }
                 };
                 (path, result)
             }

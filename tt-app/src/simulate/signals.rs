@@ -1,6 +1,9 @@
 //! SIGINT and SIGTERM during `tt simulate`: the first one asks the run to
 //! stop at its next step (what was computed is written, the summary says
-//! "interrupted at t = ..."); a second one ends the process at once.
+//! "interrupted at t = ..."); a second one ends the process at once. One
+//! that arrives after the run ended, while the outputs are written, lets the
+//! writing finish (the files are complete) and is reported: the summary
+//! says so and the exit status is the signal's ([`during_write`]).
 
 use std::sync::Once;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -30,6 +33,14 @@ impl Signal {
             Signal::Terminate => 143,
         }
     }
+
+    /// Its name: `SIGINT` or `SIGTERM`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Signal::Interrupt => "SIGINT",
+            Signal::Terminate => "SIGTERM",
+        }
+    }
 }
 
 /// Installs the handlers (once per process). Where they cannot be installed
@@ -44,6 +55,31 @@ pub fn install() {
                 .and_then(|_| signal_hook::flag::register(signal, flag));
         }
     });
+}
+
+/// The environment variable of the tests' hook ([`test_hook`]).
+pub const TEST_HOOK: &str = "TT_TEST_SIGNAL_DURING_WRITE";
+
+/// For the tests of a signal arriving while the outputs are written (after
+/// the run, which a signal would otherwise stop): where the environment
+/// variable [`TEST_HOOK`] is `SIGINT` or `SIGTERM`, the process sends itself
+/// that signal. Nothing otherwise.
+pub fn test_hook() {
+    let signal = match std::env::var(TEST_HOOK).as_deref() {
+        Ok("SIGINT") => SIGINT,
+        Ok("SIGTERM") => SIGTERM,
+        _ => return,
+    };
+    let _ = signal_hook::low_level::raise(signal);
+}
+
+/// The signal that arrived after a run ended, while its outputs were
+/// written (`None` if none did, or if the run was stopped by it).
+pub fn during_write(stop: &tt_model::simulate::StopReason) -> Option<Signal> {
+    match stop {
+        tt_model::simulate::StopReason::Interrupted { .. } => None,
+        _ => received(),
+    }
 }
 
 /// The first signal received since [`install`], if any.

@@ -14,6 +14,8 @@
 //!   `not_inverted` (upright, or still on its way at the end time).
 
 use std::f64::consts::PI;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use tt_model::simulate::{Observer, Outcome, Sample, StopReason};
 
@@ -78,6 +80,8 @@ pub struct Tracker {
     window_start: f64,
     theta_low: f64,
     theta_high: f64,
+    /// Set when the sweep stops: the run stops at its next step.
+    stop: Option<Arc<AtomicBool>>,
 }
 
 impl Tracker {
@@ -87,7 +91,14 @@ impl Tracker {
             window_start: (1.0 - SETTLING_WINDOW) * t_end,
             theta_low: f64::INFINITY,
             theta_high: f64::NEG_INFINITY,
+            stop: None,
         }
+    }
+
+    /// The tracker stopping its run once `stop` is set.
+    pub fn stopped_by(mut self, stop: Arc<AtomicBool>) -> Self {
+        self.stop = Some(stop);
+        self
     }
 
     /// How much `theta` varied over the window (`None` before it).
@@ -103,6 +114,12 @@ impl Observer for Tracker {
             self.theta_low = self.theta_low.min(theta);
             self.theta_high = self.theta_high.max(theta);
         }
+    }
+
+    fn interrupted(&mut self) -> bool {
+        self.stop
+            .as_ref()
+            .is_some_and(|s| s.load(Ordering::Relaxed))
     }
 }
 

@@ -3,6 +3,7 @@
 //! diagram drawn; and what `tt sweep merge` ([`crate::sweep::merge`]) shares
 //! with it: the files, the plot, the summary's counts.
 
+use std::cell::Cell;
 use std::io::{self, Write};
 use std::path::Path;
 use std::time::Instant;
@@ -11,13 +12,15 @@ use crate::Error;
 use crate::atomic_file::AtomicFile;
 use crate::figures::plot::backend::{ImageFormat, image_format, render};
 use crate::figures::plot::phase_map::PhaseMap;
-use crate::requests::SweepRequest;
+use crate::paths::{check_outputs, same_file};
+use crate::requests::{BodyRef, SweepRequest};
 use crate::simulate::progress::Progress;
+use crate::simulate::signals::Signal;
 use crate::sweep::body::SweepBody;
 use crate::sweep::classify::{Class, slot};
 use crate::sweep::keys::Key;
 use crate::sweep::plan::{self, Plan};
-use crate::sweep::{csv, point, runner, shard};
+use crate::sweep::{csv, point, resume, runner, shard};
 
 /// A file opened for writing, or an I/O error naming its flag.
 pub(crate) fn create(flag: &str, path: &Path) -> Result<AtomicFile, Error> {
@@ -83,8 +86,54 @@ pub(crate) fn class_counts(counts: &[usize; 5]) -> String {
         .join(", ")
 }
 
+/// The CSV path of `flag`, checked before anything runs: a sweep writes
+/// CSV only (its phase diagram goes to `--plot`).
+pub(crate) fn csv_output(flag: &str, path: &Path) -> Result<(), Error> {
+    let extension = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    if extension.as_deref() == Some("csv") {
+        return Ok(());
+    }
+    Err(Error::Usage(format!(
+        "{flag} {}: a sweep writes its rows as CSV: give a path ending in .csv (the phase \
+         diagram goes to --plot, .svg or .png)",
+        path.display()
+    )))
+}
+
+/// What a sweep did: its summary (stdout), and, if a signal stopped it or
+/// arrived while it wrote its files, the signal and what became of the
+/// sweep (stderr).
+#[derive(Debug, Clone)]
+pub struct Swept {
+    /// The summary.
+    pub summary: String,
+    /// The signal, and the sentence saying what was written and how to go on.
+    pub stopped: Option<(Signal, String)>,
+}
+
+impl Swept {
+    /// The exit status: 0, or 130 / 143 after SIGINT / SIGTERM.
+    pub fn exit_code(&self) -> u8 {
+        self.stopped.as_ref().map_or(0, |(s, _)| s.exit_code())
+    }
+}
+
 /// `tt sweep`: runs this part of the sweep, writes its CSV (and plot); the summary.
 pub fn sweep_command(args: &SweepRequest) -> Result<String, Error> {
+    sweep_interruptible(args, &|| None).map(|swept| swept.summary)
+}
+
+/// [`sweep_command`], stopped once `interrupted()` gives a signal: the rows
+/// of the runs finished by then are written (a part that `--resume`
+/// completes), no phase diagram.
+pub fn sweep_interruptible(
+    args: &SweepRequest,
+    interrupted: &dyn Fn() -> Option<Signal>,
+) -> Result<Swept, Error> {
+    csv_output("--output", &args.output)?;
     let body = SweepBody::load(args)?;
     let plan = Plan::new(args, body).map_err(Error::Usage)?;
     runner::check(&plan).map_err(Error::Usage)?;
@@ -93,10 +142,22 @@ pub fn sweep_command(args: &SweepRequest) -> Result<String, Error> {
         .as_deref()
         .map(|path| plot_format(&plan, path))
         .transpose()?;
-    let threads = args.threads.map_or_else(
-        || std::thread::available_parallelism().map_or(1, |n| n.get()),
-        usize::from,
+    let mut outputs: Vec<(&str, &Path)> = vec![("--output", &args.output)];
+    outputs.extend(args.plot.iter().map(|p| ("--plot", p.as_path())));
+    let mut inputs: Vec<(&str, &Path)> = Vec::new();
+    if let BodyRef::File(path) = &args.body {
+        inputs.push(("--body-file", path));
+    }
+    // --resume may be the output: it is read before the new file replaces it
+    inputs.extend(
+        args.resume
+            .iter()
+            .filter(|p| !same_file(p, &args.output))
+            .map(|p| ("--resume", p.as_path())),
     );
+    check_outputs(&outputs, &inputs)?;
+    let total = plan.shard.len(plan.runs);
+    let (threads, threads_note) = runner::thread_count(args.threads, total);
     let mut file = create("--output", &args.output)?;
     let plot_file = match (&args.plot, plot) {
         (Some(path), Some(format)) => Some((format, create("--plot", path)?)),
@@ -115,45 +176,109 @@ pub fn sweep_command(args: &SweepRequest) -> Result<String, Error> {
     };
     let mut counts = [0usize; 5];
     let start = Instant::now();
-    let total = plan.shard.len(plan.runs);
-    {
+    let signal: Cell<Option<Signal>> = Cell::new(None);
+    let (finished, resumed) = {
         let out = file.writer();
         csv::write_text(out, &csv::definition_line(&plan, plan.shard)).map_err(failed)?;
         csv::write_text(out, &csv::header_line(&plan)).map_err(failed)?;
-        let mut progress = Progress::new(total);
-        runner::run_all(&plan, threads, |index, record| {
+        let resumed = match &args.resume {
+            Some(path) => resume::copy(&plan, path, &mut |index, line, class| {
+                counts[slot(class)] += 1;
+                if let Some(c) = classes.get_mut(index) {
+                    *c = Some(class);
+                }
+                csv::write_text(out, line).map_err(failed)
+            })?,
+            None => 0,
+        };
+        let mut progress = Progress::new(total - resumed);
+        let poll = || {
+            if signal.get().is_none() {
+                signal.set(interrupted());
+            }
+            signal.get().is_some()
+        };
+        let finished = runner::run_from(&plan, threads, resumed, &poll, |index, record| {
             counts[slot(record.class)] += 1;
             if let Some(c) = classes.get_mut(index) {
                 *c = Some(record.class);
             }
             progress.update();
+            // each row out at once: a sweep's runs take milliseconds, and a
+            // look at the file (or a signal) finds every row finished
             csv::write_text(out, &csv::row(index, &plan.values(index), &record))
+                .and_then(|()| out.flush())
         })
         .map_err(failed)?;
         progress.finish();
         out.flush().map_err(failed)?;
-    }
+        (finished, resumed)
+    };
+    let done = match finished {
+        runner::Finished::All => total,
+        runner::Finished::Stopped(k) => k,
+    };
     file.commit().map_err(failed)?;
     let seconds = start.elapsed().as_secs_f64();
-    if let Some((format, file)) = plot_file {
+    let complete = finished == runner::Finished::All;
+    if complete && let Some((format, file)) = plot_file {
         write_plot(&plan, &classes, format, file)?;
     }
+    let ran = done - resumed;
     let mut summary = format!(
         "tt sweep: {} of {} runs ({}) on {threads} threads in {seconds:.3} s ({:.1} runs/s): {}\n",
-        total,
+        done,
         plan.runs,
         if plan.shard == shard::Shard::WHOLE {
             "the whole sweep".to_string()
         } else {
             format!("part {}", plan.shard)
         },
-        total as f64 / seconds.max(1e-9),
+        ran as f64 / seconds.max(1e-9),
         class_counts(&counts)
     );
+    if let Some(note) = threads_note {
+        summary.push_str(&note);
+        summary.push('\n');
+    }
+    if resumed > 0 {
+        summary.push_str(&format!(
+            "{resumed} runs taken from --resume {}, {ran} run now\n",
+            args.resume.as_deref().unwrap_or(Path::new("")).display()
+        ));
+    }
     summary.push_str(&gamma_note(&plan).unwrap_or_default());
     summary.push_str(&format!("wrote {}\n", args.output.display()));
-    if let Some(path) = &args.plot {
+    if complete && let Some(path) = &args.plot {
         summary.push_str(&format!("wrote {}\n", path.display()));
     }
-    Ok(summary)
+    let signal = signal.get().or_else(interrupted);
+    let stopped = signal.map(|signal| {
+        let message = if complete {
+            format!(
+                "{} arrived after the last run, while the files were written: they are complete",
+                signal.name()
+            )
+        } else {
+            format!(
+                "interrupted by {}: {done} of the {total} runs of this part are finished and \
+                 written to {out}{plot} (a part that --resume completes: tt sweep merge refuses \
+                 it until then); to run the other {rest}: tt sweep {definition} --resume {out} \
+                 --output {out}",
+                signal.name(),
+                out = args.output.display(),
+                plot = if args.plot.is_some() {
+                    ", no phase diagram"
+                } else {
+                    ""
+                },
+                rest = total - done,
+                definition = csv::definition_line(&plan, plan.shard)
+                    .trim_end()
+                    .trim_start_matches(csv::MARK),
+            )
+        };
+        (signal, message)
+    });
+    Ok(Swept { summary, stopped })
 }

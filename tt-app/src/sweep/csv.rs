@@ -7,7 +7,7 @@
 use std::io::{self, Write};
 
 use crate::output::number::shortest;
-use crate::sweep::classify::Record;
+use crate::sweep::classify::{Class, Record};
 use crate::sweep::plan::Plan;
 use crate::sweep::shard::Shard;
 
@@ -82,11 +82,100 @@ pub fn write_text(out: &mut impl Write, text: &str) -> io::Result<()> {
     out.write_all(text.as_bytes())
 }
 
-/// The index and the class name of a row (the first field, and the field
-/// after the `keys` swept values); `None` for a row that does not have them.
-pub fn index_and_class(line: &str, keys: usize) -> Option<(usize, &str)> {
-    let mut fields = line.splitn(keys + 3, ',');
-    let index = fields.next()?.parse().ok()?;
-    let class = fields.nth(keys)?;
-    Some((index, class))
+/// The fields of a row: split at the commas outside quotes, a quoted
+/// field unquoted; `None` for a quote left open.
+fn fields(line: &str) -> Option<Vec<String>> {
+    let mut fields = Vec::new();
+    let mut field = String::new();
+    let mut chars = line.chars().peekable();
+    let mut quoted = false;
+    while let Some(c) = chars.next() {
+        match (quoted, c) {
+            (false, ',') => fields.push(std::mem::take(&mut field)),
+            (false, '"') if field.is_empty() => quoted = true,
+            (true, '"') if chars.peek() == Some(&'"') => {
+                chars.next();
+                field.push('"');
+            }
+            (true, '"') => quoted = false,
+            (_, c) => field.push(c),
+        }
+    }
+    (!quoted).then(|| {
+        fields.push(field);
+        fields
+    })
+}
+
+/// Checks a row of a sweep's CSV as the sweep of `plan` writes run `index`:
+/// as many fields as the header, the index, the swept values of that run
+/// (bit for bit), a known class, numbers (or empty) where the results are
+/// numbers, a stop's kind. Gives the class, or what is wrong.
+///
+/// ```
+/// use tt_app::sweep::csv::check_row;
+/// use tt_app::sweep::{body::SweepBody, plan::Plan};
+/// use tt_app::requests::SweepRequest;
+/// use tt_app::sweep::grid::parse_list;
+/// let args = SweepRequest { lists: vec![parse_list("alpha=0.3,0.4").unwrap()], ..Default::default() };
+/// let plan = Plan::new(&args, SweepBody::load(&args).unwrap()).unwrap();
+/// let row = "1,0.4,inverted,5.2,,3.1,12,0.001,3.96e-11,1e-9,completed,";
+/// assert!(check_row(row, &plan, 1).is_ok());
+/// // another run's values, a number cut short, a field too many
+/// assert!(check_row(&row.replace(",0.4,", ",0.5,"), &plan, 1).unwrap_err().contains("alpha"));
+/// assert!(check_row(&row.replace("3.96e-11", "3.96e"), &plan, 1).unwrap_err().contains("jellett_drift"));
+/// assert!(check_row(&format!("{row},x"), &plan, 1).unwrap_err().contains("13 fields"));
+/// ```
+pub fn check_row(line: &str, plan: &Plan, index: usize) -> Result<Class, String> {
+    let keys = plan.keys.len();
+    let expected = 1 + keys + RESULT_COLUMNS.len();
+    let fields = fields(line).ok_or("a quoted field is not closed")?;
+    if fields.len() != expected {
+        return Err(format!(
+            "{} fields where the header has {expected}",
+            fields.len()
+        ));
+    }
+    if fields[0] != index.to_string() {
+        return Err(format!(
+            "the index is {:?} where the row of run {index} is expected",
+            fields[0]
+        ));
+    }
+    let values = plan.values(index);
+    for ((key, value), field) in plan.keys.iter().zip(&values).zip(&fields[1..]) {
+        let same = field
+            .parse::<f64>()
+            .is_ok_and(|read| read.to_bits() == value.to_bits());
+        if !same {
+            return Err(format!(
+                "{} is {field:?} where run {index} of the sweep has {}",
+                key.name(),
+                shortest(*value).unwrap_or_default()
+            ));
+        }
+    }
+    let class = Class::from_name(&fields[1 + keys])
+        .ok_or_else(|| format!("the class {:?} is not one of a sweep's", fields[1 + keys]))?;
+    for (name, field) in RESULT_COLUMNS[1..8].iter().zip(&fields[2 + keys..]) {
+        let number = field.is_empty() || field.parse::<f64>().is_ok_and(f64::is_finite);
+        // a number cut short still parses: its form must be the shortest one
+        // the sweep writes
+        let whole = field.is_empty()
+            || field
+                .parse::<f64>()
+                .ok()
+                .and_then(shortest)
+                .is_some_and(|s| s == *field);
+        if !number || !whole {
+            return Err(format!(
+                "{name} is {field:?}, not a number as the sweep writes it"
+            ));
+        }
+    }
+    let stop = &fields[9 + keys];
+    if stop.is_empty() || !stop.bytes().all(|b| b.is_ascii_lowercase() || b == b'_') {
+        return Err(format!("stop is {stop:?}, not a stop's kind"));
+    }
+    Ok(class)
 }

@@ -47,6 +47,35 @@ impl fmt::Debug for SweepFile {
     }
 }
 
+/// The most bytes of a body file that a sweep reads (and hashes): a body
+/// file is a few kilobytes.
+pub const MAX_BODY_FILE_BYTES: u64 = 1 << 20;
+
+/// The bytes of the regular file at `path`, at most [`MAX_BODY_FILE_BYTES`]
+/// of them: a device, a FIFO or a folder is refused before it is read, a
+/// longer file once the limit is passed (never read whole).
+fn read_bounded(path: &Path) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let cannot = |e: std::io::Error| format!("cannot read the body file: {e}");
+    let meta = std::fs::metadata(path).map_err(cannot)?;
+    if !meta.is_file() {
+        return Err(
+            "cannot read the body file: it is not a regular file (a device, a pipe or a folder)"
+                .into(),
+        );
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_BODY_FILE_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_BODY_FILE_BYTES {
+        return Err(format!(
+            "the body file is longer than {MAX_BODY_FILE_BYTES} bytes, the most a body file may have"
+        ));
+    }
+    Ok(bytes)
+}
+
 /// A name made to live as long as the process (a run names its parameters
 /// and state by `&'static str`, as the built-in bodies do); once per sweep.
 fn leak(s: &str) -> &'static str {
@@ -73,8 +102,7 @@ impl SweepFile {
             .to_string();
         let refuse =
             |message: String| Error::BodyFile(Diagnostic::whole(&shown, message).to_string());
-        let bytes =
-            std::fs::read(path).map_err(|e| refuse(format!("cannot read the body file: {e}")))?;
+        let bytes = read_bounded(path).map_err(refuse)?;
         let hash = fnv1a(&bytes);
         if let Some(expected) = expected.filter(|e| *e != hash) {
             return Err(Error::Usage(format!(

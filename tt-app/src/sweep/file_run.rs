@@ -13,6 +13,9 @@
 //! programs and machine code kept: microseconds, and bit for bit the body
 //! `InterpretedBody::new` would build).
 
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
 use tt_model::interpreted::InterpretedBody;
 use tt_model::simulate::Options;
 use tt_symbolic::DerivedBody;
@@ -59,6 +62,7 @@ pub fn run_file(
     options: &Options,
     euler: bool,
     built: &mut Built,
+    stop: &Arc<AtomicBool>,
 ) -> Ran {
     let body = built.body(&file.body, &point.parameter_values())?;
     let initial = point.initial_values();
@@ -67,8 +71,8 @@ pub fn run_file(
             let y0 = body
                 .euler_to_vector(&initial)
                 .ok_or("internal: no vector state")?;
-            integrate(&vector, &y0, options)
+            integrate(&vector, &y0, options, stop)
         }
-        _ => integrate(&body.euler(), &initial, options),
+        _ => integrate(&body.euler(), &initial, options, stop),
     }
 }

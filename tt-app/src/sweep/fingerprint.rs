@@ -1,7 +1,10 @@
 //! The fingerprint of a body file's content in a sweep's definition
 //! (`--body-file-hash`): the 64-bit FNV-1a hash of its bytes, written as 16
 //! hexadecimal digits, so that the parts of a sweep run against different
-//! versions of a file are told apart.
+//! versions of a file are told apart. It detects edits, not attacks: FNV-1a
+//! is no cryptographic hash, and a file made on purpose to have another's
+//! hash would pass. The file hashed is read with a size limit
+//! ([`crate::sweep::file::MAX_BODY_FILE_BYTES`]).
 
 /// The 64-bit FNV-1a hash of `bytes`.
 ///

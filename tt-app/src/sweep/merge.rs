@@ -5,18 +5,19 @@
 //! parts (run `k` is in part `k mod N + 1`), so the merge streams: its memory
 //! does not grow with the number of runs (except one byte a run for --plot).
 
-use std::fs::File;
-use std::io::{self, BufRead, BufReader, Write};
+use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 use crate::Error;
-use crate::requests::{MergeRequest, SweepRequest};
+use crate::paths::check_outputs;
+use crate::requests::{BodyRef, MergeRequest, SweepRequest};
 use crate::sweep::body::SweepBody;
 use crate::sweep::classify::Class;
 use crate::sweep::classify::slot;
-use crate::sweep::command::{class_counts, create, plot_format, write_plot};
-use crate::sweep::csv::{self, MARK, index_and_class};
+use crate::sweep::command::{class_counts, create, csv_output, plot_format, write_plot};
+use crate::sweep::csv::{self, MARK, check_row};
 use crate::sweep::plan::{Plan, definition};
+use crate::sweep::rows::Lines;
 use crate::sweep::shard::Shard;
 
 /// Reads a sweep's definition line (the words after `# tt sweep `) back
@@ -28,12 +29,7 @@ pub type DefinitionParser<'a> = &'a dyn Fn(&str) -> Result<SweepRequest, String>
 struct Part {
     path: PathBuf,
     shard: Shard,
-    lines: io::Lines<BufReader<File>>,
-}
-
-/// An I/O error reading `path`.
-fn read_error(path: &Path) -> impl Fn(io::Error) -> Error + '_ {
-    move |e| Error::Io(format!("{}: cannot be read: {e}", path.display()))
+    lines: Lines,
 }
 
 /// A part that is not a sweep's, and why.
@@ -47,14 +43,9 @@ fn open_part(
     path: &Path,
     parse: DefinitionParser<'_>,
 ) -> Result<(SweepRequest, String, Part), Error> {
-    let file = File::open(path).map_err(read_error(path))?;
-    let mut lines = BufReader::new(file).lines();
+    let mut lines = Lines::open(path)?;
     let not_a_part = |why: &str| not_a_part(path, why);
-    let first = lines
-        .next()
-        .transpose()
-        .map_err(read_error(path))?
-        .ok_or_else(|| not_a_part("empty"))?;
+    let first = lines.next_line()?.ok_or_else(|| not_a_part("empty"))?;
     let definition = first
         .strip_prefix(MARK)
         .ok_or_else(|| not_a_part("its first line is not `# tt sweep ...`"))?;
@@ -63,11 +54,7 @@ fn open_part(
     let shard = parsed.shard.unwrap_or(Shard::WHOLE);
     let mut whole = parsed;
     whole.shard = None;
-    let header = lines
-        .next()
-        .transpose()
-        .map_err(read_error(path))?
-        .ok_or_else(|| not_a_part("no header"))?;
+    let header = lines.next_line()?.ok_or_else(|| not_a_part("no header"))?;
     Ok((
         whole,
         header,
@@ -96,6 +83,16 @@ fn plan_of(path: &Path, args: &SweepRequest) -> Result<Plan, Error> {
 /// `tt sweep merge`: checks and joins the parts, their definition lines read
 /// by `parse`; the summary.
 pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result<String, Error> {
+    if let Some(path) = &args.output {
+        csv_output("--output", path)?;
+    }
+    let outputs: Vec<(&str, &Path)> = [("--output", &args.output), ("--plot", &args.plot)]
+        .into_iter()
+        .filter_map(|(flag, path)| Some((flag, path.as_deref()?)))
+        .collect();
+    let parts_given: Vec<(&str, &Path)> =
+        args.parts.iter().map(|p| ("part", p.as_path())).collect();
+    check_outputs(&outputs, &parts_given)?;
     let mut plan: Option<(Plan, String)> = None;
     let mut parts: Vec<Option<Part>> = Vec::new();
     let mut count = None;
@@ -143,6 +140,9 @@ pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result
     let Some((plan, header)) = plan else {
         return Err(Error::Usage("no parts given".into()));
     };
+    if let BodyRef::File(body) = &plan.args.body {
+        check_outputs(&outputs, &[("body file of the sweep", body.as_path())])?;
+    }
     let n = parts.len();
     let missing: Vec<String> = (0..n)
         .filter(|i| parts[*i].is_none())
@@ -189,36 +189,25 @@ pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result
         }
         for index in 0..plan.runs {
             let part = &mut parts[index % n];
+            let row_line = part.lines.number + 1;
             let short = || {
                 Error::Usage(format!(
-                    "{} (part {}) is incomplete: it has no row for run {index}",
+                    "{}:{} (part {}) is incomplete: it has no row for run {index} (a sweep \
+                     stopped before its end: `tt sweep ... --resume {}` runs the rest)",
                     part.path.display(),
-                    part.shard
+                    row_line,
+                    part.shard,
+                    part.path.display()
                 ))
             };
-            let line = part
-                .lines
-                .next()
-                .transpose()
-                .map_err(read_error(&part.path))?
-                .ok_or_else(short)?;
-            let (found, class) = index_and_class(&line, plan.keys.len()).ok_or_else(|| {
+            let next = part.lines.next_line()?;
+            let line = next.ok_or_else(short)?;
+            let class = check_row(&line, &plan, index).map_err(|why| {
                 Error::Usage(format!(
-                    "{}: a row that is not a sweep's: {line:?}",
-                    part.path.display()
-                ))
-            })?;
-            if found != index {
-                return Err(Error::Usage(format!(
-                    "{} (part {}): expected the row of run {index}, found run {found}",
+                    "{}:{} (part {}): the row of run {index}: {why}",
                     part.path.display(),
+                    part.lines.number,
                     part.shard
-                )));
-            }
-            let class = Class::from_name(class).ok_or_else(|| {
-                Error::Usage(format!(
-                    "{}: run {index} has an unknown class {class:?}",
-                    part.path.display()
                 ))
             })?;
             counts[slot(class)] += 1;
@@ -230,11 +219,11 @@ pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result
             }
         }
         for part in &mut parts {
-            if let Some(extra) = part.lines.next() {
-                let line = extra.map_err(read_error(&part.path))?;
+            if let Some(line) = part.lines.next_line()? {
                 return Err(Error::Usage(format!(
-                    "{} (part {}) has rows beyond its runs: {line:?}",
+                    "{}:{} (part {}) has rows beyond its runs: {line:?}",
                     part.path.display(),
+                    part.lines.number,
                     part.shard
                 )));
             }

@@ -21,8 +21,10 @@ pub mod lhs;
 pub mod merge;
 pub mod plan;
 pub mod point;
+pub mod resume;
+pub mod rows;
 pub mod runner;
 pub mod shard;
 pub mod table;
 
-pub use command::sweep_command;
+pub use command::{Swept, sweep_command, sweep_interruptible};

@@ -9,7 +9,7 @@ use crate::sweep::body::SweepBody;
 use crate::sweep::fingerprint::hex;
 use crate::sweep::grid::AxisSpec;
 use crate::sweep::keys::{Key, resolve};
-use crate::sweep::lhs::latin_hypercube;
+use crate::sweep::lhs::LatinHypercube;
 use crate::sweep::shard::Shard;
 
 /// The most runs a sweep may have.
@@ -20,8 +20,8 @@ pub const MAX_RUNS: usize = 100_000_000;
 pub enum Design {
     /// Every combination of the axes, the last varying fastest.
     Product(Vec<AxisSpec>),
-    /// Latin hypercube samples, one row of values per run.
-    Lhs(Vec<Vec<f64>>),
+    /// Latin hypercube samples, each run's values made when asked.
+    Lhs(LatinHypercube),
 }
 
 /// A checked sweep.
@@ -61,7 +61,11 @@ impl Plan {
                 .ok_or_else(|| format!("--lhs {n}: at most {MAX_RUNS} samples"))?;
             let keys: Vec<String> = args.ranges.iter().map(|r| r.key.clone()).collect();
             let ranges: Vec<(f64, f64)> = args.ranges.iter().map(|r| (r.low, r.high)).collect();
-            (keys, Design::Lhs(latin_hypercube(&ranges, n, args.seed)), n)
+            (
+                keys,
+                Design::Lhs(LatinHypercube::new(&ranges, n, args.seed)?),
+                n,
+            )
         } else {
             let axes: Vec<AxisSpec> = args.grids.iter().chain(&args.lists).cloned().collect();
             if axes.is_empty() {
@@ -130,7 +134,7 @@ impl Plan {
     /// The values of run `index` (0-based), one per key.
     pub fn values(&self, index: usize) -> Vec<f64> {
         match &self.design {
-            Design::Lhs(points) => points[index].clone(),
+            Design::Lhs(design) => design.point(index),
             Design::Product(axes) => {
                 let mut rest = index;
                 let mut values = vec![0.0; axes.len()];

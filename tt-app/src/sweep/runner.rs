@@ -9,8 +9,9 @@
 
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc;
-use std::sync::{Condvar, Mutex};
+use std::sync::mpsc::{self, RecvTimeoutError};
+use std::sync::{Arc, Condvar, Mutex};
+use std::time::Duration;
 
 use tt_model::simulate::{EulerEquations, Options, VectorEquations};
 use tt_model::{ContactBody, VectorForm};
@@ -26,6 +27,51 @@ use crate::sweep::point::{Point, point};
 
 /// The most records waiting for an earlier run to finish.
 pub const WINDOW: usize = 4096;
+
+/// The most threads a sweep runs on, whatever `--threads` asks.
+pub const MAX_THREADS: usize = 256;
+
+/// How often the writer asks whether the sweep was interrupted while no
+/// record arrives.
+const POLL: Duration = Duration::from_millis(50);
+
+/// The threads of a sweep of `runs` runs: `asked` (every core if `None`),
+/// at most one a run and at most [`MAX_THREADS`]; and, where `asked` was
+/// lowered, the sentence that says so.
+///
+/// ```
+/// use tt_app::sweep::runner::thread_count;
+/// assert_eq!(thread_count(Some(4), 100).0, 4);
+/// let (threads, note) = thread_count(Some(10000), 2);
+/// assert_eq!(threads, 2);
+/// assert_eq!(note.as_deref(), Some("--threads 10000 lowered to 2, one thread a run"));
+/// assert_eq!(thread_count(Some(10000), 100_000).0, 256);
+/// ```
+pub fn thread_count(asked: Option<u16>, runs: usize) -> (usize, Option<String>) {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let wanted = asked.map_or(cores, usize::from);
+    let threads = wanted.min(runs.max(1)).min(MAX_THREADS);
+    let note = match asked {
+        Some(a) if usize::from(a) > threads && threads == runs.max(1) => Some(format!(
+            "--threads {a} lowered to {threads}, one thread a run"
+        )),
+        Some(a) if usize::from(a) > threads => Some(format!(
+            "--threads {a} lowered to {threads}, the most a sweep runs on"
+        )),
+        _ => None,
+    };
+    (threads, note)
+}
+
+/// How [`run_from`] ended when no write failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Finished {
+    /// Every run was written.
+    All,
+    /// Interrupted: the runs written are those before this index of the part
+    /// (`k`, counting the skipped ones), the rest were not.
+    Stopped(usize),
+}
 
 /// The integration options of a sweep's runs.
 pub fn options(plan: &Plan) -> Options {
@@ -58,20 +104,30 @@ pub fn check(plan: &Plan) -> Result<(), String> {
 /// Runs and classifies run `index` of `plan`; never fails: a run that cannot
 /// start is an invalid record. `built` is the calling thread's interpreted
 /// body of a body file (unused for a built-in body).
-pub fn run_one(plan: &Plan, index: usize, options: &Options, built: &mut Built) -> Record {
+///
+/// A run still going when `stop` is set stops at its next step (its record
+/// is not a result: [`run_from`] does not hand it on).
+pub fn run_one(
+    plan: &Plan,
+    index: usize,
+    options: &Options,
+    built: &mut Built,
+    stop: &Arc<AtomicBool>,
+) -> Record {
     let point = match point(plan, index) {
         Ok(point) => point,
         Err(reason) => return Record::not_started(reason),
     };
     let euler = plan.args.integration.form == Some(FormName::Euler);
     let ran = match plan.body() {
-        SweepBody::File(file) => run_file(file, &point, options, euler, built),
+        SweepBody::File(file) => run_file(file, &point, options, euler, built, stop),
         SweepBody::Builtin(body) => registry::visit(
             *body,
             RunBuiltin {
                 point: &point,
                 options,
                 euler,
+                stop,
             },
         ),
     };
@@ -88,34 +144,45 @@ struct RunBuiltin<'a> {
     options: &'a Options,
     /// `--form euler`.
     euler: bool,
+    stop: &'a Arc<AtomicBool>,
 }
 
 impl BodyVisitor for RunBuiltin<'_> {
     type Output = Ran;
 
     fn visit<B: ContactBody>(self, _: &'static BodyEntry) -> Ran {
-        run_euler::<B>(self.point, self.options)
+        run_euler::<B>(self.point, self.options, self.stop)
     }
 
     fn visit_vector<B: VectorForm>(self, _: &'static BodyEntry) -> Ran {
-        run_body::<B>(self.point, self.options, self.euler)
+        run_body::<B>(self.point, self.options, self.euler, self.stop)
     }
 }
 
 /// A body with a vector form: that form, or the Euler form if asked.
-fn run_body<B: VectorForm>(point: &Point, options: &Options, euler: bool) -> Ran {
+fn run_body<B: VectorForm>(
+    point: &Point,
+    options: &Options,
+    euler: bool,
+    stop: &Arc<AtomicBool>,
+) -> Ran {
     if euler {
-        return run_euler::<B>(point, options);
+        return run_euler::<B>(point, options, stop);
     }
     let body = build::<B>(point)?;
     let y0 = body.euler_to_vector(&point.initial_values());
-    integrate(&VectorEquations::new(body), &y0, options)
+    integrate(&VectorEquations::new(body), &y0, options, stop)
 }
 
 /// The Euler form.
-fn run_euler<B: ContactBody>(point: &Point, options: &Options) -> Ran {
+fn run_euler<B: ContactBody>(point: &Point, options: &Options, stop: &Arc<AtomicBool>) -> Ran {
     let body = build::<B>(point)?;
-    integrate(&EulerEquations::new(body), &point.initial_values(), options)
+    integrate(
+        &EulerEquations::new(body),
+        &point.initial_values(),
+        options,
+        stop,
+    )
 }
 
 /// The body of `point`'s parameters.
@@ -129,26 +196,49 @@ fn build<B: ContactBody>(point: &Point) -> Result<B, String> {
 pub fn run_all<E: Send>(
     plan: &Plan,
     threads: usize,
-    mut write: impl FnMut(usize, Record) -> Result<(), E>,
+    write: impl FnMut(usize, Record) -> Result<(), E>,
 ) -> Result<(), E> {
+    run_from(plan, threads, 0, &|| false, write).map(drop)
+}
+
+/// Runs this part of `plan` from its `skip`-th run on (the earlier ones were
+/// made before: `--resume`) on `threads` threads, giving `write` every record
+/// in index order (with its index); stops early if `write` fails, returning
+/// its error, or once `interrupted()` (asked between records, and at least
+/// every 50 ms): the runs going then stop at their next step, and no record
+/// after the last one written is handed on.
+pub fn run_from<E: Send>(
+    plan: &Plan,
+    threads: usize,
+    skip: usize,
+    interrupted: &dyn Fn() -> bool,
+    mut write: impl FnMut(usize, Record) -> Result<(), E>,
+) -> Result<Finished, E> {
     let options = options(plan);
     let shard = plan.shard;
     let total = shard.len(plan.runs);
+    let stop = Arc::new(AtomicBool::new(false));
     let pool = match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
         Ok(pool) => pool,
         // no threads to be had: run here, one at a time
         Err(_) => {
             let mut built = Built::default();
-            for k in 0..total {
+            for k in skip..total {
+                if interrupted() {
+                    return Ok(Finished::Stopped(k));
+                }
                 let index = shard.index(k);
-                write(index, run_one(plan, index, &options, &mut built))?;
+                let record = run_one(plan, index, &options, &mut built, &stop);
+                if interrupted() {
+                    return Ok(Finished::Stopped(k));
+                }
+                write(index, record)?;
             }
-            return Ok(());
+            return Ok(Finished::All);
         }
     };
-    let next = AtomicUsize::new(0);
-    let stop = AtomicBool::new(false);
-    let written = Mutex::new(0usize);
+    let next = AtomicUsize::new(skip);
+    let written = Mutex::new(skip);
     let advanced = Condvar::new();
     let (sender, receiver) = mpsc::channel::<(usize, Record)>();
     std::thread::scope(|scope| {
@@ -172,7 +262,7 @@ pub fn run_all<E: Send>(
                     }
                     let index = shard.index(k);
                     if sender
-                        .send((k, run_one(plan, index, options, &mut built)))
+                        .send((k, run_one(plan, index, options, &mut built, stop)))
                         .is_err()
                     {
                         break;
@@ -182,23 +272,35 @@ pub fn run_all<E: Send>(
         };
         let workers = scope.spawn(work);
         let mut waiting = BTreeMap::new();
-        let mut expected = 0usize;
-        let mut result = Ok(());
-        for (k, record) in receiver.iter() {
-            if result.is_err() {
-                continue;
-            }
-            waiting.insert(k, record);
-            while let Some(record) = waiting.remove(&expected) {
-                if let Err(e) = write(shard.index(expected), record) {
-                    result = Err(e);
-                    stop.store(true, Ordering::Relaxed);
-                    break;
-                }
-                expected += 1;
-            }
-            *written.lock().unwrap_or_else(|e| e.into_inner()) = expected;
+        let mut expected = skip;
+        let mut result = Ok(Finished::All);
+        let halt = |result: &mut Result<Finished, E>, outcome: Result<Finished, E>| {
+            *result = outcome;
+            stop.store(true, Ordering::SeqCst);
             advanced.notify_all();
+        };
+        loop {
+            let received = receiver.recv_timeout(POLL);
+            let disconnected = matches!(received, Err(RecvTimeoutError::Disconnected));
+            if matches!(result, Ok(Finished::All)) {
+                if interrupted() {
+                    halt(&mut result, Ok(Finished::Stopped(expected)));
+                } else if let Ok((k, record)) = received {
+                    waiting.insert(k, record);
+                    while let Some(record) = waiting.remove(&expected) {
+                        if let Err(e) = write(shard.index(expected), record) {
+                            halt(&mut result, Err(e));
+                            break;
+                        }
+                        expected += 1;
+                    }
+                    *written.lock().unwrap_or_else(|e| e.into_inner()) = expected;
+                    advanced.notify_all();
+                }
+            }
+            if disconnected {
+                break;
+            }
         }
         let _ = workers.join();
         result

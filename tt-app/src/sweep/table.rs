@@ -21,7 +21,8 @@ pub struct SweepTable {
 }
 
 /// Runs the sweep of `args` (its `--output` and `--plot` are not written)
-/// on `args.threads` threads (every core by default), calling `interrupted`
+/// on `args.threads` threads (every core by default; at most one a run and
+/// [`runner::MAX_THREADS`]), calling `interrupted`
 /// after each run in index order: a `Some(E)` from it stops the sweep and is
 /// returned as `Err(Ok(E))`.
 pub fn sweep_table<E: Send>(
@@ -31,10 +32,7 @@ pub fn sweep_table<E: Send>(
     let body = SweepBody::load(args).map_err(Err)?;
     let plan = Plan::new(args, body).map_err(|e| Err(Error::Usage(e)))?;
     runner::check(&plan).map_err(|e| Err(Error::Usage(e)))?;
-    let threads = args.threads.map_or_else(
-        || std::thread::available_parallelism().map_or(1, |n| n.get()),
-        usize::from,
-    );
+    let (threads, _) = runner::thread_count(args.threads, plan.shard.len(plan.runs));
     let mut rows = Vec::with_capacity(plan.shard.len(plan.runs));
     runner::run_all(&plan, threads, |index, record| {
         rows.push((index, plan.values(index), record));
