@@ -21,9 +21,9 @@ pub struct SweepCommand {
     /// Merge the parts of a sharded sweep.
     #[command(subcommand)]
     pub action: Option<SweepAction>,
-    /// The sweep to run.
+    /// The sweep to run (boxed: the command line's other commands are smaller).
     #[command(flatten)]
-    pub run: SweepArgs,
+    pub run: Box<SweepArgs>,
 }
 
 /// The subcommands of `tt sweep`.

@@ -119,8 +119,8 @@ fn fields(line: &str) -> Option<Vec<String>> {
 /// use tt_app::sweep::grid::parse_list;
 /// let args = SweepRequest { lists: vec![parse_list("alpha=0.3,0.4").unwrap()], ..Default::default() };
 /// let plan = Plan::new(&args, SweepBody::load(&args).unwrap()).unwrap();
-/// let row = "1,0.4,inverted,5.2,,3.1,12,0.001,3.96e-11,1e-9,completed,";
-/// assert!(check_row(row, &plan, 1).is_ok());
+/// let row = "1,0.4,inverted,5.2,,3.1,12,1e-3,3.96e-11,1e-9,completed,";
+/// assert_eq!(check_row(row, &plan, 1), Ok(tt_app::sweep::classify::Class::Inverted));
 /// // another run's values, a number cut short, a field too many
 /// assert!(check_row(&row.replace(",0.4,", ",0.5,"), &plan, 1).unwrap_err().contains("alpha"));
 /// assert!(check_row(&row.replace("3.96e-11", "3.96e"), &plan, 1).unwrap_err().contains("jellett_drift"));

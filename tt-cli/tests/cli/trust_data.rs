@@ -273,7 +273,7 @@ fn sigint_during_a_sweep_writes_the_finished_rows_and_resume_completes_them() {
     assert_eq!(names(&dir), ["s.csv"]);
     let text = fs::read_to_string(&part).unwrap();
     let rows = text.lines().count() - 2;
-    assert!(rows >= 1 && rows < 2000, "{rows} rows");
+    assert!((1..2000).contains(&rows), "{rows} rows");
     assert!(text.ends_with('\n'));
     // merge reads every row as valid and asks for the rest
     let merged = tt(&["sweep", "merge", s(&part)]);
