@@ -1,6 +1,7 @@
 //! SIGINT and SIGTERM during `tt simulate`: the first one asks the run to
 //! stop at its next step (what was computed is written, the summary says
-//! "interrupted at t = ..."); a second one ends the process at once. One
+//! "interrupted at t = ..."); a second SIGINT ends the process at once, a
+//! second SIGTERM does not (`timeout` sends two at once). One
 //! that arrives after the run ended, while the outputs are written, lets the
 //! writing finish (the files are complete) and is reported: the summary
 //! says so and the exit status is the signal's ([`during_write`]).
@@ -48,12 +49,14 @@ impl Signal {
 pub fn install() {
     static INSTALL: Once = Once::new();
     INSTALL.call_once(|| {
-        for (signal, flag, status) in [(SIGINT, &INTERRUPTED, 130), (SIGTERM, &TERMINATED, 143)] {
-            // The shutdown is armed by the flag, so it registers first: a
-            // second signal ends the process without waiting for the run.
-            let _ = signal_hook::flag::register_conditional_shutdown(signal, status, flag)
-                .and_then(|_| signal_hook::flag::register(signal, flag));
-        }
+        // The shutdown is armed by the flag, so it registers first: a second
+        // Ctrl-C ends the process without waiting for the run.
+        let _ = signal_hook::flag::register_conditional_shutdown(SIGINT, 130, &INTERRUPTED)
+            .and_then(|_| signal_hook::flag::register(SIGINT, &INTERRUPTED));
+        // A second SIGTERM does not: `timeout` sends its SIGTERM twice (to
+        // the process and to its group), and a program that terminates
+        // another waits, then sends SIGKILL.
+        let _ = signal_hook::flag::register(SIGTERM, &TERMINATED);
     });
 }
 

@@ -134,14 +134,6 @@ pub fn sweep_interruptible(
     interrupted: &dyn Fn() -> Option<Signal>,
 ) -> Result<Swept, Error> {
     csv_output("--output", &args.output)?;
-    let body = SweepBody::load(args)?;
-    let plan = Plan::new(args, body).map_err(Error::Usage)?;
-    runner::check(&plan).map_err(Error::Usage)?;
-    let plot = args
-        .plot
-        .as_deref()
-        .map(|path| plot_format(&plan, path))
-        .transpose()?;
     let mut outputs: Vec<(&str, &Path)> = vec![("--output", &args.output)];
     outputs.extend(args.plot.iter().map(|p| ("--plot", p.as_path())));
     let mut inputs: Vec<(&str, &Path)> = Vec::new();
@@ -156,6 +148,14 @@ pub fn sweep_interruptible(
             .map(|p| ("--resume", p.as_path())),
     );
     check_outputs(&outputs, &inputs)?;
+    let body = SweepBody::load(args)?;
+    let plan = Plan::new(args, body).map_err(Error::Usage)?;
+    runner::check(&plan).map_err(Error::Usage)?;
+    let plot = args
+        .plot
+        .as_deref()
+        .map(|path| plot_format(&plan, path))
+        .transpose()?;
     let total = plan.shard.len(plan.runs);
     let (threads, threads_note) = runner::thread_count(args.threads, total);
     let mut file = create("--output", &args.output)?;

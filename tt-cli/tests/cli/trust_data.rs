@@ -237,7 +237,7 @@ fn temporary_lines(dir: &Path) -> usize {
 
 /// Starts `tt args`, waits until its CSV being written has a row (however
 /// long that takes: nothing here depends on the machine's speed), sends it
-/// `signal` and gives its exit status and stderr.
+/// `signal` (SIGTERM twice) and gives its exit status and stderr.
 fn interrupt(args: &[&str], dir: &Path, signal: &str) -> (Option<i32>, String) {
     let child = Command::new(env!("CARGO_BIN_EXE_tt"))
         .args(args)
@@ -254,6 +254,10 @@ fn interrupt(args: &[&str], dir: &Path, signal: &str) -> (Option<i32>, String) {
         std::thread::sleep(Duration::from_millis(20));
     }
     kill(signal, child.id());
+    if signal == "TERM" {
+        // twice, as `timeout` sends it (to the process and to its group)
+        kill(signal, child.id());
+    }
     let output = child.wait_with_output().expect("wait for tt");
     (output.status.code(), stderr(&output))
 }
