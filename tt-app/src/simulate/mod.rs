@@ -37,13 +37,15 @@ pub const EXIT_UNTRUSTED: u8 = 4;
 /// 4 if the run disagrees with its rerun at a tighter tolerance (with
 /// `--check`, whatever else happened) or if the monitors show that the
 /// result cannot be trusted (0 with `ignore_monitors`), 130 / 143 after
-/// SIGINT / SIGTERM.
+/// SIGINT / SIGTERM (also one that arrived while the outputs were written).
 pub fn exit_code(simulation: &Simulation, ignore_monitors: bool) -> u8 {
     let outcome = &simulation.outcome;
     if !simulation.output_errors.is_empty() {
         1
     } else if let StopReason::Interrupted { .. } = outcome.stop {
         signals::received().map_or(130, signals::Signal::exit_code)
+    } else if let Some(signal) = signals::during_write(&outcome.stop) {
+        signal.exit_code()
     } else if simulation.check_disagrees() {
         EXIT_UNTRUSTED
     } else if !outcome.stop.completed() {

@@ -47,6 +47,11 @@ impl fmt::Debug for SweepFile {
     }
 }
 
+/// The most bytes of a body file that a sweep reads (and hashes): a body
+/// file is a few kilobytes ([`tt_description::limits::MAX_FILE_BYTES`], the
+/// limit of every body file read).
+pub const MAX_BODY_FILE_BYTES: u64 = tt_description::limits::MAX_FILE_BYTES;
+
 /// A name made to live as long as the process (a run names its parameters
 /// and state by `&'static str`, as the built-in bodies do); once per sweep.
 fn leak(s: &str) -> &'static str {
