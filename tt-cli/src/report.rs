@@ -123,13 +123,15 @@ pub fn figure(name: &str, command: impl FnOnce() -> Result<Written, Error>) -> E
 }
 
 /// `tt sweep` and `tt sweep merge`: the exit status (0 done, 2 bad usage, 1
-/// I/O, 130 / 143 after SIGINT / SIGTERM: the finished rows written).
+/// I/O, 4 if a run changed class under `--check`, 130 / 143 after SIGINT /
+/// SIGTERM: the finished rows written).
 pub fn sweep(command: &SweepCommand) -> ExitCode {
     let result = match &command.action {
         Some(SweepAction::Merge(args)) => {
             merge_command(&args.request(), &parse_definition).map(|summary| Swept {
                 summary,
                 stopped: None,
+                changed_at_check: 0,
             })
         }
         None => {

@@ -114,6 +114,7 @@ impl SweepArgs {
             output: self.output.clone(),
             plot: self.plot.clone(),
             resume: self.resume.clone(),
+            check: self.check,
         }
     }
 }

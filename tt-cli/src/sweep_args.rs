@@ -123,6 +123,11 @@ pub struct SweepArgs {
     /// when the new file is complete.
     #[arg(long, value_name = "PART.csv")]
     pub resume: Option<PathBuf>,
+    /// Run each point again at rtol and atol 100 times smaller and write
+    /// that run's class in a column `class_at_check`: the cells whose class
+    /// depends on the tolerance show. Exits with 4 if any does.
+    #[arg(long)]
+    pub check: bool,
 }
 
 /// A sweep's definition line read back as arguments.

@@ -41,6 +41,11 @@ pub struct SweepRequest {
     /// A part of this sweep written before (interrupted): its rows are kept,
     /// only the runs after them are made.
     pub resume: Option<PathBuf>,
+    /// Run each point again at rtol and atol
+    /// `tt_model::simulate::CHECK_FACTOR` times smaller and write that run's
+    /// class too (`class_at_check`), so that the cells whose class depends
+    /// on the tolerance show.
+    pub check: bool,
 }
 
 impl Default for SweepRequest {
@@ -62,6 +67,7 @@ impl Default for SweepRequest {
             output: PathBuf::from("sweep.csv"),
             plot: None,
             resume: None,
+            check: false,
         }
     }
 }

@@ -146,6 +146,9 @@ pub struct Record {
     pub stop: &'static str,
     /// Why an invalid run is invalid.
     pub reason: String,
+    /// With `--check`: the class of the same run at a tolerance
+    /// `tt_model::simulate::CHECK_FACTOR` times tighter.
+    pub class_at_check: Option<Class>,
 }
 
 impl Record {
@@ -162,6 +165,7 @@ impl Record {
             energy_increase: None,
             stop: "not_started",
             reason,
+            class_at_check: None,
         }
     }
 }
@@ -187,6 +191,7 @@ pub fn classify(outcome: &Outcome, tracker: &Tracker) -> Record {
         energy_increase: finite(outcome.monitors.energy_increase_relative),
         stop: outcome.stop.kind(),
         reason,
+        class_at_check: None,
     }
 }
 

@@ -112,12 +112,20 @@ pub struct Swept {
     pub summary: String,
     /// The signal, and the sentence saying what was written and how to go on.
     pub stopped: Option<(Signal, String)>,
+    /// With `--check`: how many runs made here changed class at the tighter
+    /// tolerance.
+    pub changed_at_check: usize,
 }
 
 impl Swept {
-    /// The exit status: 0, or 130 / 143 after SIGINT / SIGTERM.
+    /// The exit status: 0; 4 if a run changed class under `--check`; 130 /
+    /// 143 after SIGINT / SIGTERM.
     pub fn exit_code(&self) -> u8 {
-        self.stopped.as_ref().map_or(0, |(s, _)| s.exit_code())
+        match &self.stopped {
+            Some((signal, _)) => signal.exit_code(),
+            None if self.changed_at_check > 0 => crate::simulate::EXIT_UNTRUSTED,
+            None => 0,
+        }
     }
 }
 
@@ -175,6 +183,8 @@ pub fn sweep_interruptible(
         Vec::new()
     };
     let mut counts = [0usize; 5];
+    // with --check: the runs whose class changes at the tighter tolerance
+    let mut changed = 0usize;
     let start = Instant::now();
     let signal: Cell<Option<Signal>> = Cell::new(None);
     let (finished, resumed) = {
@@ -206,8 +216,11 @@ pub fn sweep_interruptible(
             progress.update();
             // each row out at once: a sweep's runs take milliseconds, and a
             // look at the file (or a signal) finds every row finished
-            csv::write_text(out, &csv::row(index, &plan.values(index), &record))
-                .and_then(|()| out.flush())
+            if record.class_at_check.is_some_and(|c| c != record.class) {
+                changed += 1;
+            }
+            let row = csv::row(index, &plan.values(index), &record, plan.args.check);
+            csv::write_text(out, &row).and_then(|()| out.flush())
         })
         .map_err(failed)?;
         progress.finish();
@@ -247,6 +260,20 @@ pub fn sweep_interruptible(
             args.resume.as_deref().unwrap_or(Path::new("")).display()
         ));
     }
+    if plan.args.check {
+        let reference = tt_model::simulate::CHECK_FACTOR;
+        summary.push_str(&format!(
+            "--check: {changed} of the {ran} runs made here change class at rtol {:e} \
+             (the column {}){}\n",
+            plan.args.integration.rtol / reference,
+            csv::CHECK_COLUMN,
+            if changed > 0 {
+                ": their class depends on the tolerance; try a smaller --rtol"
+            } else {
+                ""
+            }
+        ));
+    }
     summary.push_str(&gamma_note(&plan).unwrap_or_default());
     summary.push_str(&format!("wrote {}\n", args.output.display()));
     if complete && let Some(path) = &args.plot {
@@ -280,5 +307,9 @@ pub fn sweep_interruptible(
         };
         (signal, message)
     });
-    Ok(Swept { summary, stopped })
+    Ok(Swept {
+        summary,
+        stopped,
+        changed_at_check: changed,
+    })
 }

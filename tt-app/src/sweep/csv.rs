@@ -42,8 +42,14 @@ pub fn header_line(plan: &Plan) -> String {
     let mut columns = vec!["index".to_string()];
     columns.extend(plan.keys.iter().map(|k| k.name()));
     columns.extend(RESULT_COLUMNS.iter().map(|c| c.to_string()));
+    if plan.args.check {
+        columns.push(CHECK_COLUMN.to_string());
+    }
     columns.join(",") + "\n"
 }
+
+/// The column of `--check`: the class of the run at the tighter tolerance.
+pub const CHECK_COLUMN: &str = "class_at_check";
 
 /// A field as CSV: quoted if it holds a comma, a quote or a line break.
 fn quoted(text: &str) -> String {
@@ -54,8 +60,9 @@ fn quoted(text: &str) -> String {
     }
 }
 
-/// The row of run `index` with the swept `values`.
-pub fn row(index: usize, values: &[f64], record: &Record) -> String {
+/// The row of run `index` with the swept `values`; with `checked`, the
+/// class at the tighter tolerance last (empty for a run that did not start).
+pub fn row(index: usize, values: &[f64], record: &Record, checked: bool) -> String {
     let number = |v: Option<f64>| v.and_then(shortest).unwrap_or_default();
     let mut fields = vec![index.to_string()];
     fields.extend(values.iter().map(|v| number(Some(*v))));
@@ -74,6 +81,9 @@ pub fn row(index: usize, values: &[f64], record: &Record) -> String {
     );
     fields.push(record.stop.to_string());
     fields.push(quoted(&record.reason.replace(['\n', '\r'], " ")));
+    if checked {
+        fields.push(record.class_at_check.map_or("", Class::name).to_string());
+    }
     fields.join(",") + "\n"
 }
 
@@ -128,7 +138,7 @@ fn fields(line: &str) -> Option<Vec<String>> {
 /// ```
 pub fn check_row(line: &str, plan: &Plan, index: usize) -> Result<Class, String> {
     let keys = plan.keys.len();
-    let expected = 1 + keys + RESULT_COLUMNS.len();
+    let expected = 1 + keys + RESULT_COLUMNS.len() + usize::from(plan.args.check);
     let fields = fields(line).ok_or("a quoted field is not closed")?;
     if fields.len() != expected {
         return Err(format!(
@@ -176,6 +186,14 @@ pub fn check_row(line: &str, plan: &Plan, index: usize) -> Result<Class, String>
     let stop = &fields[9 + keys];
     if stop.is_empty() || !stop.bytes().all(|b| b.is_ascii_lowercase() || b == b'_') {
         return Err(format!("stop is {stop:?}, not a stop's kind"));
+    }
+    if plan.args.check {
+        let checked = &fields[11 + keys];
+        if !checked.is_empty() && Class::from_name(checked).is_none() {
+            return Err(format!(
+                "{CHECK_COLUMN} is {checked:?}, not one of a sweep's classes"
+            ));
+        }
     }
     Ok(class)
 }

@@ -117,6 +117,10 @@ impl Plan {
                 ));
             }
         }
+        if args.check {
+            tt_model::simulate::check_options(&args.integration.options())
+                .map_err(|e| e.to_string())?;
+        }
         let mut args = args.clone();
         if let SweepBody::File(file) = &body {
             args.body_file_hash = Some(file.hash);
@@ -215,6 +219,9 @@ pub fn definition(args: &SweepRequest) -> String {
         for range in &a.ranges {
             words.push(format!("--range {}", range.canonical()));
         }
+    }
+    if a.check {
+        words.push("--check".to_string());
     }
     words.join(" ")
 }

@@ -13,7 +13,7 @@ use std::sync::mpsc::{self, RecvTimeoutError};
 use std::sync::{Arc, Condvar, Mutex};
 use std::time::Duration;
 
-use tt_model::simulate::{EulerEquations, Options, VectorEquations};
+use tt_model::simulate::{EulerEquations, Options, VectorEquations, check_options};
 use tt_model::{ContactBody, VectorForm};
 
 use crate::registry::{self, BodyEntry, BodyVisitor};
@@ -119,22 +119,32 @@ pub fn run_one(
         Err(reason) => return Record::not_started(reason),
     };
     let euler = plan.args.integration.form == Some(FormName::Euler);
-    let ran = match plan.body() {
-        SweepBody::File(file) => run_file(file, &point, options, euler, built, stop),
-        SweepBody::Builtin(body) => registry::visit(
-            *body,
-            RunBuiltin {
-                point: &point,
-                options,
-                euler,
-                stop,
-            },
-        ),
+    let mut run = |options: &Options| {
+        let ran = match plan.body() {
+            SweepBody::File(file) => run_file(file, &point, options, euler, built, stop),
+            SweepBody::Builtin(body) => registry::visit(
+                *body,
+                RunBuiltin {
+                    point: &point,
+                    options,
+                    euler,
+                    stop,
+                },
+            ),
+        };
+        match ran {
+            Ok((outcome, tracker)) => classify(&outcome, &tracker),
+            Err(reason) => Record::not_started(reason),
+        }
     };
-    match ran {
-        Ok((outcome, tracker)) => classify(&outcome, &tracker),
-        Err(reason) => Record::not_started(reason),
+    let mut record = run(options);
+    if plan.args.check && record.stop != "not_started" {
+        // the plan checked that the tighter tolerance can be served
+        if let Ok(reference) = check_options(options) {
+            record.class_at_check = Some(run(&reference).class);
+        }
     }
+    record
 }
 
 /// A run of a built-in body's type: [`run_body`] for a body with a vector

@@ -482,6 +482,6 @@ fn a_sweep_reads_only_a_regular_body_file_of_bounded_size() {
         "--output",
         s(&out),
     ]);
-    assert_usage_error(&output, "longer than 1048576 bytes");
+    assert_usage_error(&output, "more than the limit of 1048576");
     assert!(!out.exists());
 }

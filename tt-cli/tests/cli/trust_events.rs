@@ -230,3 +230,102 @@ fn a_check_double_precision_cannot_serve_is_refused() {
     let output = tt(&["simulate", "--check", "--check-tolerance", "-1"]);
     assert_eq!(output.status.code(), Some(2));
 }
+
+#[test]
+fn a_checked_sweep_marks_the_cells_whose_class_depends_on_the_tolerance() {
+    // alpha = 0.45 (gamma = 0.8): inverted at rtol 1e-3, a lift-off at every
+    // rtol <= 1e-4; alpha = 0.3 (gamma = 0.8 too) stays upright at both
+    let path = temp_path("checked_sweep", "sweep.csv");
+    let definition = [
+        "sweep",
+        "--list",
+        "alpha=0.3,0.45",
+        "--param",
+        "I1=2.56e-6",
+        "--rtol",
+        "1e-3",
+        "--check",
+    ];
+    let mut args = definition.to_vec();
+    args.extend(["--output", path.to_str().unwrap()]);
+    let output = tt(&args);
+    assert_eq!(output.status.code(), Some(4), "{}", stderr(&output));
+    assert!(
+        stdout(&output).contains("--check: 1 of the 2 runs made here change class at rtol 1e-5")
+    );
+    let csv = std::fs::read_to_string(&path).unwrap();
+    let mut lines = csv.lines();
+    assert!(lines.next().unwrap().ends_with(" --check"), "{csv}");
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let class = header.iter().position(|c| *c == "class").unwrap();
+    let checked = header.iter().position(|c| *c == "class_at_check").unwrap();
+    let cells: Vec<(String, String)> = lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (f[class].to_string(), f[checked].to_string())
+        })
+        .collect();
+    assert_eq!(
+        cells,
+        [
+            ("not_inverted".to_string(), "not_inverted".to_string()),
+            ("inverted".to_string(), "lift_off".to_string())
+        ]
+    );
+    // its parts merge to the same rows, and a damaged check column is refused
+    let parts: Vec<_> = (1..=2)
+        .map(|k| {
+            let part = temp_path("checked_sweep", &format!("part{k}.csv"));
+            let shard = format!("{k}/2");
+            let mut args = definition.to_vec();
+            args.extend(["--shard", &shard, "--output", part.to_str().unwrap()]);
+            tt(&args);
+            part
+        })
+        .collect();
+    let merged = temp_path("checked_sweep", "merged.csv");
+    let output = tt(&[
+        "sweep",
+        "merge",
+        parts[0].to_str().unwrap(),
+        parts[1].to_str().unwrap(),
+        "--output",
+        merged.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let rows = |text: &str| text.lines().skip(2).map(String::from).collect::<Vec<_>>();
+    assert_eq!(rows(&std::fs::read_to_string(&merged).unwrap()), rows(&csv));
+    let damaged = std::fs::read_to_string(&parts[1])
+        .unwrap()
+        .replace(",lift_off\n", ",lifted\n");
+    std::fs::write(&parts[1], damaged).unwrap();
+    let output = tt(&[
+        "sweep",
+        "merge",
+        parts[0].to_str().unwrap(),
+        parts[1].to_str().unwrap(),
+        "--output",
+        merged.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(
+        stderr(&output).contains("class_at_check is \"lifted\""),
+        "{}",
+        stderr(&output)
+    );
+    // at the default tolerance the class does not change
+    let output = tt(&[
+        "sweep",
+        "--list",
+        "alpha=0.3,0.45",
+        "--param",
+        "I1=2.56e-6",
+        "--t-end",
+        "6",
+        "--check",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(stdout(&output).contains("--check: 0 of the 2 runs"));
+}
