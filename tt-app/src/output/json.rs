@@ -140,6 +140,9 @@ struct Ending {
     state_at_stop: Option<Vec<f64>>,
     trusted: bool,
     warnings: Vec<String>,
+    /// With `--check`: the comparison with the rerun.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    check: Option<tt_model::simulate::Check>,
 }
 
 impl Ending {
@@ -158,8 +161,9 @@ impl Ending {
             message: stop.to_string(),
             t_stop: stop.time(),
             state_at_stop,
-            trusted: simulation.warnings.is_empty(),
+            trusted: simulation.warnings.is_empty() && !simulation.check_disagrees(),
             warnings: simulation.warnings.iter().map(|w| w.to_string()).collect(),
+            check: simulation.check.clone(),
         }
     }
 }

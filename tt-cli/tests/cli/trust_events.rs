@@ -329,3 +329,38 @@ fn a_checked_sweep_marks_the_cells_whose_class_depends_on_the_tolerance() {
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
     assert!(stdout(&output).contains("--check: 0 of the 2 runs"));
 }
+
+#[test]
+fn a_checked_run_writes_the_check_in_its_json() {
+    let path = temp_path("checked_json", "run.json");
+    let output = tt(&[
+        "simulate",
+        "--t-end",
+        "2",
+        "--rtol",
+        "1e-3",
+        "--check",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(4), "{}", stderr(&output));
+    let document: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let outcome = &document["outcome"];
+    assert_eq!(outcome["trusted"], serde_json::Value::Bool(false));
+    assert_eq!(outcome["check"]["agrees"], serde_json::Value::Bool(false));
+    assert_eq!(outcome["check"]["rtol"].as_f64(), Some(1e-5));
+    assert!(outcome["check"]["trajectory_difference"].as_f64().unwrap() > 1e-3);
+    // without --check there is no check
+    let output = tt(&[
+        "simulate",
+        "--t-end",
+        "0.1",
+        "--output",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0));
+    let document: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert!(document["outcome"].get("check").is_none());
+}
