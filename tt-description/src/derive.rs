@@ -93,7 +93,7 @@ pub fn derive(
     derive_counted(name, params, entries, whole).map(|(body, _)| body)
 }
 
-/// [`derive`], with the units of the budget the derivation used.
+/// [`derive()`], with the units of the budget the derivation used.
 pub fn derive_counted(
     name: &str,
     params: &[&Ident],
