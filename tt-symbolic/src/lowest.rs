@@ -23,7 +23,7 @@ use crate::aux;
 use crate::error::Error;
 use crate::expr::{CmpOp, Expr, ExprKind};
 use crate::model::{Condition, Model, Rule};
-use crate::poly::{Poly, ratio};
+use crate::poly::{Monomial, Poly, int, ratio};
 use crate::sample;
 use crate::value::Scope;
 use crate::var::Var;
@@ -257,7 +257,22 @@ pub fn analyse(model: &mut Model, scope: &Scope<'_>, declared: &[Expr]) -> Resul
     // the contact point on the side the axis leans to: a . e1 >= 0 for
     // sin(theta) > 0 (the value carries the factor sin(theta), so that the
     // condition keeps its meaning where the frame turns over)
-    if depends_on_state(&a1) && !aux::is_zero(&a1, &list) {
+    // a . e1 = sin(theta) q with q free of the state (a sphere's, the tippe
+    // top's R sin(theta)): sin(theta) a . e1 = sin^2(theta) q >= 0 at every
+    // theta exactly where q >= 0, a rule of the parameters, not a condition
+    // to watch along every run
+    let (over_sin, rest) = a1.divide_by_term(&Monomial::var(Var::Sin), &int(1));
+    if rest.is_zero() && !over_sin.is_zero() && !depends_on_state(&over_sin) {
+        rule(
+            &over_sin,
+            CmpOp::Ge,
+            format!(
+                "{} >= 0 (the contact point on the side the axis leans to)",
+                shown(&over_sin)
+            ),
+            model,
+        );
+    } else if depends_on_state(&a1) && !aux::is_zero(&a1, &list) {
         model.domain.push(Condition {
             value: clear_divisors(&a1_side(&a1), &divisors, &list),
             strict: false,
@@ -398,16 +413,32 @@ mod tests {
         // a . e1 = r sin(theta) - R: negative at 0.1, positive near pi/2
         assert!(value(&ring, side(&ring), 0.1, &at) < 0.0);
         assert!(value(&ring, side(&ring), 1.4, &at) > 0.0);
-        // the tippe top's point is on its own side at every theta, the frame
-        // turned over included (theta < 0 or > pi)
-        let top = model("R, alpha", "contact = R*(alpha*e3 - ez)");
-        let at = [("R", 0.02), ("alpha", 0.3)];
-        for theta in [0.0, 1e-9, 0.1, 3.0, std::f64::consts::PI, -0.1, 3.3] {
+        // the ring the right way round: a . e1 = R + r sin(theta) > 0, a
+        // condition of the state that holds at every theta in (0, pi)
+        let ring = model("R, r", "contact = R*e1 - r*ez");
+        let at = [("R", 0.04), ("r", 0.01)];
+        for theta in [1e-9, 0.1, 1.6, 3.0, 3.14] {
             assert!(
-                value(&top, side(&top), theta, &at) >= 0.0,
+                value(&ring, side(&ring), theta, &at) > 0.0,
                 "theta = {theta}"
             );
         }
+        // the tippe top's a . e1 = R sin(theta): sin(theta) a . e1 >= 0 at
+        // every theta where R >= 0, a rule of the parameters and nothing to
+        // watch along a run
+        let top = model("R, alpha", "contact = R*(alpha*e3 - ez)");
+        assert!(
+            !top.domain.iter().any(|c| c.text.starts_with("a . e1")),
+            "{:?}",
+            top.domain.iter().map(|c| &c.text).collect::<Vec<_>>()
+        );
+        assert!(
+            top.rules
+                .iter()
+                .any(|r| r.text.starts_with("R >= 0 (the contact point")),
+            "{:?}",
+            top.rules.iter().map(|r| &r.text).collect::<Vec<_>>()
+        );
     }
 
     #[test]

@@ -10,12 +10,9 @@
 use std::fmt;
 
 use crate::simulate::{
-    Dynamics, InitialState, InputError, MIN_RTOL, Observer, Options, Outcome, Sample,
+    CHECK_FACTOR, Dynamics, InitialState, InputError, MIN_RTOL, Observer, Options, Outcome, Sample,
     simulate_streaming,
 };
-
-/// How many times tighter the reference run's tolerances are.
-pub const CHECK_FACTOR: f64 = 100.0;
 
 /// The default largest difference between a run and its reference at which
 /// they agree: relative to each coordinate's largest magnitude along the

@@ -49,8 +49,7 @@ mod system;
 mod vector;
 
 pub use check::{
-    CHECK_FACTOR, CHECK_SAMPLES, CHECK_TOLERANCE, Check, Thinned, check_options, compare,
-    reference_run,
+    CHECK_SAMPLES, CHECK_TOLERANCE, Check, Thinned, check_options, compare, reference_run,
 };
 pub use dynamics::Dynamics;
 pub use euler::EulerEquations;
@@ -61,7 +60,7 @@ pub use monitors::{
     MonitorWarning, Monitors,
 };
 pub use observer::Observer;
-pub use options::{InputError, MAX_SAMPLES, MIN_RTOL, Method, Options};
+pub use options::{CHECK_FACTOR, InputError, MAX_SAMPLES, MIN_RTOL, Method, Options};
 pub use outcome::{Outcome, Stats, StopReason};
 #[doc(hidden)]
 pub use run::{run_any_dimension, run_with_dimension};

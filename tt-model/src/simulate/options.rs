@@ -86,6 +86,10 @@ pub const MAX_SAMPLES: f64 = 1.0e8;
 /// codes refuse `rtol <= 10 u` for the same reason).
 pub const MIN_RTOL: f64 = 10.0 * f64::EPSILON;
 
+/// How many times tighter the tolerances of a run's check are
+/// ([`crate::simulate::reference_run`]).
+pub const CHECK_FACTOR: f64 = 100.0;
+
 impl Options {
     /// Checks the options: every number finite and positive, `rtol` in
     /// `[MIN_RTOL, 1)` and not too many samples. (The absolute tolerance is
@@ -169,8 +173,8 @@ pub enum InputError {
         /// The relative tolerance.
         rtol: f64,
     },
-    /// `rtol` is too small for a check at a tolerance
-    /// [`crate::simulate::CHECK_FACTOR`] times tighter.
+    /// `rtol` is too small for a check at a tolerance [`CHECK_FACTOR`] times
+    /// tighter.
     CheckRtolTooSmall {
         /// The relative tolerance.
         rtol: f64,
@@ -266,7 +270,7 @@ impl fmt::Display for InputError {
                 f,
                 "--check reruns at rtol {:.1e}, below what double precision can deliver; \
                  check runs of rtol {smallest:.1e} or more (this one has {rtol:e})",
-                rtol / crate::simulate::CHECK_FACTOR
+                rtol / CHECK_FACTOR
             ),
             InputError::RtolTooLarge { rtol } => {
                 write!(
