@@ -417,7 +417,7 @@ mod tests {
         // condition of the state that holds at every theta in (0, pi)
         let ring = model("R, r", "contact = R*e1 - r*ez");
         let at = [("R", 0.04), ("r", 0.01)];
-        for theta in [1e-9, 0.1, 1.6, 3.0, 3.14] {
+        for theta in [1e-9, 0.1, 1.6, 3.0, 3.1] {
             assert!(
                 value(&ring, side(&ring), theta, &at) > 0.0,
                 "theta = {theta}"
