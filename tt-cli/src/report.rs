@@ -11,7 +11,7 @@ use tt_app::figures::Written;
 use tt_app::requests::SimulateRequest;
 use tt_app::simulate::{Simulation, exit_code, signals, simulate_interruptible};
 use tt_app::sweep::merge::merge_command;
-use tt_app::sweep::{Swept, sweep_interruptible};
+use tt_app::sweep::sweep_interruptible;
 use tt_model::simulate::StopReason;
 
 use crate::sweep_args::{SweepAction, SweepCommand, parse_definition};
@@ -127,13 +127,7 @@ pub fn figure(name: &str, command: impl FnOnce() -> Result<Written, Error>) -> E
 /// SIGTERM: the finished rows written).
 pub fn sweep(command: &SweepCommand) -> ExitCode {
     let result = match &command.action {
-        Some(SweepAction::Merge(args)) => {
-            merge_command(&args.request(), &parse_definition).map(|summary| Swept {
-                summary,
-                stopped: None,
-                changed_at_check: 0,
-            })
-        }
+        Some(SweepAction::Merge(args)) => merge_command(&args.request(), &parse_definition),
         None => {
             signals::install();
             sweep_interruptible(&command.run.request(), &signals::received)

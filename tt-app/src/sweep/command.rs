@@ -49,11 +49,12 @@ pub(crate) fn plot_format(plan: &Plan, path: &Path) -> Result<ImageFormat, Error
 pub(crate) fn write_plot(
     plan: &Plan,
     classes: &[Option<Class>],
+    marked: &[bool],
     format: ImageFormat,
     mut file: AtomicFile,
 ) -> Result<(), Error> {
     let path = file.path().to_path_buf();
-    let map = PhaseMap::new(plan, classes).map_err(Error::Usage)?;
+    let map = PhaseMap::new(plan, classes, marked).map_err(Error::Usage)?;
     let bytes = render(&map, format).map_err(Error::Usage)?;
     file.write_all(&bytes)
         .and_then(|()| file.commit())
@@ -182,9 +183,11 @@ pub fn sweep_interruptible(
     } else {
         Vec::new()
     };
+    let mut marked: Vec<bool> = vec![false; classes.len()];
     let mut counts = [0usize; 5];
     // with --check: the runs whose class changes at the tighter tolerance
     let mut changed = 0usize;
+    let mut resumed_changed = 0usize;
     let start = Instant::now();
     let signal: Cell<Option<Signal>> = Cell::new(None);
     let (finished, resumed) = {
@@ -196,6 +199,12 @@ pub fn sweep_interruptible(
                 counts[slot(class)] += 1;
                 if let Some(c) = classes.get_mut(index) {
                     *c = Some(class);
+                }
+                if csv::class_at_check(line, &plan).is_some_and(|c| c != class) {
+                    resumed_changed += 1;
+                    if let Some(m) = marked.get_mut(index) {
+                        *m = true;
+                    }
                 }
                 csv::write_text(out, line).map_err(failed)
             })?,
@@ -218,6 +227,9 @@ pub fn sweep_interruptible(
             // look at the file (or a signal) finds every row finished
             if record.class_at_check.is_some_and(|c| c != record.class) {
                 changed += 1;
+                if let Some(m) = marked.get_mut(index) {
+                    *m = true;
+                }
             }
             let row = csv::row(index, &plan.values(index), &record, plan.args.check);
             csv::write_text(out, &row).and_then(|()| out.flush())
@@ -235,7 +247,7 @@ pub fn sweep_interruptible(
     let seconds = start.elapsed().as_secs_f64();
     let complete = finished == runner::Finished::All;
     if complete && let Some((format, file)) = plot_file {
-        write_plot(&plan, &classes, format, file)?;
+        write_plot(&plan, &classes, &marked, format, file)?;
     }
     let ran = done - resumed;
     let mut summary = format!(
@@ -262,12 +274,17 @@ pub fn sweep_interruptible(
     }
     if plan.args.check {
         let reference = tt_model::simulate::CHECK_FACTOR;
+        let resumed_note = if resumed > 0 {
+            format!(" and {resumed_changed} of the {resumed} taken from --resume")
+        } else {
+            String::new()
+        };
         summary.push_str(&format!(
-            "--check: {changed} of the {ran} runs made here change class at rtol {:e} \
+            "--check: {changed} of the {ran} runs made here{resumed_note} change class at rtol {:e} \
              (the column {}){}\n",
             plan.args.integration.rtol / reference,
             csv::CHECK_COLUMN,
-            if changed > 0 {
+            if changed + resumed_changed > 0 {
                 ": their class depends on the tolerance; try a smaller --rtol"
             } else {
                 ""
@@ -310,6 +327,6 @@ pub fn sweep_interruptible(
     Ok(Swept {
         summary,
         stopped,
-        changed_at_check: changed,
+        changed_at_check: changed + resumed_changed,
     })
 }

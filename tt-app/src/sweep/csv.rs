@@ -117,6 +117,28 @@ fn fields(line: &str) -> Option<Vec<String>> {
     })
 }
 
+/// The class at the tighter tolerance of a row of a `--check` sweep of
+/// `plan` (`None` for a sweep without `--check`, or a run that did not
+/// start).
+///
+/// ```
+/// use tt_app::sweep::csv::class_at_check;
+/// use tt_app::sweep::{body::SweepBody, plan::Plan, classify::Class};
+/// use tt_app::requests::SweepRequest;
+/// use tt_app::sweep::grid::parse_list;
+/// let args = SweepRequest { lists: vec![parse_list("alpha=0.3,0.4").unwrap()], check: true, ..Default::default() };
+/// let plan = Plan::new(&args, SweepBody::load(&args).unwrap()).unwrap();
+/// let row = "1,0.4,inverted,5.2,,3.1,12,1e-3,3.96e-11,1e-9,completed,,lift_off\n";
+/// assert_eq!(class_at_check(row, &plan), Some(Class::LiftOff));
+/// ```
+pub fn class_at_check(line: &str, plan: &Plan) -> Option<Class> {
+    if !plan.args.check {
+        return None;
+    }
+    let fields = fields(line.trim_end_matches(['\n', '\r']))?;
+    Class::from_name(fields.last()?)
+}
+
 /// Checks a row of a sweep's CSV as the sweep of `plan` writes run `index`:
 /// as many fields as the header, the index, the swept values of that run
 /// (bit for bit), a known class, numbers (or empty) where the results are

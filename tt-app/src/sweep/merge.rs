@@ -14,7 +14,7 @@ use crate::requests::{BodyRef, MergeRequest, SweepRequest};
 use crate::sweep::body::SweepBody;
 use crate::sweep::classify::Class;
 use crate::sweep::classify::slot;
-use crate::sweep::command::{class_counts, create, csv_output, plot_format, write_plot};
+use crate::sweep::command::{Swept, class_counts, create, csv_output, plot_format, write_plot};
 use crate::sweep::csv::{self, MARK, check_row};
 use crate::sweep::plan::{Plan, definition};
 use crate::sweep::rows::Lines;
@@ -81,8 +81,9 @@ fn plan_of(path: &Path, args: &SweepRequest) -> Result<Plan, Error> {
 }
 
 /// `tt sweep merge`: checks and joins the parts, their definition lines read
-/// by `parse`; the summary.
-pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result<String, Error> {
+/// by `parse`; the summary (and, for a `--check` sweep, how many runs change
+/// class).
+pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result<Swept, Error> {
     if let Some(path) = &args.output {
         csv_output("--output", path)?;
     }
@@ -181,6 +182,8 @@ pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result
         Vec::new()
     };
     let mut counts = [0usize; 5];
+    let mut marked: Vec<bool> = vec![false; classes.len()];
+    let mut changed = 0usize;
     {
         let mut out = output.as_mut().map(|f| f.writer());
         if let Some(out) = &mut out {
@@ -214,6 +217,12 @@ pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result
             if let Some(c) = classes.get_mut(index) {
                 *c = Some(class);
             }
+            if csv::class_at_check(&line, &plan).is_some_and(|c| c != class) {
+                changed += 1;
+                if let Some(m) = marked.get_mut(index) {
+                    *m = true;
+                }
+            }
             if let Some(out) = &mut out {
                 csv::write_text(out, &(line + "\n")).map_err(failed)?;
             }
@@ -236,15 +245,32 @@ pub fn merge_command(args: &MergeRequest, parse: DefinitionParser<'_>) -> Result
         file.commit().map_err(failed)?;
     }
     if let Some((format, file)) = plot_file {
-        write_plot(&plan, &classes, format, file)?;
+        write_plot(&plan, &classes, &marked, format, file)?;
     }
     let mut summary = format!(
         "tt sweep merge: {n} parts, {} runs: {}\n",
         plan.runs,
         class_counts(&counts)
     );
+    if plan.args.check {
+        summary.push_str(&format!(
+            "--check: {changed} of the {} runs change class at rtol {:e} (the column {}){}\n",
+            plan.runs,
+            plan.args.integration.rtol / tt_model::simulate::CHECK_FACTOR,
+            csv::CHECK_COLUMN,
+            if changed > 0 {
+                ": their class depends on the tolerance; try a smaller --rtol"
+            } else {
+                ""
+            }
+        ));
+    }
     for path in args.output.iter().chain(&args.plot) {
         summary.push_str(&format!("wrote {}\n", path.display()));
     }
-    Ok(summary)
+    Ok(Swept {
+        summary,
+        stopped: None,
+        changed_at_check: changed,
+    })
 }

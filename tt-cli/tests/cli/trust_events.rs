@@ -253,6 +253,29 @@ fn a_checked_sweep_marks_the_cells_whose_class_depends_on_the_tolerance() {
     assert!(
         stdout(&output).contains("--check: 1 of the 2 runs made here change class at rtol 1e-5")
     );
+    // the phase diagram of a checked grid crosses the cells that change
+    let plot = temp_path("checked_sweep", "phase.svg");
+    let grid = temp_path("checked_sweep", "grid.csv");
+    let output = tt(&[
+        "sweep",
+        "--list",
+        "alpha=0.3,0.45",
+        "--list",
+        "gamma=0.8",
+        "--rtol",
+        "1e-3",
+        "--check",
+        "--output",
+        grid.to_str().unwrap(),
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(4), "{}", stderr(&output));
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(
+        svg.contains("another class at rtol = 1×10⁻⁵ (1)"),
+        "the legend"
+    );
     let csv = std::fs::read_to_string(&path).unwrap();
     let mut lines = csv.lines();
     assert!(lines.next().unwrap().ends_with(" --check"), "{csv}");
@@ -292,7 +315,9 @@ fn a_checked_sweep_marks_the_cells_whose_class_depends_on_the_tolerance() {
         "--output",
         merged.to_str().unwrap(),
     ]);
-    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    // the merged sweep has the changed cell too
+    assert_eq!(output.status.code(), Some(4), "{}", stderr(&output));
+    assert!(stdout(&output).contains("--check: 1 of the 2 runs change class"));
     let rows = |text: &str| text.lines().skip(2).map(String::from).collect::<Vec<_>>();
     assert_eq!(rows(&std::fs::read_to_string(&merged).unwrap()), rows(&csv));
     let damaged = std::fs::read_to_string(&parts[1])

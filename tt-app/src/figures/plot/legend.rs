@@ -14,6 +14,8 @@ pub enum Mark {
     Line(ShapeStyle),
     /// A dot of this colour.
     Dot(RGBColor),
+    /// A cross (×) of this colour.
+    Cross(RGBColor),
 }
 
 /// Draws `entries` on `area` in `columns` columns from its top left
@@ -43,6 +45,16 @@ pub fn legend<DB: DrawingBackend>(
             Mark::Dot(colour) => area
                 .draw(&Circle::new((x + k.at(13), y), k.px(4), colour.filled()))
                 .map_err(error)?,
+            Mark::Cross(colour) => {
+                let (cx, r) = (x + k.at(13), k.at(5));
+                let style = colour.stroke_width(k.px(2));
+                for (a, b) in [
+                    ((cx - r, y - r), (cx + r, y + r)),
+                    ((cx - r, y + r), (cx + r, y - r)),
+                ] {
+                    area.draw(&PathElement::new([a, b], style)).map_err(error)?;
+                }
+            }
         }
         k.draw_text(area, label, &style, (x + k.at(32), y))
             .map_err(error)?;

@@ -117,6 +117,10 @@ pub struct PhaseMap {
     y: MapAxis,
     /// The class of sorted cell `(i, j)` at `i * ny + j`.
     cells: Vec<Option<Class>>,
+    /// Whether sorted cell `(i, j)` changes class under `--check`.
+    marked: Vec<bool>,
+    /// The rtol of the check, if the sweep was checked.
+    check_rtol: Option<f64>,
     counts: [usize; 5],
     /// The boundaries: label, colour, segments.
     boundaries: Vec<Boundary>,
@@ -125,8 +129,14 @@ pub struct PhaseMap {
 
 impl PhaseMap {
     /// The diagram of `plan` (a product of two axes) with the runs' `classes`
-    /// by index (`None` for a run not computed here).
-    pub fn new(plan: &Plan, classes: &[Option<Class>]) -> Result<PhaseMap, String> {
+    /// by index (`None` for a run not computed here), a cross on the runs
+    /// whose index `marked` holds (those whose class changes under
+    /// `--check`).
+    pub fn new(
+        plan: &Plan,
+        classes: &[Option<Class>],
+        marked: &[bool],
+    ) -> Result<PhaseMap, String> {
         let (ax, ay) = plan
             .two_axes()
             .ok_or("the phase diagram needs a sweep over exactly two axes")?;
@@ -135,6 +145,7 @@ impl PhaseMap {
         let ny = y.values.len();
         let index = |i: usize, j: usize| x.slots[i] * ny + y.slots[j];
         let mut cells = Vec::with_capacity(x.values.len() * ny);
+        let mut marks = Vec::with_capacity(x.values.len() * ny);
         let mut counts = [0usize; 5];
         let mut fields = [Vec::new(), Vec::new(), Vec::new()];
         for i in 0..x.values.len() {
@@ -144,6 +155,7 @@ impl PhaseMap {
                     counts[crate::sweep::classify::slot(c)] += 1;
                 }
                 cells.push(class);
+                marks.push(marked.get(index(i, j)).copied().unwrap_or(false));
                 let c = conditions(plan, index(i, j));
                 fields[0].push(c.map_or(f64::NAN, |c| c.lower));
                 fields[1].push(c.map_or(f64::NAN, |c| c.upper));
@@ -171,6 +183,11 @@ impl PhaseMap {
             x,
             y,
             cells,
+            marked: marks,
+            check_rtol: plan
+                .args
+                .check
+                .then(|| plan.args.integration.rtol / tt_model::simulate::CHECK_FACTOR),
             counts,
             boundaries,
             caption: caption_lines(plan),
@@ -252,6 +269,16 @@ impl Figure for PhaseMap {
             let shown = if *colour == WHITE { BLACK } else { *colour };
             entries.push((label.clone(), Mark::Line(shown.stroke_width(k.px(2)))));
         }
+        if let Some(rtol) = self.check_rtol {
+            let n = self.marked.iter().filter(|m| **m).count();
+            entries.push((
+                format!(
+                    "another class at rtol = {} ({n})",
+                    crate::figures::plot::ticks::significant(rtol, 3)
+                ),
+                Mark::Cross(BLACK),
+            ));
+        }
         legend(&band, &entries, 4, 20, k)?;
         let (x_low, x_high) = (self.x.edges[0], self.x.edges[self.x.edges.len() - 1]);
         let (y_low, y_high) = (self.y.edges[0], self.y.edges[self.y.edges.len() - 1]);
@@ -307,6 +334,19 @@ impl Figure for PhaseMap {
         for (_, colour, segments) in &self.boundaries {
             for (a, b) in segments {
                 k.polyline(plotting, &[*a, *b], colour.stroke_width(k.px(2)))?;
+            }
+        }
+        // a cross on each cell whose class changes under --check, over a
+        // third of the cell either way from its centre
+        for i in 0..self.x.values.len() {
+            for j in (0..ny).filter(|&j| self.marked[i * ny + j]) {
+                let (x0, x1) = (self.x.edges[i], self.x.edges[i + 1]);
+                let (y0, y1) = (self.y.edges[j], self.y.edges[j + 1]);
+                let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+                let (rx, ry) = ((x1 - x0) / 3.0, (y1 - y0) / 3.0);
+                let style = BLACK.stroke_width(k.px(2));
+                k.polyline(plotting, &[(cx - rx, cy - ry), (cx + rx, cy + ry)], style)?;
+                k.polyline(plotting, &[(cx - rx, cy + ry), (cx + rx, cy - ry)], style)?;
             }
         }
         chart::frame(&main, &map, &x, &y, k)?;
