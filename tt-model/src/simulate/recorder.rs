@@ -15,7 +15,7 @@ use crate::simulate::monitors::Monitoring;
 use crate::simulate::roots::locate;
 use crate::simulate::scan::{INTERIOR_POINTS, first_bracket, not_above};
 use crate::simulate::system::{Buffer, System};
-use crate::simulate::{Dynamics, InputError, Method, Observer, Options, Sample, StopReason};
+use crate::simulate::{Dynamics, InputError, Observer, Options, Sample, StopReason};
 
 /// How many points of a step before a located lift-off are checked for a
 /// dip of the g_n denominator through 0 (see [`Recorder::denominator_dip`]).
@@ -56,12 +56,6 @@ pub(crate) struct Recorder<'a, M: Dynamics + ?Sized> {
     last_y: Vec<f64>,
     /// Scratch space for the rates at an accepted state.
     rates: Vec<f64>,
-    /// `f` at the last accepted state, if the dense output evaluated it,
-    /// and its time (NaN if none).
-    rates_prev: Vec<f64>,
-    rates_prev_t: f64,
-    /// Where the rates at the end of a step are put, to become `rates_prev`.
-    rates_next: Vec<f64>,
     /// The domain conditions' values at the last accepted state.
     previous_domain: Vec<f64>,
     /// The domain conditions' values at a step's scan points, point by point.
@@ -77,8 +71,6 @@ pub(crate) struct Recorder<'a, M: Dynamics + ?Sized> {
     pub(crate) stop: Option<StopReason>,
     pub(crate) theta_crossing: Option<f64>,
     pub(crate) accepted: usize,
-    /// Whether the solver's dense output needs [`Dense`]'s DOP853 correction.
-    correct_dense_output: bool,
     pub(crate) monitoring: Monitoring,
 }
 
@@ -120,9 +112,6 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             last_t: 0.0,
             last_y: y0.to_vec(),
             rates: vec![0.0; y0.len()],
-            rates_prev: Vec::with_capacity(y0.len()),
-            rates_prev_t: f64::NAN,
-            rates_next: Vec::with_capacity(y0.len()),
             previous_domain: {
                 let mut values = vec![0.0; model.domain_conditions().len()];
                 model.domain(y0, &mut values);
@@ -135,7 +124,6 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             stop: None,
             theta_crossing: None,
             accepted: 0,
-            correct_dense_output: options.method == Method::Dop853,
             monitoring: Monitoring::new(&first),
         };
         if events.denominator.is_finite()
@@ -255,7 +243,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
     /// back inside it, which g_n's sign change through its pole does.
     fn denominator_dip<Y: Buffer, I: Interpolation<f64, Y> + ?Sized>(
         &self,
-        dense: &mut Dense<'_, M, Y, I>,
+        dense: &mut Dense<'_, Y, I>,
         t_prev: f64,
         t: f64,
         denominator_prev: f64,
@@ -296,16 +284,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         self.accepted += 1;
         let y = y_curr.as_ref();
         let events = events(self.model, y);
-        let rates_prev = std::mem::take(&mut self.rates_prev);
-        let have_rates = self.rates_prev_t == t_prev && !rates_prev.is_empty();
-        let mut dense = Dense::new(
-            interpolator,
-            self.system,
-            (t_prev, y_prev),
-            (t_curr, y_curr),
-            self.correct_dense_output,
-            have_rates.then_some(&rates_prev[..]),
-        );
+        let mut dense = Dense::new(interpolator, (t_prev, y_prev), (t_curr, y_curr));
 
         // The end of the valid part of this step and why it ends there.
         let (end, stop) = match self.non_finite(y, &events) {
@@ -335,12 +314,6 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             self.next += 1;
         }
 
-        // f at this step's end, for the next step's dense output
-        let have_next = dense.rates_curr().is_some_and(|rates| {
-            self.rates_next.clear();
-            self.rates_next.extend_from_slice(rates.as_ref());
-            true
-        });
         let flag = match stop {
             None => {
                 self.set_last(t_curr, y);
@@ -367,13 +340,6 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
                 ControlFlag::Terminate
             }
         };
-        self.rates_prev = rates_prev;
-        if have_next {
-            std::mem::swap(&mut self.rates_prev, &mut self.rates_next);
-            self.rates_prev_t = t_curr;
-        } else {
-            self.rates_prev_t = f64::NAN;
-        }
         flag
     }
 
@@ -391,7 +357,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
     /// through its pole too), and a domain condition wins a tie.
     fn scan<Y: Buffer, I: Interpolation<f64, Y> + ?Sized>(
         &mut self,
-        dense: &mut Dense<'_, M, Y, I>,
+        dense: &mut Dense<'_, Y, I>,
         t_prev: f64,
         (t_curr, y): (f64, &[f64]),
         events: &Events,

@@ -378,10 +378,11 @@ mod tests {
     /// -sin t, over 10 s sampled every 0.01 s (mostly inside the steps, which
     /// are about 0.3 s long).
     ///
-    /// DOP853: its steps are accurate to 7e-11 at t = 10, and the corrected
-    /// order-7 dense output (simulate/dense.rs) keeps the samples as accurate
-    /// (measured: 1.9e-10 at worst, at t = 0.38), so the bound is 1e-9.
-    /// Without the correction the samples are off by 6e-7 (docs/integration.md).
+    /// DOP853: its steps are accurate to 7e-11 at t = 10, and the order-7
+    /// dense output of the vendored library keeps the samples as accurate, so
+    /// the bound is 1e-9. The published differential-equations 0.7.0, which
+    /// evaluates the interpolant's order-7 part at 1 - s, is off by 6e-7
+    /// (docs/upstream.md): this test fails with its interpolant.
     ///
     /// Radau5 is less accurate than asked (docs/integration.md): its steps
     /// are off by 1e-8 at t = 10 and its samples by 1.4e-7. It is being
