@@ -1,0 +1,6 @@
+//! The tests of the fixes made to the vendored `differential-equations`
+//! (vendor/differential-equations, VENDORED.md), run here because the
+//! vendored crate is not a member of the workspace: each fails with the
+//! published 0.7.0.
+
+include!("../../vendor/differential-equations/tests/dop853_dense_output.rs");
