@@ -314,7 +314,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             self.next += 1;
         }
 
-        let flag = match stop {
+        match stop {
             None => {
                 self.set_last(t_curr, y);
                 self.previous = events;
@@ -339,8 +339,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
                 self.stop = Some(reason);
                 ControlFlag::Terminate
             }
-        };
-        flag
+        }
     }
 
     /// The first event of the step `[t_prev, t_curr]` that stops the run,
