@@ -4,3 +4,7 @@
 //! published 0.7.0.
 
 include!("../../vendor/differential-equations/tests/dop853_dense_output.rs");
+
+mod radau5_scalar_tolerance {
+    include!("../../vendor/differential-equations/tests/radau5_scalar_tolerance.rs");
+}

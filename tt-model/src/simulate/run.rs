@@ -177,16 +177,13 @@ fn run<M: Dynamics + ?Sized, Y: Buffer>(
             }
             Method::Radau5 => {
                 let h0 = initial_step(model, y0.as_ref(), &f0, 5, tolerances, options.t_end);
-                // Three settings work around two defects of Radau5 in
-                // differential-equations 0.7.0 (docs/integration.md):
+                // Two settings work around a defect of Radau5 in
+                // differential-equations 0.7.0 and choose Hairer's Newton
+                // tolerance (docs/integration.md); the defect of its scalar
+                // tolerances (transformed once per coordinate, so that with
+                // 8 coordinates rtol 1e-12 became 4.5e-4) is fixed in the
+                // vendored crate (docs/upstream.md):
                 //
-                // - Tolerances per coordinate. `initialize` applies Hairer's
-                //   transformation rtol' = 0.1 rtol^(2/3), atol' = rtol' atol/rtol
-                //   once per coordinate, and a scalar `Tolerance` indexes to the
-                //   same value for every coordinate: with 8 coordinates it is
-                //   applied 8 times and converges to about 1e-3 whatever the
-                //   tolerance asked for (rtol 1e-12 became 4.5e-4). A vector of
-                //   equal tolerances is transformed once per entry, as intended.
                 // - At most 2 Newton iterations. After a step that kept its size
                 //   and its LU factors (Newton contraction theta < 1e-3 and
                 //   h_new / h in (1, 1.2)), the library changes h on the next
@@ -202,8 +199,8 @@ fn run<M: Dynamics + ?Sized, Y: Buffer>(
                 // - newton_tol 0 selects Hairer's FNEWT, max(10 eps / rtol',
                 //   min(0.03, sqrt(rtol'))).
                 let mut method = ImplicitRungeKutta::<Ordinary, _, f64, Y, 5, 3, 3>::radau5()
-                    .rtol(vec![options.rtol; y0.as_ref().len()])
-                    .atol(vec![options.atol; y0.as_ref().len()])
+                    .rtol(options.rtol)
+                    .atol(options.atol)
                     .h0(h0)
                     .newton_tol(0.0)
                     .max_newton_iter(2)
