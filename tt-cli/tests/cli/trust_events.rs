@@ -307,14 +307,17 @@ fn a_checked_sweep_marks_the_cells_whose_class_depends_on_the_tolerance() {
         })
         .collect();
     let merged = temp_path("checked_sweep", "merged.csv");
-    let output = tt(&[
-        "sweep",
-        "merge",
-        parts[0].to_str().unwrap(),
-        parts[1].to_str().unwrap(),
-        "--output",
-        merged.to_str().unwrap(),
-    ]);
+    let merge = || {
+        tt(&[
+            "sweep",
+            "merge",
+            parts[0].to_str().unwrap(),
+            parts[1].to_str().unwrap(),
+            "--output",
+            merged.to_str().unwrap(),
+        ])
+    };
+    let output = merge();
     // the merged sweep has the changed cell too
     assert_eq!(output.status.code(), Some(4), "{}", stderr(&output));
     assert!(stdout(&output).contains("--check: 1 of the 2 runs change class"));
@@ -324,14 +327,7 @@ fn a_checked_sweep_marks_the_cells_whose_class_depends_on_the_tolerance() {
         .unwrap()
         .replace(",lift_off\n", ",lifted\n");
     std::fs::write(&parts[1], damaged).unwrap();
-    let output = tt(&[
-        "sweep",
-        "merge",
-        parts[0].to_str().unwrap(),
-        parts[1].to_str().unwrap(),
-        "--output",
-        merged.to_str().unwrap(),
-    ]);
+    let output = merge();
     assert_eq!(output.status.code(), Some(2));
     assert!(
         stderr(&output).contains("class_at_check is \"lifted\""),

@@ -348,7 +348,9 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
     ///
     /// Every event function (the denominator of g_n on its valid side, g_n,
     /// each domain condition, theta - pi/2) is evaluated at the step's ends
-    /// and at [`INTERIOR_POINTS`] points between them on the dense output;
+    /// and its middle on the dense output, and, where one of them comes near
+    /// its bad side ([`near_bad`]), at all [`INTERIOR_POINTS`] points between
+    /// the ends (the quarters);
     /// [`first_bracket`] finds where each first turns bad, a sign change
     /// between those points or a minimum between them that crosses 0, and
     /// [`locate`] narrows it to the event time. The earliest wins; g_n is

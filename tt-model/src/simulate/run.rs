@@ -576,6 +576,58 @@ mod tests {
         assert!(outcome.stats.accepted_steps <= 10, "{:?}", outcome.stats);
     }
 
+    /// The clock's dense output over any step: y = t, exactly.
+    struct ExactClock;
+
+    impl differential_equations::interpolate::Interpolation<f64, SolverState<1>> for ExactClock {
+        fn interpolate(&mut self, t: f64) -> Result<SolverState<1>, Error<f64, SolverState<1>>> {
+            Ok(SolverState([t]))
+        }
+    }
+
+    /// One accepted step [0, 1] of the clock, handed to the recorder as the
+    /// solver hands it: how the step ends.
+    fn one_step(clock: &Clock) -> Option<StopReason> {
+        use differential_equations::solout::Solout;
+        let options = Options {
+            t_end: 1.0,
+            dt: 1.0,
+            ..Options::default()
+        };
+        let system = System::new(clock);
+        let mut observer = |_: &Sample| {};
+        let mut recorder = Recorder::new(clock, &system, options, &mut observer, &[0.0]).unwrap();
+        let mut solution = differential_equations::solution::Solution::new();
+        let (y0, y1) = (SolverState([0.0]), SolverState([1.0]));
+        let _ = recorder.solout(1.0, 0.0, &y1, &y0, &mut ExactClock, &mut solution);
+        recorder.stop.take()
+    }
+
+    /// g_n of [`the_quarters_find_a_dip_that_the_ends_and_the_middle_do_not_show`].
+    fn quarter_dip(t: f64) -> f64 {
+        0.1 + 0.8 * (t - 0.5).powi(2) - 0.5 * (-((t - 0.25) / 0.03).powi(2)).exp()
+    }
+
+    #[test]
+    fn the_quarters_find_a_dip_that_the_ends_and_the_middle_do_not_show() {
+        // g_n is 0.3, 0.1, 0.3 at 0, 1/2, 1 (near its bad side: the quarters
+        // are looked at), and the parabola through those stays above 0.1;
+        // a narrow dip at t = 0.25 takes it to -0.35 there
+        let clock = Clock {
+            g_n: quarter_dip,
+            ..Clock::default()
+        };
+        let Some(StopReason::LiftOff { t, .. }) = one_step(&clock) else {
+            panic!("the dip at the quarter is not seen")
+        };
+        assert!(t > 0.15 && t < 0.25, "{t}");
+        assert!(
+            quarter_dip(t).abs() < 1e-9,
+            "g_n = {} at {t}",
+            quarter_dip(t)
+        );
+    }
+
     #[test]
     fn a_lift_off_inside_one_step_is_found() {
         clock_steps_are_long();
