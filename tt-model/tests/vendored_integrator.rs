@@ -8,3 +8,7 @@ include!("../../vendor/differential-equations/tests/dop853_dense_output.rs");
 mod radau5_scalar_tolerance {
     include!("../../vendor/differential-equations/tests/radau5_scalar_tolerance.rs");
 }
+
+mod dop853_lazy_dense_output {
+    include!("../../vendor/differential-equations/tests/dop853_lazy_dense_output.rs");
+}
