@@ -56,6 +56,9 @@ pub(crate) struct Recorder<'a, M: Dynamics + ?Sized> {
     last_y: Vec<f64>,
     /// Scratch space for the rates at an accepted state.
     rates: Vec<f64>,
+    /// The rates at the last accepted state, and at the one being scanned.
+    rates_prev: Vec<f64>,
+    rates_curr: Vec<f64>,
     /// The domain conditions' values at the last accepted state.
     previous_domain: Vec<f64>,
     /// The domain conditions' values at a step's scan points, point by point.
@@ -112,6 +115,12 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             last_t: 0.0,
             last_y: y0.to_vec(),
             rates: vec![0.0; y0.len()],
+            rates_prev: {
+                let mut rates = vec![0.0; y0.len()];
+                system.rates(y0, &mut rates);
+                rates
+            },
+            rates_curr: vec![0.0; y0.len()],
             previous_domain: {
                 let mut values = vec![0.0; model.domain_conditions().len()];
                 model.domain(y0, &mut values);
@@ -284,8 +293,30 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         self.accepted += 1;
         let y = y_curr.as_ref();
         let events = events(self.model, y);
-        let mut dense = Dense::new(interpolator, (t_prev, y_prev), (t_curr, y_curr));
+        self.system.rates(y, &mut self.rates_curr);
+        let rates_prev = std::mem::take(&mut self.rates_prev);
+        let rates_curr = std::mem::take(&mut self.rates_curr);
+        let mut dense = Dense::new(
+            interpolator,
+            (t_prev, y_prev, &rates_prev),
+            (t_curr, y_curr, &rates_curr),
+        );
+        let flag = self.step_on(&mut dense, t_prev, (t_curr, y), events);
+        // the end of this step is the start of the next
+        self.rates_prev = rates_curr;
+        self.rates_curr = rates_prev;
+        flag
+    }
 
+    /// [`Recorder::step`] on the step's dense output, with the event
+    /// quantities at its end.
+    fn step_on<Y: Buffer, I: Interpolation<f64, Y> + ?Sized>(
+        &mut self,
+        dense: &mut Dense<'_, Y, I>,
+        t_prev: f64,
+        (t_curr, y): (f64, &[f64]),
+        events: Events,
+    ) -> ControlFlag<f64, Y> {
         // The end of the valid part of this step and why it ends there.
         let (end, stop) = match self.non_finite(y, &events) {
             // keep the samples strictly before the step's end
@@ -296,7 +327,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
                     t: t_prev,
                 }),
             ),
-            None => self.scan(&mut dense, t_prev, (t_curr, y), &events),
+            None => self.scan(dense, t_prev, (t_curr, y), &events),
         };
 
         // The samples in (t_prev, end] (before the event time if there is one).
@@ -389,13 +420,11 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         fill!(POINTS - 1, t_curr, y);
         let middle = POINTS / 2;
         let interior = |k: usize| t_prev + h * k as f64 / (POINTS - 1) as f64;
-        let mut n = match dense.at(interior(middle)) {
-            Some(state) => {
-                fill!(middle, interior(middle), state.as_ref());
-                3
-            }
-            None => 2,
-        };
+        // the middle first on the cubic Hermite interpolant, which is
+        // enough to tell that every function stays far from its bad side
+        let hermite = dense.hermite_middle();
+        fill!(middle, interior(middle), hermite.as_ref());
+        let mut n = 3;
         ts[0] = t_prev;
         gs[0] = previous.g_n;
         ds[0] = sign * previous.denominator;
@@ -404,25 +433,42 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         self.next_domain
             .copy_from_slice(&domain[(POINTS - 1) * m..POINTS * m]);
         let crossing_open = self.theta_crossing.is_none();
-        let near = n == 3
-            && (near_bad(gs[0], gs[middle], gs[POINTS - 1])
-                || near_bad(ds[0], ds[middle], ds[POINTS - 1])
-                || (crossing_open
-                    && near_bad(
-                        thetas[0].abs(),
-                        thetas[middle] * thetas[0].signum(),
-                        thetas[POINTS - 1] * thetas[0].signum(),
-                    ))
-                || (0..m).any(|i| {
-                    near_bad(
-                        domain[i],
-                        domain[middle * m + i],
-                        domain[(POINTS - 1) * m + i],
-                    )
-                }));
-        if near {
+        let near = near_bad(gs[0], gs[middle], gs[POINTS - 1])
+            || near_bad(ds[0], ds[middle], ds[POINTS - 1])
+            || (crossing_open
+                && near_bad(
+                    thetas[0].abs(),
+                    thetas[middle] * thetas[0].signum(),
+                    thetas[POINTS - 1] * thetas[0].signum(),
+                ))
+            || (0..m).any(|i| {
+                near_bad(
+                    domain[i],
+                    domain[middle * m + i],
+                    domain[(POINTS - 1) * m + i],
+                )
+            });
+        if !near {
+            // Every function stays above its bad side by more than NEAR times
+            // its variation, which is more than `first_bracket` asks before
+            // it looks no further (`a_step_far_from_every_event_has_none`):
+            // no event in this step.
+            return (t_curr, None);
+        }
+        {
+            // the middle again on the solver's dense output, and the quarters
             let mut complete = true;
+            match dense.at(interior(middle)) {
+                Some(state) => fill!(middle, interior(middle), state.as_ref()),
+                None => {
+                    complete = false;
+                    n = 2;
+                }
+            }
             for k in (1..POINTS - 1).filter(|&k| k != middle) {
+                if !complete {
+                    break;
+                }
                 match dense.at(interior(k)) {
                     Some(state) => fill!(k, interior(k), state.as_ref()),
                     None => complete = false,
@@ -635,5 +681,68 @@ impl<M: Dynamics + ?Sized, Y: Buffer> Solout<f64, Y> for Recorder<'_, M> {
             return ControlFlag::Terminate;
         }
         self.step((t_prev, y_prev), (t_curr, y_curr), interpolator)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::near_bad;
+    use crate::simulate::scan::first_bracket;
+    use rand::{Rng, SeedableRng, rngs::StdRng};
+
+    /// What lets [`super::Recorder::scan`] skip the search for brackets in
+    /// a step that is not near any event: for values at the ends and the
+    /// middle of a step that [`near_bad`] calls far from the bad side,
+    /// [`first_bracket`] finds nothing without evaluating the function
+    /// anywhere else. Checked on seeded random values of every scale, and on
+    /// values just beyond the boundary of "near".
+    #[test]
+    fn a_step_far_from_every_event_has_none() {
+        let mut rng = StdRng::seed_from_u64(25);
+        let ts = [0.0, 0.5, 1.0];
+        let mut checked = 0;
+        for _ in 0..200_000 {
+            let scale = 10f64.powf(rng.random_range(-12.0..12.0));
+            let low: f64 = scale * rng.random_range(0.0..1.0);
+            let (a, m, b) = (
+                low + scale * rng.random_range(0.0..0.3),
+                low + scale * rng.random_range(0.0..0.3),
+                low + scale * rng.random_range(0.0..0.3),
+            );
+            if near_bad(a, m, b) {
+                continue;
+            }
+            checked += 1;
+            let found = first_bracket(
+                &ts,
+                &[a, m, b],
+                |v| v <= 0.0,
+                |t: f64| panic!("evaluated at {t} for samples {a}, {m}, {b}"),
+            );
+            assert_eq!(found, None, "samples {a}, {m}, {b}");
+        }
+        assert!(checked > 10_000, "only {checked} far samples");
+        // at the boundary: the smallest value just above NEAR times the
+        // variation (range plus bend)
+        for offsets in [
+            [0.0, 0.5, 1.0],
+            [0.0, 1.0, 0.0],
+            [1.0, 0.0, 1.0],
+            [0.0, 3e-9, 1e-9],
+        ] {
+            let [a, m, b]: [f64; 3] = offsets;
+            let (low, high) = (a.min(m).min(b), a.max(m).max(b));
+            let bend = (m - 0.5 * (a + b)).abs();
+            let base = super::NEAR * (high - low + bend) * (1.0 + 1e-9) - low;
+            let (a, m, b) = (a + base, m + base, b + base);
+            assert!(!near_bad(a, m, b), "{a}, {m}, {b}");
+            let found = first_bracket(
+                &ts,
+                &[a, m, b],
+                |v| v <= 0.0,
+                |t: f64| panic!("evaluated at {t}"),
+            );
+            assert_eq!(found, None);
+        }
     }
 }

@@ -68,6 +68,11 @@ impl<'a, M: Dynamics + ?Sized> System<'a, M> {
         self.non_finite.set(None);
     }
 
+    /// `f(y)` into `dydt`, counted and checked as the solver's evaluations are.
+    pub(crate) fn rates(&self, y: &[f64], dydt: &mut [f64]) {
+        self.evaluate(y, dydt);
+    }
+
     /// `f(y)`, counted and checked.
     fn evaluate(&self, y: &[f64], dydt: &mut [f64]) {
         self.evaluations.set(self.evaluations.get() + 1);
