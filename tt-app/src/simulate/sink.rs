@@ -132,4 +132,10 @@ impl Observer for Sink<'_> {
     fn interrupted(&mut self) -> bool {
         (self.interrupted)()
     }
+
+    /// Only the data file and the plot read the samples; the progress bar
+    /// counts them.
+    fn reads_quantities(&self) -> bool {
+        self.data.is_some() || self.plotted
+    }
 }

@@ -40,6 +40,17 @@ pub trait Observer {
     fn interrupted(&mut self) -> bool {
         false
     }
+
+    /// Whether [`Observer::sample`] reads the samples' Euler state, `g_n`,
+    /// its denominator and declared quantities. An observer that does not
+    /// (one that counts the samples, say) returns `false`, and the run
+    /// computes of each sample only the state and what its monitors need
+    /// (the energy, Jellett's integral, `|e3|`); the other fields of the
+    /// samples it gets are NaN. The first sample and the run's final state
+    /// are complete either way. By default `true`.
+    fn reads_quantities(&self) -> bool {
+        true
+    }
 }
 
 impl<F: FnMut(&Sample)> Observer for F {

@@ -43,6 +43,9 @@ pub(crate) struct Recorder<'a, M: Dynamics + ?Sized> {
     options: Options,
     /// Gets every sample as it is made.
     observer: &'a mut dyn Observer,
+    /// Whether the observer reads the samples' quantities
+    /// ([`Observer::reads_quantities`]).
+    reads_quantities: bool,
     /// The initial state.
     pub(crate) first: Sample,
     /// The index of the next sample time.
@@ -106,6 +109,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             model,
             system,
             options,
+            reads_quantities: observer.reads_quantities(),
             observer,
             scratch: first.clone(),
             first: first.clone(),
@@ -201,7 +205,11 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
     /// stop (a monitored quantity is not finite). The sample is made in
     /// [`Recorder::scratch`], whose vectors every sample reuses.
     fn record(&mut self, t: f64, y: &[f64], previous_t: f64) -> bool {
-        fill_sample(self.model, t, y, &mut self.scratch);
+        if self.reads_quantities {
+            fill_sample(self.model, t, y, &mut self.scratch);
+        } else {
+            fill_monitored(self.model, t, y, &mut self.scratch);
+        }
         let sample = &self.scratch;
         if let Some(quantity) = Monitoring::non_finite(sample) {
             self.stop = Some(StopReason::NonFinite {
@@ -664,6 +672,24 @@ fn fill_sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut 
     model.quantities_at(y, &sample.euler_state, &mut sample.quantities);
 }
 
+/// Makes `sample` the state of `model` at `(t, y)` and the quantities the
+/// monitors need, the others NaN (for an observer that does not read them).
+fn fill_monitored<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut Sample) {
+    sample.t = t;
+    sample.y.clear();
+    sample.y.extend_from_slice(y);
+    sample.euler_state = EulerState::from_array([f64::NAN; 6]);
+    sample.g_n = f64::NAN;
+    sample.g_n_denominator = f64::NAN;
+    sample.energy = model.energy(y);
+    sample.jellett = model.jellett(y);
+    sample.axis_norm = model.axis_norm(y);
+    sample.quantities.clear();
+    sample
+        .quantities
+        .resize(model.quantity_names().len(), f64::NAN);
+}
+
 impl<M: Dynamics + ?Sized, Y: Buffer> Solout<f64, Y> for Recorder<'_, M> {
     fn solout<I>(
         &mut self,
@@ -687,8 +713,71 @@ impl<M: Dynamics + ?Sized, Y: Buffer> Solout<f64, Y> for Recorder<'_, M> {
 #[cfg(test)]
 mod tests {
     use super::near_bad;
+    use crate::TippeTop;
     use crate::simulate::scan::first_bracket;
+    use crate::simulate::{
+        EulerEquations, Observer, Options, Sample, simulate, simulate_streaming,
+    };
     use rand::{Rng, SeedableRng, rngs::StdRng};
+
+    /// Counts the samples and looks at them, reading no quantities.
+    struct Counter {
+        samples: Vec<(f64, Vec<f64>, f64)>,
+        quantities_nan: bool,
+    }
+
+    impl Observer for Counter {
+        fn sample(&mut self, sample: &Sample) {
+            self.samples
+                .push((sample.t, sample.y.clone(), sample.energy));
+            if sample.t > 0.0 {
+                self.quantities_nan &=
+                    sample.g_n.is_nan() && sample.euler_state.to_array().iter().all(|v| v.is_nan());
+            }
+        }
+
+        fn reads_quantities(&self) -> bool {
+            false
+        }
+    }
+
+    /// A run whose observer reads no quantities is the same run: the same
+    /// samples' times, states and energies, monitors, statistics, final
+    /// state, bit for bit; only the quantities it does not read are NaN.
+    #[test]
+    fn an_observer_that_reads_no_quantities_sees_the_same_run() {
+        let top = TippeTop {
+            m: 0.02,
+            g: 9.81,
+            R: 0.02,
+            alpha: 0.3,
+            I1: 3.008e-6,
+            I3: 3.2e-6,
+            mu: 0.3,
+        };
+        let model = EulerEquations::new(top);
+        let y0 = [0.1, 0.0, 0.0, 155.0, 0.0, 0.0];
+        let options = Options {
+            t_end: 2.0,
+            ..Options::default()
+        };
+        let full = simulate(&model, &y0, &options).unwrap();
+        let mut counter = Counter {
+            samples: Vec::new(),
+            quantities_nan: true,
+        };
+        let counted = simulate_streaming(&model, &y0, &options, &mut counter).unwrap();
+        assert!(counter.quantities_nan);
+        assert_eq!(counter.samples.len(), full.samples.len());
+        for (seen, kept) in counter.samples.iter().zip(&full.samples) {
+            assert_eq!(seen, &(kept.t, kept.y.clone(), kept.energy));
+        }
+        assert_eq!(counted.monitors, full.monitors);
+        assert_eq!(counted.stats.accepted_steps, full.stats.accepted_steps);
+        assert_eq!(counted.stats.rhs_evaluations, full.stats.rhs_evaluations);
+        assert_eq!(counted.last, full.last);
+        assert!(counted.last.g_n.is_finite());
+    }
 
     /// What lets [`super::Recorder::scan`] skip the search for brackets in
     /// a step that is not near any event: for values at the ends and the
