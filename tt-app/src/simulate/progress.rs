@@ -29,6 +29,11 @@ impl Progress {
         }
     }
 
+    /// Whether the bar can be shown (stderr is a terminal).
+    pub(crate) fn on_terminal(&self) -> bool {
+        self.terminal
+    }
+
     pub(crate) fn update(&mut self) {
         self.done += 1;
         if !self.terminal {

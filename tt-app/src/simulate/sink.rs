@@ -3,7 +3,7 @@
 
 use std::io;
 
-use tt_model::simulate::{Observer, Options, Sample};
+use tt_model::simulate::{Observer, Options, Reads, Sample};
 
 use crate::atomic_file::AtomicFile;
 use crate::output::columns::ColumnStore;
@@ -133,9 +133,15 @@ impl Observer for Sink<'_> {
         (self.interrupted)()
     }
 
-    /// Only the data file and the plot read the samples; the progress bar
-    /// counts them.
-    fn reads_quantities(&self) -> bool {
-        self.data.is_some() || self.plotted
+    /// The data file and the plot read every sample; the progress bar (on a
+    /// terminal) only counts them.
+    fn reads(&self) -> Reads {
+        if self.data.is_some() || self.plotted {
+            Reads::Everything
+        } else if self.progress.on_terminal() {
+            Reads::States
+        } else {
+            Reads::Nothing
+        }
     }
 }

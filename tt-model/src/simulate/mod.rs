@@ -59,7 +59,7 @@ pub use monitors::{
     AXIS_NORM_LIMIT, AXIS_NORM_PER_RTOL, ENERGY_INCREASE_PER_RTOL, JELLETT_DRIFT_PER_RTOL,
     MonitorWarning, Monitors,
 };
-pub use observer::Observer;
+pub use observer::{Observer, Reads};
 pub use options::{CHECK_FACTOR, InputError, MAX_SAMPLES, MIN_RTOL, Method, Options};
 pub use outcome::{Outcome, Stats, StopReason};
 #[doc(hidden)]

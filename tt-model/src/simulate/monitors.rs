@@ -1,10 +1,10 @@
 //! The invariant monitors of a run ([`Monitors`]), the bookkeeping that
-//! updates them sample by sample, and the verdict on whether a run can be
+//! updates them step by step and sample by sample, and the verdict on whether a run can be
 //! trusted ([`Monitors::warnings`]).
 
 use std::fmt;
 
-use crate::simulate::{Options, Sample};
+use crate::simulate::{Dynamics, Options, Sample};
 
 /// A Jellett drift above this many times `rtol` (relative) makes a run
 /// untrusted.
@@ -22,7 +22,8 @@ pub const AXIS_NORM_LIMIT: f64 = 1e-6;
 /// the solver was allowed to (1e-3 at rtol 1e-6).
 pub const AXIS_NORM_PER_RTOL: f64 = 1e3;
 
-/// The invariant monitors, over every sample and every accepted step.
+/// The invariant monitors, over the initial state, every accepted step,
+/// every sample the run makes ([`crate::simulate::Reads`]) and the final state.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Monitors {
@@ -164,22 +165,19 @@ impl Monitoring {
 
     /// The name of the first non-finite monitored quantity of `sample`.
     pub(crate) fn non_finite(sample: &Sample) -> Option<&'static str> {
-        if !sample.energy.is_finite() {
-            return Some("energy");
-        }
-        if sample.jellett.is_some_and(|j| !j.is_finite()) {
-            return Some("jellett");
-        }
-        if sample.axis_norm.is_some_and(|a| !a.is_finite()) {
-            return Some("|e3|");
-        }
-        None
+        Monitored::of(sample).non_finite()
     }
 
     /// Updates the monitors with `sample` (whose monitored quantities are
-    /// finite): the energy increase is measured from the smallest energy so
-    /// far, not from E(0), so that a rise after a dip is seen.
+    /// finite).
     pub(crate) fn update(&mut self, sample: &Sample) {
+        self.update_with(&Monitored::of(sample));
+    }
+
+    /// Updates the monitors with the monitored quantities at one state
+    /// (finite): the energy increase is measured from the smallest energy so
+    /// far, not from E(0), so that a rise after a dip is seen.
+    pub(crate) fn update_with(&mut self, sample: &Monitored) {
         let m = &mut self.monitors;
         let increase = (sample.energy - self.energy_min).max(0.0);
         if increase > m.energy_increase {
@@ -200,6 +198,48 @@ impl Monitoring {
             let largest = m.axis_norm_deviation.get_or_insert(0.0);
             *largest = largest.max((a - 1.0).abs());
         }
+    }
+}
+
+/// The monitored quantities at one state.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Monitored {
+    pub(crate) energy: f64,
+    pub(crate) jellett: Option<f64>,
+    pub(crate) axis_norm: Option<f64>,
+}
+
+impl Monitored {
+    /// Those of `sample`.
+    pub(crate) fn of(sample: &Sample) -> Self {
+        Monitored {
+            energy: sample.energy,
+            jellett: sample.jellett,
+            axis_norm: sample.axis_norm,
+        }
+    }
+
+    /// Those of `model` at `y`.
+    pub(crate) fn at<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Self {
+        Monitored {
+            energy: model.energy(y),
+            jellett: model.jellett(y),
+            axis_norm: model.axis_norm(y),
+        }
+    }
+
+    /// The name of the first non-finite one.
+    pub(crate) fn non_finite(&self) -> Option<&'static str> {
+        if !self.energy.is_finite() {
+            return Some("energy");
+        }
+        if self.jellett.is_some_and(|j| !j.is_finite()) {
+            return Some("jellett");
+        }
+        if self.axis_norm.is_some_and(|a| !a.is_finite()) {
+            return Some("|e3|");
+        }
+        None
     }
 }
 

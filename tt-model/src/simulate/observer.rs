@@ -41,16 +41,30 @@ pub trait Observer {
         false
     }
 
-    /// Whether [`Observer::sample`] reads the samples' Euler state, `g_n`,
-    /// its denominator and declared quantities. An observer that does not
-    /// (one that counts the samples, say) returns `false`, and the run
-    /// computes of each sample only the state and what its monitors need
-    /// (the energy, Jellett's integral, `|e3|`); the other fields of the
-    /// samples it gets are NaN. The first sample and the run's final state
-    /// are complete either way. By default `true`.
-    fn reads_quantities(&self) -> bool {
-        true
+    /// What [`Observer::sample`] reads of the samples between the first
+    /// and the final state, so that a run computes no more than that. By
+    /// default [`Reads::Everything`].
+    fn reads(&self) -> Reads {
+        Reads::Everything
     }
+}
+
+/// What an observer reads of the samples between a run's first and final
+/// state ([`Observer::reads`]). The first sample and the final state are
+/// complete whatever it reads. The monitors are measured at every accepted
+/// step and at every sample the run makes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reads {
+    /// Every field of every sample.
+    Everything,
+    /// Every sample's time, state and monitored quantities (the energy,
+    /// Jellett's integral, `|e3|`); the other fields are NaN (an observer
+    /// that counts the samples, say).
+    States,
+    /// Nothing: no samples are made between the first and the final state,
+    /// and the monitors cover the accepted steps (where the solver's
+    /// solution is, without the interpolation error of the samples).
+    Nothing,
 }
 
 impl<F: FnMut(&Sample)> Observer for F {

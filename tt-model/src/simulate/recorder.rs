@@ -11,11 +11,11 @@ use crate::EulerState;
 use crate::simulate::dense::Dense;
 use crate::simulate::domain::{condition_value, left_domain, outside};
 use crate::simulate::dynamics::state_name;
-use crate::simulate::monitors::Monitoring;
+use crate::simulate::monitors::{Monitored, Monitoring};
 use crate::simulate::roots::locate;
 use crate::simulate::scan::{INTERIOR_POINTS, first_bracket, not_above};
 use crate::simulate::system::{Buffer, System};
-use crate::simulate::{Dynamics, InputError, Observer, Options, Sample, StopReason};
+use crate::simulate::{Dynamics, InputError, Observer, Options, Reads, Sample, StopReason};
 
 /// How many points of a step before a located lift-off are checked for a
 /// dip of the g_n denominator through 0 (see [`Recorder::denominator_dip`]).
@@ -43,9 +43,8 @@ pub(crate) struct Recorder<'a, M: Dynamics + ?Sized> {
     options: Options,
     /// Gets every sample as it is made.
     observer: &'a mut dyn Observer,
-    /// Whether the observer reads the samples' quantities
-    /// ([`Observer::reads_quantities`]).
-    reads_quantities: bool,
+    /// What the observer reads of the samples ([`Observer::reads`]).
+    reads: Reads,
     /// The initial state.
     pub(crate) first: Sample,
     /// The index of the next sample time.
@@ -109,7 +108,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             model,
             system,
             options,
-            reads_quantities: observer.reads_quantities(),
+            reads: observer.reads(),
             observer,
             scratch: first.clone(),
             first: first.clone(),
@@ -201,11 +200,14 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         }
     }
 
-    /// Gives the sample at `(t, y)` to the observer; false if the run must
-    /// stop (a monitored quantity is not finite). The sample is made in
-    /// [`Recorder::scratch`], whose vectors every sample reuses.
+    /// Gives sample [`Recorder::next`], at `(t, y)`, to the observer; false
+    /// if the run must stop (a monitored quantity is not finite). The sample
+    /// is made in [`Recorder::scratch`], whose vectors every sample reuses,
+    /// and the monitors are updated with it.
     fn record(&mut self, t: f64, y: &[f64], previous_t: f64) -> bool {
-        if self.reads_quantities {
+        // the last sample time is the end of a run that goes the whole way:
+        // its final state, complete
+        if self.reads == Reads::Everything || self.next + 1 == self.count {
             fill_sample(self.model, t, y, &mut self.scratch);
         } else {
             fill_monitored(self.model, t, y, &mut self.scratch);
@@ -326,7 +328,11 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         events: Events,
     ) -> ControlFlag<f64, Y> {
         // The end of the valid part of this step and why it ends there.
-        let (end, stop) = match self.non_finite(y, &events) {
+        let monitored = Monitored::at(self.model, y);
+        let non_finite = self
+            .non_finite(y, &events)
+            .or_else(|| monitored.non_finite().map(String::from));
+        let (end, stop) = match non_finite {
             // keep the samples strictly before the step's end
             Some(quantity) => (
                 t_prev,
@@ -339,7 +345,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         };
 
         // The samples in (t_prev, end] (before the event time if there is one).
-        while self.next < self.count {
+        while self.next < self.count && self.reads != Reads::Nothing {
             let t = self.options.sample_time(self.next);
             if t > end || (t == end && stop.is_some()) {
                 break;
@@ -355,6 +361,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
 
         match stop {
             None => {
+                self.monitoring.update_with(&monitored);
                 self.set_last(t_curr, y);
                 self.previous = events;
                 self.previous_domain.copy_from_slice(&self.next_domain);
@@ -672,8 +679,8 @@ fn fill_sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut 
     model.quantities_at(y, &sample.euler_state, &mut sample.quantities);
 }
 
-/// Makes `sample` the state of `model` at `(t, y)` and the quantities the
-/// monitors need, the others NaN (for an observer that does not read them).
+/// Makes `sample` the state of `model` at `(t, y)` and its monitored
+/// quantities, every other field NaN (for an observer that reads only those).
 fn fill_monitored<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut Sample) {
     sample.t = t;
     sample.y.clear();
@@ -716,36 +723,34 @@ mod tests {
     use crate::TippeTop;
     use crate::simulate::scan::first_bracket;
     use crate::simulate::{
-        EulerEquations, Observer, Options, Sample, simulate, simulate_streaming,
+        EulerEquations, Observer, Options, Reads, Sample, simulate, simulate_streaming,
     };
     use rand::{Rng, SeedableRng, rngs::StdRng};
 
-    /// Counts the samples and looks at them, reading no quantities.
-    struct Counter {
-        samples: Vec<(f64, Vec<f64>, f64)>,
-        quantities_nan: bool,
+    /// Keeps what it is given of the samples, reading `reads` of them.
+    struct Reader {
+        reads: Reads,
+        samples: Vec<Sample>,
     }
 
-    impl Observer for Counter {
+    impl Observer for Reader {
         fn sample(&mut self, sample: &Sample) {
-            self.samples
-                .push((sample.t, sample.y.clone(), sample.energy));
-            if sample.t > 0.0 {
-                self.quantities_nan &=
-                    sample.g_n.is_nan() && sample.euler_state.to_array().iter().all(|v| v.is_nan());
-            }
+            self.samples.push(sample.clone());
         }
 
-        fn reads_quantities(&self) -> bool {
-            false
+        fn reads(&self) -> Reads {
+            self.reads
         }
     }
 
-    /// A run whose observer reads no quantities is the same run: the same
-    /// samples' times, states and energies, monitors, statistics, final
-    /// state, bit for bit; only the quantities it does not read are NaN.
+    /// What an observer reads does not change the run: the same steps, the
+    /// same samples' times, states and monitored quantities where it reads
+    /// them, the same complete first and final states, bit for bit; the
+    /// fields it does not read are NaN. An observer that reads nothing gets
+    /// the first and the final state only, and the monitors cover the
+    /// accepted steps only.
     #[test]
-    fn an_observer_that_reads_no_quantities_sees_the_same_run() {
+    fn what_an_observer_reads_does_not_change_the_run() {
         let top = TippeTop {
             m: 0.02,
             g: 9.81,
@@ -762,21 +767,49 @@ mod tests {
             ..Options::default()
         };
         let full = simulate(&model, &y0, &options).unwrap();
-        let mut counter = Counter {
-            samples: Vec::new(),
-            quantities_nan: true,
-        };
-        let counted = simulate_streaming(&model, &y0, &options, &mut counter).unwrap();
-        assert!(counter.quantities_nan);
-        assert_eq!(counter.samples.len(), full.samples.len());
-        for (seen, kept) in counter.samples.iter().zip(&full.samples) {
-            assert_eq!(seen, &(kept.t, kept.y.clone(), kept.energy));
+        assert_eq!(full.samples.len(), 201);
+        for reads in [Reads::States, Reads::Nothing] {
+            let mut reader = Reader {
+                reads,
+                samples: Vec::new(),
+            };
+            let run = simulate_streaming(&model, &y0, &options, &mut reader).unwrap();
+            assert_eq!(run.stats.accepted_steps, full.stats.accepted_steps);
+            if reads == Reads::States {
+                assert_eq!(run.monitors, full.monitors);
+                assert_eq!(run.stats.rhs_evaluations, full.stats.rhs_evaluations);
+            } else {
+                // the monitors over the accepted steps only, a subset of the
+                // points; the dense output's three extra evaluations made
+                // only for the steps something is interpolated in
+                let (m, f) = (&run.monitors, &full.monitors);
+                assert!(m.jellett_drift.unwrap() <= f.jellett_drift.unwrap());
+                assert!(m.energy_increase <= f.energy_increase);
+                assert!(run.stats.rhs_evaluations < full.stats.rhs_evaluations);
+            }
+            assert_eq!(run.first, full.first);
+            assert_eq!(run.last, full.last);
+            assert!(run.last.g_n.is_finite());
+            let (first, last) = (&reader.samples[0], reader.samples.last().unwrap());
+            assert_eq!(first, &full.first);
+            assert_eq!(last, &full.last);
+            let between = &reader.samples[1..reader.samples.len() - 1];
+            match reads {
+                Reads::States => {
+                    assert_eq!(reader.samples.len(), full.samples.len());
+                    for (seen, kept) in between.iter().zip(&full.samples[1..]) {
+                        assert_eq!(
+                            (seen.t, &seen.y, seen.energy),
+                            (kept.t, &kept.y, kept.energy)
+                        );
+                        assert_eq!(seen.jellett, kept.jellett);
+                        assert!(seen.g_n.is_nan());
+                        assert!(seen.euler_state.to_array().iter().all(|v| v.is_nan()));
+                    }
+                }
+                _ => assert!(between.is_empty(), "{} samples between", between.len()),
+            }
         }
-        assert_eq!(counted.monitors, full.monitors);
-        assert_eq!(counted.stats.accepted_steps, full.stats.accepted_steps);
-        assert_eq!(counted.stats.rhs_evaluations, full.stats.rhs_evaluations);
-        assert_eq!(counted.last, full.last);
-        assert!(counted.last.g_n.is_finite());
     }
 
     /// What lets [`super::Recorder::scan`] skip the search for brackets in
