@@ -26,6 +26,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(simulate::simulate, module)?)?;
     module.add_function(wrap_pyfunction!(eval::eval, module)?)?;
     module.add_function(wrap_pyfunction!(sweep::sweep, module)?)?;
+    module.add_function(wrap_pyfunction!(sweep::sweep_outline, module)?)?;
     module.add_function(wrap_pyfunction!(bench::time_default_run, module)?)?;
     module.add("BodyFileError", module.py().get_type::<BodyFileError>())?;
     Ok(())

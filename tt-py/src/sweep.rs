@@ -10,7 +10,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use tt_app::requests::{BodyRef, SweepRequest};
 use tt_app::sweep::grid::{parse_grid, parse_list, parse_range};
-use tt_app::sweep::table::sweep_table;
+use tt_app::sweep::shard::Shard;
+use tt_app::sweep::table::{sweep_outline as sweep_outline_of, sweep_table};
 
 use crate::inputs;
 
@@ -30,15 +31,98 @@ fn axes<T>(
         .collect()
 }
 
-/// Runs the sweep of a built-in body (`body`) or a body file (`body_file`,
-/// the description written by the Python layer) over the axes `grids`
-/// (`KEY=START:END:COUNT`), `lists` (`KEY=V1,V2,...`) or the Latin
-/// hypercube of `lhs` points over `ranges` (`KEY=LOW:HIGH`), the arguments
-/// of `tt.sweep`, already checked for their types: a dict of the CSV's
-/// columns (NumPy arrays; `class`, `stop` and `reason` as lists of str), the
-/// swept keys and the number of threads.
+/// The request of `tt.sweep`'s arguments, already checked for their types
+/// by the Python layer: a built-in body (`body`) or a body file
+/// (`body_file`, the description written by the Python layer), the axes
+/// `grids` (`KEY=START:END:COUNT`), `lists` (`KEY=V1,V2,...`) or the Latin
+/// hypercube of `lhs` points over `ranges` (`KEY=LOW:HIGH`), what is held
+/// and how each run is integrated.
+#[allow(clippy::too_many_arguments)]
+fn request(
+    body: Option<&str>,
+    body_file: Option<PathBuf>,
+    grids: Vec<String>,
+    lists: Vec<String>,
+    ranges: Vec<String>,
+    lhs: Option<u64>,
+    seed: u64,
+    params: Vec<(String, f64)>,
+    init: Vec<(String, f64)>,
+    t_end: f64,
+    dt: f64,
+    rtol: f64,
+    atol: f64,
+    method: &str,
+    form: Option<&str>,
+    max_steps: usize,
+) -> PyResult<SweepRequest> {
+    let body = match (body, body_file) {
+        (_, Some(path)) => BodyRef::File(path),
+        (Some(name), None) => BodyRef::Builtin(inputs::body(name)?),
+        (None, None) => return Err(PyValueError::new_err("no body given")),
+    };
+    let lhs = lhs
+        .map(|n| {
+            tt_app::inputs::count(n, "lhs", 1, tt_app::sweep::plan::MAX_RUNS as u64)
+                .map_err(PyValueError::new_err)
+        })
+        .transpose()?;
+    Ok(SweepRequest {
+        body,
+        grids: axes(grids, "grid", parse_grid)?,
+        lists: axes(lists, "lists", parse_list)?,
+        lhs,
+        ranges: axes(ranges, "ranges", parse_range)?,
+        seed,
+        params: inputs::named(params, "params")?,
+        init: inputs::named(init, "init")?,
+        integration: inputs::integration(t_end, dt, rtol, atol, method, form, max_steps)?,
+        ..SweepRequest::default()
+    })
+}
+
+/// Checks the sweep of [`request`]'s arguments as [`sweep`] does before its
+/// first run (the body loaded, the plan made, the options valid), running
+/// nothing: its swept keys and its number of runs (of the whole sweep).
 #[pyfunction]
-#[pyo3(signature = (body, body_file, grids, lists, ranges, lhs, seed, params, init, t_end, dt, rtol, atol, method, form, max_steps, threads))]
+#[pyo3(signature = (body, body_file, grids, lists, ranges, lhs, seed, params, init, t_end, dt, rtol, atol, method, form, max_steps))]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn sweep_outline(
+    py: Python<'_>,
+    body: Option<&str>,
+    body_file: Option<PathBuf>,
+    grids: Vec<String>,
+    lists: Vec<String>,
+    ranges: Vec<String>,
+    lhs: Option<u64>,
+    seed: u64,
+    params: Vec<(String, f64)>,
+    init: Vec<(String, f64)>,
+    t_end: f64,
+    dt: f64,
+    rtol: f64,
+    atol: f64,
+    method: &str,
+    form: Option<&str>,
+    max_steps: usize,
+) -> PyResult<(Vec<String>, usize)> {
+    let args = request(
+        body, body_file, grids, lists, ranges, lhs, seed, params, init, t_end, dt, rtol, atol,
+        method, form, max_steps,
+    )?;
+    let outline = py
+        .detach(|| sweep_outline_of(&args))
+        .map_err(crate::error::exception)?;
+    Ok((outline.keys, outline.runs))
+}
+
+/// Runs the sweep of [`request`]'s arguments, or only its part `shard`
+/// (`(I, N)`: the runs whose index is I - 1 modulo N, as `tt sweep --shard
+/// I/N`), on `threads` threads: a dict of the CSV's columns (NumPy arrays;
+/// `class`, `stop` and `reason` as lists of str), the swept keys and the
+/// number of threads.
+#[pyfunction]
+#[pyo3(signature = (body, body_file, grids, lists, ranges, lhs, seed, params, init, t_end, dt, rtol, atol, method, form, max_steps, threads, shard=None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn sweep<'py>(
     py: Python<'py>,
@@ -59,38 +143,26 @@ pub(crate) fn sweep<'py>(
     form: Option<&str>,
     max_steps: usize,
     threads: Option<u64>,
+    shard: Option<(u64, u64)>,
 ) -> PyResult<(Bound<'py, PyDict>, Vec<String>, usize)> {
-    let body = match (body, body_file) {
-        (_, Some(path)) => BodyRef::File(path),
-        (Some(name), None) => BodyRef::Builtin(inputs::body(name)?),
-        (None, None) => return Err(PyValueError::new_err("no body given")),
-    };
-    let threads = threads
+    let mut args = request(
+        body, body_file, grids, lists, ranges, lhs, seed, params, init, t_end, dt, rtol, atol,
+        method, form, max_steps,
+    )?;
+    args.threads = threads
         .map(|n| {
             tt_app::inputs::count(n, "threads", 1, u64::from(u16::MAX))
                 .map(|n| n as u16)
                 .map_err(PyValueError::new_err)
         })
         .transpose()?;
-    let lhs = lhs
-        .map(|n| {
-            tt_app::inputs::count(n, "lhs", 1, tt_app::sweep::plan::MAX_RUNS as u64)
-                .map_err(PyValueError::new_err)
+    args.shard = shard
+        .map(|(part, count)| {
+            format!("{part}/{count}")
+                .parse::<Shard>()
+                .map_err(|e| PyValueError::new_err(format!("shard: {e}")))
         })
         .transpose()?;
-    let args = SweepRequest {
-        body,
-        grids: axes(grids, "grid", parse_grid)?,
-        lists: axes(lists, "lists", parse_list)?,
-        lhs,
-        ranges: axes(ranges, "ranges", parse_range)?,
-        seed,
-        params: inputs::named(params, "params")?,
-        init: inputs::named(init, "init")?,
-        integration: inputs::integration(t_end, dt, rtol, atol, method, form, max_steps)?,
-        threads,
-        ..SweepRequest::default()
-    };
     let table = py.detach(|| {
         let main = std::thread::current().name() == Some("main");
         let mut last = Instant::now();

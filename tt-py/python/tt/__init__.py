@@ -28,8 +28,10 @@ import json
 import math
 import numbers
 import os
+import re
 import tempfile
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+import uuid
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -220,10 +222,22 @@ class Sweep(_Table):
         names: the columns, in the CSV's order.
         columns: the arrays by name.
         keys: the swept keys.
-        threads: the threads the runs were spread over.
+        threads: the threads the runs were spread over (in each part, the
+            most of any, for a sweep run in parts).
+        shard: ``(I, N)`` for part I of N (``tt.sweep(..., shard=(I, N))``),
+            ``None`` for a whole sweep.
+        parts: how many parts the sweep was run in and merged from (1 for a
+            sweep run in one piece, N for ``client=`` or :meth:`merge`).
     """
 
-    def __init__(self, columns: Dict[str, Any], keys: List[str], threads: int) -> None:
+    def __init__(
+        self,
+        columns: Dict[str, Any],
+        keys: List[str],
+        threads: int,
+        shard: Optional[Tuple[int, int]] = None,
+        parts: int = 1,
+    ) -> None:
         self.keys: List[str] = list(keys)
         self.names: List[str] = list(columns)
         self.columns: Dict[str, np.ndarray] = {
@@ -233,6 +247,61 @@ class Sweep(_Table):
         for value in self.columns.values():
             value.flags.writeable = False
         self.threads: int = threads
+        self.shard: Optional[Tuple[int, int]] = shard
+        self.parts: int = parts
+
+    @classmethod
+    def merge(cls, parts: Sequence["Sweep"]) -> "Sweep":
+        """The whole sweep from its parts, ``tt.sweep(..., shard=(I, N))``
+        for I = 1 to N, given in any order, as ``tt sweep merge`` joins the
+        command's: its rows in index order, bit for bit those of the sweep
+        run in one piece. Refuses (``ValueError``) parts of different
+        shardings, a part missing or given twice, and parts with other
+        columns or keys, or whose rows are not those of their part."""
+        parts = list(parts)
+        if not parts:
+            raise ValueError("merge: no parts given")
+        for part in parts:
+            if not isinstance(part, Sweep):
+                raise TypeError(f"merge: the parts must be tt.Sweep, not {type(part).__name__}")
+            if part.shard is None:
+                raise ValueError("merge: a part is a whole sweep (no shard); give the parts of tt.sweep(..., shard=(I, N))")
+        count = parts[0].shard[1]
+        found: Dict[int, Sweep] = {}
+        for part in parts:
+            i, n = part.shard
+            if n != count:
+                raise ValueError(f"merge: part {i}/{n} and part {parts[0].shard[0]}/{count} are of different shardings")
+            if i in found:
+                raise ValueError(f"merge: part {i}/{n} is given twice")
+            if part.names != parts[0].names or part.keys != parts[0].keys:
+                raise ValueError(f"merge: part {i}/{n} has other columns than part {parts[0].shard[0]}/{count}: not of one sweep")
+            found[i] = part
+        missing = [i for i in range(1, count + 1) if i not in found]
+        if missing:
+            raise ValueError(f"merge: part {', '.join(f'{i}/{count}' for i in missing)} missing")
+        total = sum(len(part) for part in parts)
+        for i, part in found.items():
+            expected = np.arange(i - 1, total, count, dtype=np.int64)
+            if len(part) != len(expected) or not np.array_equal(part.columns["index"], expected):
+                raise ValueError(
+                    f"merge: part {i}/{count} does not hold the runs of its part of a sweep of {total} runs"
+                )
+        ordered = [found[i] for i in range(1, count + 1)]
+        columns: Dict[str, Any] = {}
+        for name in parts[0].names:
+            first = parts[0].columns[name]
+            if first.dtype.kind == "U":
+                words: List[Any] = [None] * total
+                for i, part in enumerate(ordered):
+                    words[i::count] = part.columns[name].tolist()
+                columns[name] = words
+            else:
+                merged = np.empty(total, dtype=first.dtype)
+                for i, part in enumerate(ordered):
+                    merged[i::count] = part.columns[name]
+                columns[name] = merged
+        return cls(columns, parts[0].keys, max(part.threads for part in parts), None, count)
 
     @property
     def counts(self) -> Dict[str, int]:
@@ -246,7 +315,8 @@ class Sweep(_Table):
 
     def __repr__(self) -> str:
         counts = ", ".join(f"{name} {count}" for name, count in self.counts.items() if count)
-        return f"<tt.Sweep over {', '.join(self.keys)}: {len(self)} runs ({counts})>"
+        part = f" (part {self.shard[0]}/{self.shard[1]})" if self.shard is not None else ""
+        return f"<tt.Sweep over {', '.join(self.keys)}{part}: {len(self)} runs ({counts})>"
 
 
 def bodies() -> List[str]:
@@ -389,6 +459,9 @@ def sweep(
     form: Optional[str] = None,
     max_steps: int = 10_000_000,
     threads: Optional[int] = None,
+    shard: Optional[Tuple[int, int]] = None,
+    client: Any = None,
+    parts: Optional[int] = None,
 ) -> Sweep:
     """Runs ``body`` over a grid, lists or a Latin hypercube of its
     parameters and initial values and classifies each run (``tt sweep``,
@@ -401,6 +474,19 @@ def sweep(
     tippe top) or ``init.NAME`` for an initial value. The runs' options are
     those of :func:`simulate`; ``dt`` is the interval at which the classifier
     looks at a run. Rows come in index order, as in the command's CSV.
+
+    ``shard=(I, N)`` runs part I of N only (``--shard I/N``: the runs whose
+    index is I - 1 modulo N); :meth:`Sweep.merge` joins the N parts.
+
+    ``client``, a ``dask.distributed.Client``, runs the sweep on its Dask
+    cluster (needs ``pip install 'tt[dask]'``): the plan is checked here
+    (a bad argument raises before any task is submitted), cut into
+    ``parts`` shards (by default one per thread of the cluster's workers,
+    at most one per run), each a task that runs its shard on a worker on
+    ``threads`` threads (1 by default: the cluster's threads are the
+    parallelism), and the parts come back merged: the same rows, bit for
+    bit, as the sweep run here (given the same build of tt on the workers).
+    A :class:`Body` goes to the workers as its description's text.
     """
     if not isinstance(body, (Body, str)):
         raise TypeError(f"body must be a body's name (str) or a tt.Body, not {type(body).__name__}")
@@ -428,20 +514,116 @@ def sweep(
         _require_str(form, "form")
     if threads is not None:
         threads = _count(threads, "threads")
+    if shard is not None:
+        shard = _shard(shard)
+    if parts is not None:
+        if client is None:
+            raise TypeError("parts= cuts a sweep on a Dask cluster into parts: it needs client=")
+        parts = _count(parts, "parts")
+    if client is not None and shard is not None:
+        raise TypeError("shard= and client= do not combine: client= runs every part of the sweep")
+    source: Union[str, Tuple[str, str]] = (body.name, body.text) if isinstance(body, Body) else body
+    args = (
+        specs["--grid"], specs["--list"], specs["--range"], lhs, seed,
+        _named(params, "params"), _named(init, "init"),
+        numbers["t_end"], numbers["dt"], numbers["rtol"], numbers["atol"],
+        method, form, max_steps,
+    )
+    if client is not None:
+        return _sweep_on(client, parts, source, args, threads)
+    columns, keys, used = _sweep_part(source, args, threads, shard)
+    return Sweep(columns, keys, used, shard)
+
+
+def _native_call(source: Union[str, Tuple[str, str]], call: Any, *rest: Any) -> Any:
+    """``call`` (``_native.sweep`` or ``_native.sweep_outline``) of a
+    built-in body's name or a description's ``(name, text)``, written to a
+    temporary file for the call."""
+    if isinstance(source, str):
+        return call(source, None, *rest)
+    name, text = source
+    # the file's name is the body's in messages; a name that is no file name
+    # (white space, a slash) is spelled with _ for them
+    stem = re.sub(r"[^\w.+-]", "_", name) or "body"
     with tempfile.TemporaryDirectory() as folder:
-        if isinstance(body, Body):
-            name, path = None, os.path.join(folder, f"{body.name}.body")
-            with open(path, "w", encoding="utf-8") as handle:
-                handle.write(body.text)
-        else:
-            name, path = body, None
-        columns, keys, used = _native.sweep(
-            name, path, specs["--grid"], specs["--list"], specs["--range"], lhs, seed,
-            _named(params, "params"), _named(init, "init"),
-            numbers["t_end"], numbers["dt"], numbers["rtol"], numbers["atol"],
-            method, form, max_steps, threads,
+        path = os.path.join(folder, f"{stem}.body")
+        with open(path, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        return call(None, path, *rest)
+
+
+def _sweep_part(
+    source: Union[str, Tuple[str, str]],
+    args: tuple,
+    threads: Optional[int],
+    shard: Optional[Tuple[int, int]],
+) -> Tuple[Dict[str, Any], List[str], int]:
+    """The native sweep of ``shard`` (``None``: every run) of the sweep of
+    ``args``: what a Dask task runs on its worker."""
+    return _native_call(source, _native.sweep, *args, threads, shard)
+
+
+def _sweep_on(
+    client: Any,
+    parts: Optional[int],
+    source: Union[str, Tuple[str, str]],
+    args: tuple,
+    threads: Optional[int],
+) -> Sweep:
+    """The sweep of ``args`` on the Dask cluster of ``client``, in ``parts``
+    shards (one per thread of its workers by default), merged."""
+    try:
+        import distributed
+    except ImportError as error:
+        raise ImportError(
+            "tt.sweep(client=...) runs on a Dask cluster and needs dask.distributed: "
+            "pip install 'tt[dask]' (or pip install distributed)"
+        ) from error
+    if not isinstance(client, distributed.Client):
+        raise TypeError(f"client must be a dask.distributed.Client, not {type(client).__name__}")
+    keys, runs = _native_call(source, _native.sweep_outline, *args)
+    if parts is None:
+        parts = sum(client.nthreads().values())
+        if parts == 0:
+            raise ValueError(
+                "the Dask cluster has no workers yet to count threads on: give parts= "
+                "(how many tasks to cut the sweep into)"
+            )
+    parts = min(parts, runs)
+    threads = 1 if threads is None else threads
+    token = uuid.uuid4().hex[:12]
+    futures = [
+        client.submit(
+            _sweep_part, source, args, threads, (i, parts),
+            key=f"tt-sweep-{token}-part-{i}-of-{parts}", pure=False,
         )
-    return Sweep(columns, keys, used)
+        for i in range(1, parts + 1)
+    ]
+    try:
+        results = client.gather(futures)
+    except BaseException:
+        client.cancel(futures)
+        raise
+    pieces = [Sweep(columns, found, used, (i, parts))
+              for i, (columns, found, used) in enumerate(results, start=1)]
+    whole = Sweep.merge(pieces)
+    if whole.keys != keys or len(whole) != runs:
+        raise RuntimeError(
+            f"the parts from the Dask cluster make {len(whole)} runs over {whole.keys}, "
+            f"not the {runs} runs over {keys} planned here: are the workers' tt the same?"
+        )
+    return whole
+
+
+def _shard(value: Any) -> Tuple[int, int]:
+    if isinstance(value, (str, bytes)) or not isinstance(value, Sequence) or len(value) != 2:
+        raise TypeError(f"shard must be (part, count), two integers, not {value!r}")
+    part, count = value
+    count = _count(count, "shard: the count")
+    part = _count(part, "shard: the part")
+    if part > count:
+        raise ValueError(f"shard: the part {part} is out of range 1 to {count}")
+    return part, count
 
 
 def _axes(axes: Optional[Mapping[str, Sequence[float]]], what: str) -> List[tuple]:

@@ -59,4 +59,29 @@ def sweep(
     form: Optional[str],
     max_steps: int,
     threads: Optional[int],
-) -> Tuple[Dict[str, Any], List[str], int]: ...
+    shard: Optional[Tuple[int, int]] = None,
+) -> Tuple[Dict[str, Any], List[str], int]:
+    """The rows of the sweep, or of its part `shard` = (I, N) (the runs
+    whose index is I - 1 modulo N, as `tt sweep --shard I/N`)."""
+    ...
+def sweep_outline(
+    body: Optional[str],
+    body_file: Optional[str],
+    grids: List[str],
+    lists: List[str],
+    ranges: List[str],
+    lhs: Optional[int],
+    seed: int,
+    params: List[Tuple[str, float]],
+    init: List[Tuple[str, float]],
+    t_end: float,
+    dt: float,
+    rtol: float,
+    atol: float,
+    method: str,
+    form: Optional[str],
+    max_steps: int,
+) -> Tuple[List[str], int]:
+    """The sweep checked as `sweep` checks it before its first run, nothing
+    run: its swept keys and its number of runs."""
+    ...
