@@ -15,7 +15,7 @@
 #   TT_SWEEP_ARGS  what is swept and how, split at white space (default:
 #                  --grid alpha=0.05:0.6:100 --grid gamma=0.7:1.4:100 --rtol 1e-8)
 # e.g. a small sweep of the same kind:
-#   TT_SWEEP_ARGS="--grid alpha=0.1:0.5:4 --grid gamma=0.8:1.3:3 --t-end 2" sbatch --array=1-3 examples/sweep-slurm.sh
+#   TT_SWEEP_ARGS="--grid alpha=0.1:0.5:4 --grid gamma=0.8:1.3:3 --t-end 2 --rtol 1e-8" sbatch --array=1-3 examples/sweep-slurm.sh
 #SBATCH --job-name=tt-sweep
 #SBATCH --array=1-8
 #SBATCH --cpus-per-task=4

@@ -148,7 +148,7 @@ def test_client_without_dask_installed_says_what_to_install(monkeypatch):
     import sys
 
     monkeypatch.setitem(sys.modules, "distributed", None)  # import distributed fails
-    with pytest.raises(ImportError, match=r"needs dask.distributed: pip install 'tt\[dask\]'"):
+    with pytest.raises(ImportError, match=r"needs dask.distributed: pip install distributed"):
         tt.sweep(lists={"mu": [0.1]}, client=object())
 
 

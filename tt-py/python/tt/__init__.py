@@ -577,7 +577,7 @@ def _sweep_on(
     except ImportError as error:
         raise ImportError(
             "tt.sweep(client=...) runs on a Dask cluster and needs dask.distributed: "
-            "pip install 'tt[dask]' (or pip install distributed)"
+            "pip install distributed (or tt with its extra dask: pip install './tt-py[dask]')"
         ) from error
     if not isinstance(client, distributed.Client):
         raise TypeError(f"client must be a dask.distributed.Client, not {type(client).__name__}")
