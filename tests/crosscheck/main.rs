@@ -16,6 +16,7 @@ mod jacobian;
 mod limits;
 mod monitors;
 mod new_body;
+mod normal_force;
 mod paper_equations;
 mod printed_equations;
 mod quantities;

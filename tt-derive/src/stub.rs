@@ -116,6 +116,8 @@ pub fn items(input: &DeriveInput) -> TokenStream {
         "vector_jacobian",
         "vector_g_n",
         "vector_g_n_denominator",
+        "vector_g_n_and_denominator",
+        "g_n_and_denominator",
         "vector_energy",
         "vector_jellett",
         "to_vector_state",

@@ -67,6 +67,13 @@ pub trait ContactBody: Sized {
     /// system that determines `g_n`): where it vanishes the model is not defined.
     fn normal_force_denominator(&self, y: &[f64]) -> f64;
 
+    /// [`ContactBody::normal_force`] and [`ContactBody::normal_force_denominator`]
+    /// at `y` in one evaluation (the generated bodies share what the two
+    /// have in common); the same values, bit for bit.
+    fn normal_force_and_denominator(&self, y: &[f64]) -> (f64, f64) {
+        (self.normal_force(y), self.normal_force_denominator(y))
+    }
+
     /// The total energy `E = 1/2 m |s'|^2 + 1/2 omega . L + m g s . ez` at `y`.
     fn total_energy(&self, y: &[f64]) -> f64;
 
@@ -108,6 +115,16 @@ pub trait VectorForm: ContactBody {
 
     /// The denominator of g_n at the vector state `y`.
     fn vector_normal_force_denominator(&self, y: &[f64]) -> f64;
+
+    /// [`VectorForm::vector_normal_force`] and
+    /// [`VectorForm::vector_normal_force_denominator`] at `y` in one
+    /// evaluation; the same values, bit for bit.
+    fn vector_normal_force_and_denominator(&self, y: &[f64]) -> (f64, f64) {
+        (
+            self.vector_normal_force(y),
+            self.vector_normal_force_denominator(y),
+        )
+    }
 
     /// The total energy at the vector state `y`.
     fn vector_total_energy(&self, y: &[f64]) -> f64;

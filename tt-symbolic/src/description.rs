@@ -38,12 +38,13 @@ pub const KEYS: [&str; 12] = [
 
 /// The generated functions a declared quantity may not be named like
 /// (`energy` and `jellett` may: they replace the generated ones).
-const TAKEN: [&str; 22] = [
+const TAKEN: [&str; 24] = [
     "domain",
     "vector_domain",
     "rates",
     "g_n",
     "g_n_denominator",
+    "g_n_and_denominator",
     "prepare",
     "jacobian",
     "parameters",
@@ -54,6 +55,7 @@ const TAKEN: [&str; 22] = [
     "vector_rates",
     "vector_g_n",
     "vector_g_n_denominator",
+    "vector_g_n_and_denominator",
     "vector_energy",
     "vector_jellett",
     "vector_jacobian",

@@ -124,6 +124,11 @@ pub(crate) fn contact_body_impl(ctx: &BodyContext<'_>) -> TokenStream {
             }
 
             #[inline]
+            fn normal_force_and_denominator(&self, y: &[f64]) -> (f64, f64) {
+                self.g_n_and_denominator(&<#state_ty>::from_slice(y))
+            }
+
+            #[inline]
             fn total_energy(&self, y: &[f64]) -> f64 {
                 self.energy(&<#state_ty>::from_slice(y))
             }

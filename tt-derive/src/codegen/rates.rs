@@ -74,12 +74,13 @@ pub(crate) fn jacobian_method(ctx: &BodyContext<'_>) -> TokenStream {
     }
 }
 
-/// `g_n(&self, state)` and `g_n_denominator(&self, state)`.
+/// `g_n(&self, state)`, `g_n_denominator(&self, state)` and both at once.
 pub(crate) fn normal_force_methods(ctx: &BodyContext<'_>) -> TokenStream {
     let state_ty = &ctx.state_ty;
     let emitter = Emitter::new(&ctx.rates);
     let (gn_body, gn_out) = emitter.emit_one("g_n");
     let (den_body, den_out) = emitter.emit_one("g_n_denominator");
+    let (both_body, both_outs) = emitter.emit(&["g_n", "g_n_denominator"]);
     quote! {
         /// The normal force `g_n` at `state`, from the contact constraint
         /// `ez . (s + a) = 0` differentiated twice.
@@ -97,6 +98,14 @@ pub(crate) fn normal_force_methods(ctx: &BodyContext<'_>) -> TokenStream {
         pub fn g_n_denominator(&self, state: &#state_ty) -> f64 {
             #den_body
             #den_out
+        }
+
+        /// `g_n` and its denominator at `state`, their common terms computed once.
+        #[allow(non_snake_case, unused_variables, clippy::all)]
+        #[inline]
+        pub fn g_n_and_denominator(&self, state: &#state_ty) -> (f64, f64) {
+            #both_body
+            (#(#both_outs),*)
         }
     }
 }

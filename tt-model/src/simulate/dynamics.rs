@@ -42,6 +42,13 @@ pub trait Dynamics {
     /// defined (the contact constraint cannot be satisfied).
     fn normal_force_denominator(&self, y: &[f64]) -> f64;
 
+    /// [`Dynamics::normal_force`] and [`Dynamics::normal_force_denominator`]
+    /// at `y` in one evaluation, where the model can share their work; the
+    /// same values, bit for bit.
+    fn normal_force_and_denominator(&self, y: &[f64]) -> (f64, f64) {
+        (self.normal_force(y), self.normal_force_denominator(y))
+    }
+
     /// The sign the denominator of `g_n` has where the model is valid (for
     /// instance at `y` with the contact point at rest, where friction does
     /// not enter it), `1.0` or `-1.0`; `None` (the default) if the model does

@@ -108,6 +108,10 @@ impl<B: ContactBody> Dynamics for EulerEquations<B> {
         self.body.normal_force_denominator(y)
     }
 
+    fn normal_force_and_denominator(&self, y: &[f64]) -> (f64, f64) {
+        self.body.normal_force_and_denominator(y)
+    }
+
     /// The sign of the denominator at `y` with `nu_x = nu_y = 0`: viscous
     /// friction enters the denominator only through the gliding velocity.
     fn valid_denominator_sign(&self, y: &[f64]) -> Option<f64> {

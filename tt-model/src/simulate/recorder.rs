@@ -426,8 +426,9 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             ($k:expr, $t:expr, $state:expr) => {{
                 let (k, state): (usize, &[f64]) = ($k, $state);
                 ts[k] = $t;
-                gs[k] = model.normal_force(state);
-                ds[k] = sign * model.normal_force_denominator(state);
+                let (g_n, denominator) = model.normal_force_and_denominator(state);
+                gs[k] = g_n;
+                ds[k] = sign * denominator;
                 thetas[k] = model.past_horizontal(state);
                 model.domain(state, &mut domain[k * m..(k + 1) * m]);
             }};
@@ -637,9 +638,10 @@ fn near_bad(a: f64, m: f64, b: f64) -> bool {
 
 /// The event quantities of `model` at `y`.
 fn events<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Events {
+    let (g_n, denominator) = model.normal_force_and_denominator(y);
     Events {
-        g_n: model.normal_force(y),
-        denominator: model.normal_force_denominator(y),
+        g_n,
+        denominator,
         theta: model.past_horizontal(y),
         outside: outside(model, y),
     }
@@ -669,8 +671,7 @@ fn fill_sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut 
     sample.y.clear();
     sample.y.extend_from_slice(y);
     sample.euler_state = model.euler_state(y);
-    sample.g_n = model.normal_force(y);
-    sample.g_n_denominator = model.normal_force_denominator(y);
+    (sample.g_n, sample.g_n_denominator) = model.normal_force_and_denominator(y);
     sample.energy = model.energy(y);
     sample.jellett = model.jellett(y);
     sample.axis_norm = model.axis_norm(y);

@@ -128,6 +128,10 @@ impl<B: VectorForm> Dynamics for VectorEquations<B> {
         self.body.vector_normal_force_denominator(y)
     }
 
+    fn normal_force_and_denominator(&self, y: &[f64]) -> (f64, f64) {
+        self.body.vector_normal_force_and_denominator(y)
+    }
+
     /// The sign of the denominator at the same (L, e3) with the contact point
     /// at rest (v_A = 0), where friction drops out of it.
     fn valid_denominator_sign(&self, y: &[f64]) -> Option<f64> {

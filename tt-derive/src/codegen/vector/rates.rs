@@ -1,5 +1,5 @@
 //! The vector form's equations of motion: `vector_rates`, `vector_jacobian`,
-//! `vector_g_n` and `vector_g_n_denominator`.
+//! `vector_g_n`, `vector_g_n_denominator` and both at once.
 
 use super::VectorContext;
 use crate::codegen::emitter::{Emitter, jacobian};
@@ -7,7 +7,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 use tt_symbolic::{Var, VecCoord};
 
-/// The four methods of the body on a vector state.
+/// The five methods of the body on a vector state.
 pub(crate) fn rates_methods(ctx: &VectorContext<'_>) -> TokenStream {
     let with_g_n = ctx.with_g_n();
     let rate_idents = ctx.rate_idents();
@@ -15,6 +15,7 @@ pub(crate) fn rates_methods(ctx: &VectorContext<'_>) -> TokenStream {
     let (rates_body, rates_outs) = plain.emit(&with_g_n);
     let (gn_body, gn_out) = plain.emit_one("g_n");
     let (den_body, den_out) = plain.emit_one("g_n_denominator");
+    let (both_body, both_outs) = plain.emit(&["g_n", "g_n_denominator"]);
     let inputs: Vec<Var> = VecCoord::ALL.iter().map(|&c| Var::Vector(c)).collect();
     let (jacobian_body, jacobian_outs) = jacobian(&ctx.rates, &ctx.rate_names, &inputs);
     quote! {
@@ -46,6 +47,13 @@ pub(crate) fn rates_methods(ctx: &VectorContext<'_>) -> TokenStream {
         pub fn vector_g_n_denominator(&self, state: &::tt_model::VectorState) -> f64 {
             #den_body
             #den_out
+        }
+
+        /// g_n and its denominator at a vector state, their common terms computed once.
+        #[allow(non_snake_case, unused_variables, clippy::all)]
+        pub fn vector_g_n_and_denominator(&self, state: &::tt_model::VectorState) -> (f64, f64) {
+            #both_body
+            (#(#both_outs),*)
         }
     }
 }

@@ -34,6 +34,10 @@ pub(crate) fn vector_form_impl(ctx: &VectorContext<'_>) -> TokenStream {
                 self.vector_g_n_denominator(&::tt_model::VectorState::from_slice(y))
             }
 
+            fn vector_normal_force_and_denominator(&self, y: &[f64]) -> (f64, f64) {
+                self.vector_g_n_and_denominator(&::tt_model::VectorState::from_slice(y))
+            }
+
             fn vector_total_energy(&self, y: &[f64]) -> f64 {
                 self.vector_energy(&::tt_model::VectorState::from_slice(y))
             }
