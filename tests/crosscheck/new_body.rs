@@ -69,11 +69,25 @@ fn coulomb(t: &TippeTop, mu_c: f64, eps: f64) -> CoulombTop {
     }
 }
 
-fn close(a: &tt_model::EulerRates, b: &tt_model::EulerRates, tol: f64) -> bool {
+/// Whether two bodies' rates agree to `tol` relative to each rate's size or
+/// its physical scale, whichever is larger: g/R for the angular
+/// accelerations, g for those of the centre of mass, m g for g_n. A rate
+/// that cancels to near 0 keeps the rounding of its terms, which are of that
+/// scale, and bodies derived from different descriptions round differently.
+fn close(a: &tt_model::EulerRates, b: &tt_model::EulerRates, top: &TippeTop, tol: f64) -> bool {
+    let scales = [
+        top.g / top.R,
+        top.g / top.R,
+        top.g / top.R,
+        top.g,
+        top.g,
+        top.m * top.g,
+    ];
     euler_rates(a)
         .into_iter()
         .zip(euler_rates(b))
-        .all(|((_, x), (_, y))| relative_difference(x, y, 0.0) <= tol)
+        .zip(scales)
+        .all(|(((_, x), (_, y)), scale)| relative_difference(x, y, scale) <= tol)
 }
 
 #[test]
@@ -85,6 +99,7 @@ fn without_coulomb_friction_it_is_the_tippe_top() {
         assert!(close(
             &coulomb(&t, 0.0, 1e-3).rates(&s),
             &t.rates(&s),
+            &t,
             1e-13
         ));
     }
@@ -173,7 +188,7 @@ fn without_friction_energy_is_conserved() {
         // and it is the tippe top with mu = 0
         let mut viscous = t;
         viscous.mu = 0.0;
-        assert!(close(&body.rates(&s), &viscous.rates(&s), 1e-13));
+        assert!(close(&body.rates(&s), &viscous.rates(&s), &t, 1e-13));
     }
 }
 

@@ -1,7 +1,8 @@
 //! Prints the straight-line program the macro emits for a description given
 //! as text (default: the tippe top), with its operation count.
 //!
-//! `cargo run -p tt-symbolic --example program -- "<description>"`
+//! `cargo run -p tt-symbolic --example program -- "<description>"`; with
+//! `--vector` first, the vector form's program.
 
 use tt_symbolic::dag::{Node, Op, Program};
 use tt_symbolic::{Derivation, Description};
@@ -10,8 +11,14 @@ const TIPPE_TOP: &str = "name = TippeTop; params = m, g, R, alpha, I1, I3, mu; c
                          inertia = axisymmetric(I1, I3); friction = viscous(mu)";
 
 fn main() {
-    let text = std::env::args()
-        .nth(1)
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let vector = args.first().is_some_and(|a| a == "--vector");
+    if vector {
+        args.remove(0);
+    }
+    let text = args
+        .into_iter()
+        .next()
         .unwrap_or_else(|| TIPPE_TOP.to_string());
     let description = match Description::parse(&text) {
         Ok(d) => d,
@@ -38,7 +45,21 @@ fn main() {
             std::process::exit(2);
         }
     };
-    let p = Program::rates(&d);
+    let p = if vector {
+        match tt_symbolic::VectorForm::new(&d.model) {
+            Ok(Some(v)) => Program::vector_rates(&v),
+            Ok(None) => {
+                eprintln!("error: the body has no vector form");
+                std::process::exit(2);
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                std::process::exit(2);
+            }
+        }
+    } else {
+        Program::rates(&d)
+    };
     let names: Vec<&str> = p
         .outputs
         .iter()

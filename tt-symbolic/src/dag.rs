@@ -257,6 +257,41 @@ impl Dag {
                 return self.mul(factor, inner);
             }
         }
+        // A factor of the parameters common to every term comes out first:
+        // c (x y + u v) is one multiplication by c, where the Horner form
+        // below would multiply each term by it (and c alone is computed once
+        // in a prepared body).
+        if terms.len() > 1 {
+            let parameter = |v: &Var| match bound.get(v) {
+                Some(&id) => self.parameter_only[id],
+                None => v.is_parameter(),
+            };
+            let mut common = Monomial::one();
+            for (v, _) in terms[0].0.factors() {
+                if !parameter(v) {
+                    continue;
+                }
+                let e = terms.iter().map(|(m, _)| m.degree_in(v)).min().unwrap_or(0);
+                if e > 0 {
+                    common = common.with_degree(v, e);
+                }
+            }
+            if !common.is_one() {
+                let inner: Vec<(Monomial, Coeff)> = terms
+                    .into_iter()
+                    .map(|(m, c)| {
+                        let reduced = common.factors().iter().fold(m, |m, (v, e)| {
+                            let d = m.degree_in(v);
+                            m.with_degree(v, d - e)
+                        });
+                        (reduced, c)
+                    })
+                    .collect();
+                let inner = self.horner(inner, bound);
+                let factor = self.horner(vec![(common, crate::poly::int(1))], bound);
+                return self.mul(factor, inner);
+            }
+        }
         // The variable occurring in the most terms, state-dependent ones first:
         // factoring those out leaves coefficients of the parameters alone,
         // which a prepared body computes once.
@@ -807,6 +842,43 @@ mod tests {
         assert_eq!(dag.nodes()[six].as_const(), Some(6.0));
         let nx = dag.neg(x);
         assert_eq!(dag.neg(nx), x);
+    }
+
+    /// A factor of the parameters common to every term comes out once:
+    /// `c R (L_x e3_x + L_y e3_y + L_z e3_z) + c R^2 v_x` is evaluated as the
+    /// polynomial is, with one multiplication per product of the state plus
+    /// one for the factor, not one more per term.
+    #[test]
+    fn a_common_parameter_factor_comes_out_once() {
+        let (c, r) = (Poly::param("c"), Poly::param("R"));
+        let v = |k: VecCoord| Poly::var(Var::Vector(k));
+        let dot = &(&(&v(VecCoord::LX) * &v(VecCoord::E3X))
+            + &(&v(VecCoord::LY) * &v(VecCoord::E3Y)))
+            + &(&v(VecCoord::LZ) * &v(VecCoord::E3Z));
+        let p = &(&(&c * &r) * &dot) + &(&(&(&c * &r) * &r) * &v(VecCoord::VX));
+        let mut dag = Dag::default();
+        let id = dag.poly(&p, &HashMap::new());
+        let env = |var: &Var| match var {
+            Var::Param(n) if &**n == "c" => 0.37,
+            Var::Param(_) => 1.9,
+            Var::Vector(k) => 0.5 + *k as usize as f64 * 0.61,
+            _ => 0.0,
+        };
+        let (got, want) = (dag.eval(id, &env), p.eval(&env));
+        assert!(
+            (got - want).abs() <= 1e-14 * want.abs(),
+            "{got} against {want}"
+        );
+        let prog = Program {
+            dag,
+            outputs: vec![("p".into(), id)],
+        };
+        // the parameters' products (c R, then R once more) and the state's:
+        // L.e3 (3 multiplications, 2 additions), R v_x, the sum and the
+        // factor (3 operations): 10 at most, where a multiplication by c R
+        // per term would need 12
+        let count = prog.operation_count(&[]);
+        assert!(count <= 10, "{count} operations");
     }
 
     #[test]

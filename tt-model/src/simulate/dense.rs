@@ -41,6 +41,11 @@ impl<'r, Y: Buffer, I: Interpolation<f64, Y> + ?Sized> Dense<'r, Y, I> {
         }
     }
 
+    /// The rates at the step's end.
+    pub(crate) fn rates_at_end(&self) -> &'r [f64] {
+        self.f_curr
+    }
+
     /// The cubic Hermite interpolant through the ends and their rates, at
     /// the middle of the step: `(y0 + y1) / 2 + h (f0 - f1) / 8`. It needs
     /// nothing of the solver (DOP853's order-7 dense output needs three more
@@ -51,9 +56,10 @@ impl<'r, Y: Buffer, I: Interpolation<f64, Y> + ?Sized> Dense<'r, Y, I> {
     pub(crate) fn hermite_middle(&self) -> Y {
         let mut y = self.y_prev.clone();
         let eighth = 0.125 * (self.t_curr - self.t_prev);
-        let (y0, y1) = (self.y_prev.as_ref(), self.y_curr.as_ref());
-        for (i, v) in y.as_mut().iter_mut().enumerate() {
-            *v = 0.5 * (y0[i] + y1[i]) + eighth * (self.f_prev[i] - self.f_curr[i]);
+        let ends = self.y_prev.as_ref().iter().zip(self.y_curr.as_ref());
+        let rates = self.f_prev.iter().zip(self.f_curr);
+        for (v, ((y0, y1), (f0, f1))) in y.as_mut().iter_mut().zip(ends.zip(rates)) {
+            *v = 0.5 * (y0 + y1) + eighth * (f0 - f1);
         }
         y
     }

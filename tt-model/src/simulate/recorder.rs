@@ -56,8 +56,6 @@ pub(crate) struct Recorder<'a, M: Dynamics + ?Sized> {
     /// The last accepted state (or the event state, or the latest sample).
     last_t: f64,
     last_y: Vec<f64>,
-    /// Scratch space for the rates at an accepted state.
-    rates: Vec<f64>,
     /// The rates at the last accepted state, and at the one being scanned.
     rates_prev: Vec<f64>,
     rates_curr: Vec<f64>,
@@ -117,7 +115,6 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             emitted_t: 0.0,
             last_t: 0.0,
             last_y: y0.to_vec(),
-            rates: vec![0.0; y0.len()],
             rates_prev: {
                 let mut rates = vec![0.0; y0.len()];
                 system.rates(y0, &mut rates);
@@ -146,7 +143,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
             });
         }
         let quantity = recorder
-            .non_finite(y0, &events)
+            .non_finite(y0, &recorder.rates_prev, &events)
             .or_else(|| Monitoring::non_finite(&first).map(String::from));
         if let Some(quantity) = quantity {
             recorder.stop = Some(StopReason::NonFinite { quantity, t: 0.0 });
@@ -162,21 +159,21 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         Ok(recorder)
     }
 
-    /// The first non-finite quantity among the state, its rates and its
-    /// event quantities. The rates are evaluated again only if the solver
-    /// met a non-finite rate since the last accepted step: a rejected trial
-    /// step beyond the valid region does not stop the run, only an accepted
-    /// state does.
-    fn non_finite(&mut self, y: &[f64], events: &Events) -> Option<String> {
+    /// The first non-finite quantity among the state `y`, its rates and
+    /// its event quantities. One test of their sum first, which any
+    /// non-finite value makes non-finite (a sum that overflows is looked at
+    /// value by value and passes).
+    fn non_finite(&self, y: &[f64], rates: &[f64], events: &Events) -> Option<String> {
+        let sum =
+            y.iter().sum::<f64>() + rates.iter().sum::<f64>() + events.g_n + events.denominator;
+        if sum.is_finite() {
+            return None;
+        }
         if let Some(i) = y.iter().position(|v| !v.is_finite()) {
             return Some(state_name(self.model, i));
         }
-        if self.system.non_finite().is_some() || self.accepted == 0 {
-            self.model.rhs(y, &mut self.rates);
-            self.system.clear_non_finite();
-            if let Some(i) = self.rates.iter().position(|v| !v.is_finite()) {
-                return Some(format!("d({})/dt", state_name(self.model, i)));
-            }
+        if let Some(i) = rates.iter().position(|v| !v.is_finite()) {
+            return Some(format!("d({})/dt", state_name(self.model, i)));
         }
         if !events.g_n.is_finite() {
             return Some("g_n".into());
@@ -329,8 +326,11 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
     ) -> ControlFlag<f64, Y> {
         // The end of the valid part of this step and why it ends there.
         let monitored = Monitored::at(self.model, y);
+        // a rejected trial step beyond the valid region does not stop the
+        // run, only an accepted state does
+        self.system.clear_non_finite();
         let non_finite = self
-            .non_finite(y, &events)
+            .non_finite(y, dense.rates_at_end(), &events)
             .or_else(|| monitored.non_finite().map(String::from));
         let (end, stop) = match non_finite {
             // keep the samples strictly before the step's end

@@ -77,10 +77,9 @@ impl<'a, M: Dynamics + ?Sized> System<'a, M> {
     fn evaluate(&self, y: &[f64], dydt: &mut [f64]) {
         self.evaluations.set(self.evaluations.get() + 1);
         self.model.rhs(y, dydt);
-        // one test over all rates without a branch per rate; which rate it
-        // was only when one was not finite
-        if !dydt.iter().fold(true, |all, v| all & v.is_finite()) && self.non_finite.get().is_none()
-        {
+        // one test of the rates' sum, which any non-finite rate makes
+        // non-finite; which rate it was only then (none if the sum overflowed)
+        if !dydt.iter().sum::<f64>().is_finite() && self.non_finite.get().is_none() {
             self.non_finite
                 .set(dydt.iter().position(|v| !v.is_finite()));
         }
