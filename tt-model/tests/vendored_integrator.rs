@@ -8,3 +8,7 @@ include!("../../vendor/differential-equations/tests/dop853_dense_output.rs");
 mod radau5_scalar_tolerance {
     include!("../../vendor/differential-equations/tests/radau5_scalar_tolerance.rs");
 }
+
+mod radau5_lu_refresh {
+    include!("../../vendor/differential-equations/tests/radau5_lu_refresh.rs");
+}
