@@ -177,33 +177,22 @@ fn run<M: Dynamics + ?Sized, Y: Buffer>(
             }
             Method::Radau5 => {
                 let h0 = initial_step(model, y0.as_ref(), &f0, 5, tolerances, options.t_end);
-                // Two settings work around a defect of Radau5 in
-                // differential-equations 0.7.0 and choose Hairer's Newton
-                // tolerance (docs/integration.md); the defect of its scalar
-                // tolerances (transformed once per coordinate, so that with
-                // 8 coordinates rtol 1e-12 became 4.5e-4) is fixed in the
-                // vendored crate (docs/upstream.md):
-                //
-                // - At most 2 Newton iterations. After a step that kept its size
-                //   and its LU factors (Newton contraction theta < 1e-3 and
-                //   h_new / h in (1, 1.2)), the library changes h on the next
-                //   accepted step or rejection without factoring I - h J again,
-                //   so Newton and the error estimate use the matrices of the old
-                //   h; the step size then collapses (StepSizeUnderflow at rtol
-                //   1e-14, or at atol = rtol / 100). The library estimates theta
-                //   only at Newton iterations 2..max_newton_iter - 1, so with 2
-                //   theta keeps its initial 1e-3, that branch is never taken, and
-                //   every step evaluates the Jacobian and factors afresh. The cost
-                //   is more Newton rejections (2 to 3.5 times slower than a fixed
-                //   library would be), not accuracy.
-                // - newton_tol 0 selects Hairer's FNEWT, max(10 eps / rtol',
-                //   min(0.03, sqrt(rtol'))).
+                // newton_tol 0 selects Hairer's FNEWT, max(10 eps / rtol',
+                // min(0.03, sqrt(rtol'))). The other settings are the library's
+                // defaults, which are Hairer's: at most 7 Newton iterations, and
+                // h and the LU factors of I - h J kept for the next step when
+                // Newton contracted by less than 1e-3 and the new h would be
+                // within a factor (1, 1.2). Two defects of Radau5 in
+                // differential-equations 0.7.0 are fixed in the vendored crate
+                // (docs/upstream.md): a scalar tolerance was transformed once per
+                // coordinate (with 8 coordinates rtol 1e-12 became 4.5e-4), and
+                // the factors were kept also when h changed (the step size then
+                // collapsed, at atol = rtol / 100 for instance).
                 let mut method = ImplicitRungeKutta::<Ordinary, _, f64, Y, 5, 3, 3>::radau5()
                     .rtol(options.rtol)
                     .atol(options.atol)
                     .h0(h0)
                     .newton_tol(0.0)
-                    .max_newton_iter(2)
                     .max_steps(options.max_steps);
                 solve_ode(&mut method, &system, 0.0, options.t_end, &y0, &mut recorder)
             }
@@ -381,14 +370,13 @@ mod tests {
     /// evaluates the interpolant's order-7 part at 1 - s, is off by 6e-7
     /// (docs/upstream.md): this test fails with its interpolant.
     ///
-    /// Radau5 is less accurate than asked (docs/integration.md): its steps
-    /// are off by 1e-8 at t = 10 and its samples by 1.4e-7. It is being
-    /// worked on elsewhere, so its bound, 1e-6, only guards against a broken
-    /// interpolation (a sample taken from the wrong step or at the wrong
-    /// time is off by about 1e-2 at dt = 0.01); tighten it with the fix.
+    /// Radau5: its steps are off by 1.4e-10 at t = 10, and its samples, from
+    /// the collocation polynomial (of order 3 between the steps), by up to
+    /// 4.1e-9 (docs/integration.md); the bound is 1e-8. A sample taken from
+    /// the wrong step or at the wrong time is off by about 1e-2 at dt = 0.01.
     #[test]
     fn dense_output_is_accurate() {
-        for (method, bound) in [(Method::Dop853, 1e-9), (Method::Radau5, 1e-6)] {
+        for (method, bound) in [(Method::Dop853, 1e-9), (Method::Radau5, 1e-8)] {
             let options = Options {
                 t_end: 10.0,
                 dt: 0.01,
@@ -835,8 +823,9 @@ mod tests {
 
             assert_eq!(outcome.stop, StopReason::Completed);
             // Both within rtol (1e-10): 2e-12 measured for DOP853 (5
-            // steps) and 3e-12 for Radau5 (30 steps; 3e-6 in 5 steps before
-            // its tolerances were passed per coordinate, see `run`).
+            // steps) and 6e-12 for Radau5 (26 steps; 3e-6 in 5 steps when
+            // its scalar tolerance was transformed once per coordinate, see
+            // `run`).
             assert!(
                 (outcome.last.y[15] - (-1f64).exp()).abs() < 1e-10,
                 "{method}: {:?} {:?}",
