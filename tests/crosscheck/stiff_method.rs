@@ -11,8 +11,9 @@
 //! Radau5 of differential-equations 0.7.0 with scalar tolerances ran at an
 //! effective tolerance near 1e-3 whatever was asked (24 steps over the
 //! default 12 s at rtol 1e-12, ending at theta = 0.0145 instead of 3.1401),
-//! and stopped with a false vanishing denominator at mu = 1e5; see
-//! `tt_model::simulate::run` and docs/integration.md for the workarounds.
+//! and stopped with a false vanishing denominator at mu = 1e5; its stale LU
+//! factors made the step size collapse at atol = rtol / 100. Both are fixed
+//! in the vendored crate (docs/integration.md).
 
 use crate::support;
 
