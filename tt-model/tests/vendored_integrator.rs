@@ -12,3 +12,7 @@ mod radau5_scalar_tolerance {
 mod dop853_lazy_dense_output {
     include!("../../vendor/differential-equations/tests/dop853_lazy_dense_output.rs");
 }
+
+mod radau5_lu_refresh {
+    include!("../../vendor/differential-equations/tests/radau5_lu_refresh.rs");
+}
