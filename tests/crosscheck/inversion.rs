@@ -240,9 +240,9 @@ fn radau5_agrees_with_dop853_on_a_stiff_run() {
         &Options {
             method: Method::Radau5,
             // Radau5 turns rtol into 0.1 rtol^(2/3) (Hairer's convention):
-            // 1e-12 asks it for about 1e-9.
-            rtol: 1e-12,
-            atol: 1e-14,
+            // 1e-13 asks it for about 2e-10.
+            rtol: 1e-13,
+            atol: 1e-15,
             ..short
         },
     );
@@ -261,8 +261,11 @@ fn radau5_agrees_with_dop853_on_a_stiff_run() {
                 .fold(1e-3, f64::max)
         })
         .collect();
-    // Within 100 rtol of the reference (1.4e-11 measured; 1e-5 whatever the
-    // tolerance before the workarounds of tt_model::simulate::run).
+    // Within 1e-10 of the reference, half of what Radau5 is asked for
+    // (9.4e-11 measured). At rtol 1e-12 (about 1e-9 asked) it is 1.1e-10:
+    // Hairer's step control takes 717 steps there; the 1.4e-11 it gave with
+    // stale LU factors came from 2,144 steps, most of them rejected.
+    // (1e-5 whatever the tolerance before the fixes of the vendored solver.)
     let mut largest: f64 = 0.0;
     for (a, b) in explicit.samples.iter().zip(&implicit.samples) {
         for (i, scale) in scale.iter().enumerate() {
