@@ -22,8 +22,9 @@ pub const AXIS_NORM_LIMIT: f64 = 1e-6;
 /// the solver was allowed to (1e-3 at rtol 1e-6).
 pub const AXIS_NORM_PER_RTOL: f64 = 1e3;
 
-/// The invariant monitors, over the initial state, every accepted step,
-/// every sample the run makes ([`crate::simulate::Reads`]) and the final state.
+/// The invariant monitors, over the initial state, every accepted step, the
+/// samples of an observer that reads them whole ([`crate::simulate::Reads`])
+/// and the final state.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Monitors {

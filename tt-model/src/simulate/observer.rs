@@ -52,18 +52,16 @@ pub trait Observer {
 /// What an observer reads of the samples between a run's first and final
 /// state ([`Observer::reads`]). The first sample and the final state are
 /// complete whatever it reads. The monitors are measured at every accepted
-/// step and at every sample the run makes.
+/// step, and at the samples of an observer that reads them whole (the
+/// samples it may write, interpolation error included).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Reads {
     /// Every field of every sample.
     Everything,
-    /// Every sample's time, state and monitored quantities (the energy,
-    /// Jellett's integral, `|e3|`); the other fields are NaN (an observer
-    /// that counts the samples, say).
+    /// Every sample's time and state; the other fields are NaN (an
+    /// observer that counts the samples, say).
     States,
-    /// Nothing: no samples are made between the first and the final state,
-    /// and the monitors cover the accepted steps (where the solver's
-    /// solution is, without the interpolation error of the samples).
+    /// Nothing: no samples are made between the first and the final state.
     Nothing,
 }
 

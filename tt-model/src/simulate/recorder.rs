@@ -198,26 +198,29 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
     }
 
     /// Gives sample [`Recorder::next`], at `(t, y)`, to the observer; false
-    /// if the run must stop (a monitored quantity is not finite). The sample
-    /// is made in [`Recorder::scratch`], whose vectors every sample reuses,
-    /// and the monitors are updated with it.
+    /// if the run must stop (a monitored quantity of a complete sample is
+    /// not finite). The sample is made in [`Recorder::scratch`], whose
+    /// vectors every sample reuses; a complete sample updates the monitors.
     fn record(&mut self, t: f64, y: &[f64], previous_t: f64) -> bool {
         // the last sample time is the end of a run that goes the whole way:
         // its final state, complete
-        if self.reads == Reads::Everything || self.next + 1 == self.count {
+        let complete = self.reads == Reads::Everything || self.next + 1 == self.count;
+        if complete {
             fill_sample(self.model, t, y, &mut self.scratch);
         } else {
-            fill_monitored(self.model, t, y, &mut self.scratch);
+            fill_state(self.model, t, y, &mut self.scratch);
         }
         let sample = &self.scratch;
-        if let Some(quantity) = Monitoring::non_finite(sample) {
-            self.stop = Some(StopReason::NonFinite {
-                quantity: quantity.into(),
-                t: previous_t,
-            });
-            return false;
+        if self.reads == Reads::Everything {
+            if let Some(quantity) = Monitoring::non_finite(sample) {
+                self.stop = Some(StopReason::NonFinite {
+                    quantity: quantity.into(),
+                    t: previous_t,
+                });
+                return false;
+            }
+            self.monitoring.update(sample);
         }
-        self.monitoring.update(sample);
         self.observer.sample(sample);
         self.emitted_t = sample.t;
         if sample.t >= self.last_t {
@@ -680,18 +683,18 @@ fn fill_sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut 
     model.quantities_at(y, &sample.euler_state, &mut sample.quantities);
 }
 
-/// Makes `sample` the state of `model` at `(t, y)` and its monitored
-/// quantities, every other field NaN (for an observer that reads only those).
-fn fill_monitored<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut Sample) {
+/// Makes `sample` the state of `model` at `(t, y)`, every other field NaN
+/// (for an observer that reads only the states).
+fn fill_state<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut Sample) {
     sample.t = t;
     sample.y.clear();
     sample.y.extend_from_slice(y);
     sample.euler_state = EulerState::from_array([f64::NAN; 6]);
     sample.g_n = f64::NAN;
     sample.g_n_denominator = f64::NAN;
-    sample.energy = model.energy(y);
-    sample.jellett = model.jellett(y);
-    sample.axis_norm = model.axis_norm(y);
+    sample.energy = f64::NAN;
+    sample.jellett = model.jellett(y).map(|_| f64::NAN);
+    sample.axis_norm = model.axis_norm(y).map(|_| f64::NAN);
     sample.quantities.clear();
     sample
         .quantities
@@ -745,11 +748,12 @@ mod tests {
     }
 
     /// What an observer reads does not change the run: the same steps, the
-    /// same samples' times, states and monitored quantities where it reads
-    /// them, the same complete first and final states, bit for bit; the
-    /// fields it does not read are NaN. An observer that reads nothing gets
-    /// the first and the final state only, and the monitors cover the
-    /// accepted steps only.
+    /// same samples' times and states where it reads them, the same complete
+    /// first and final states, bit for bit; the fields it does not read are
+    /// NaN. An observer that reads nothing gets the first and the final
+    /// state only. The monitors cover the accepted steps, and the samples
+    /// only for an observer that reads them whole: the same for one that
+    /// counts the samples as for one that reads none.
     #[test]
     fn what_an_observer_reads_does_not_change_the_run() {
         let top = TippeTop {
@@ -769,6 +773,7 @@ mod tests {
         };
         let full = simulate(&model, &y0, &options).unwrap();
         assert_eq!(full.samples.len(), 201);
+        let mut monitors = Vec::new();
         for reads in [Reads::States, Reads::Nothing] {
             let mut reader = Reader {
                 reads,
@@ -776,16 +781,17 @@ mod tests {
             };
             let run = simulate_streaming(&model, &y0, &options, &mut reader).unwrap();
             assert_eq!(run.stats.accepted_steps, full.stats.accepted_steps);
+            // the monitors over the accepted steps only, a subset of the
+            // points: the same for both
+            let (m, f) = (&run.monitors, &full.monitors);
+            assert!(m.jellett_drift.unwrap() <= f.jellett_drift.unwrap());
+            assert!(m.energy_increase <= f.energy_increase);
+            monitors.push(run.monitors);
+            // the dense output's three extra evaluations are made only for
+            // the steps something is interpolated in
             if reads == Reads::States {
-                assert_eq!(run.monitors, full.monitors);
                 assert_eq!(run.stats.rhs_evaluations, full.stats.rhs_evaluations);
             } else {
-                // the monitors over the accepted steps only, a subset of the
-                // points; the dense output's three extra evaluations made
-                // only for the steps something is interpolated in
-                let (m, f) = (&run.monitors, &full.monitors);
-                assert!(m.jellett_drift.unwrap() <= f.jellett_drift.unwrap());
-                assert!(m.energy_increase <= f.energy_increase);
                 assert!(run.stats.rhs_evaluations < full.stats.rhs_evaluations);
             }
             assert_eq!(run.first, full.first);
@@ -799,18 +805,19 @@ mod tests {
                 Reads::States => {
                     assert_eq!(reader.samples.len(), full.samples.len());
                     for (seen, kept) in between.iter().zip(&full.samples[1..]) {
-                        assert_eq!(
-                            (seen.t, &seen.y, seen.energy),
-                            (kept.t, &kept.y, kept.energy)
-                        );
-                        assert_eq!(seen.jellett, kept.jellett);
-                        assert!(seen.g_n.is_nan());
+                        assert_eq!((seen.t, &seen.y), (kept.t, &kept.y));
+                        assert!(seen.g_n.is_nan() && seen.energy.is_nan());
+                        assert!(seen.jellett.is_some_and(f64::is_nan));
                         assert!(seen.euler_state.to_array().iter().all(|v| v.is_nan()));
                     }
                 }
                 _ => assert!(between.is_empty(), "{} samples between", between.len()),
             }
         }
+        assert_eq!(
+            monitors[0], monitors[1],
+            "counting the samples changed the monitors"
+        );
     }
 
     /// What lets [`super::Recorder::scan`] skip the search for brackets in
