@@ -111,4 +111,15 @@ fn main() {
         count(Op::Mul),
         count(Op::Div)
     );
+    let only = p.parameter_only();
+    let per_call = p
+        .dag
+        .nodes()
+        .iter()
+        .enumerate()
+        .filter(|(k, n)| live[*k] && !only[*k] && !matches!(n, Node::Const(_) | Node::Input(_)))
+        .count();
+    println!(
+        "# {per_call} of them per call in a prepared body (the others depend on the parameters alone)"
+    );
 }

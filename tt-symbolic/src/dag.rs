@@ -60,6 +60,10 @@ pub struct Dag {
     index: HashMap<Node, NodeId>,
     /// Whether each node depends on parameters and constants alone.
     parameter_only: Vec<bool>,
+    /// Whether a factor of the parameters common to every term of a
+    /// polynomial always comes out (see [`Dag::poly`]); otherwise only where
+    /// it leaves a term of the state without a parameter.
+    factor_every_common: bool,
 }
 
 impl Dag {
@@ -260,7 +264,8 @@ impl Dag {
         // A factor of the parameters common to every term comes out first:
         // c (x y + u v) is one multiplication by c, where the Horner form
         // below would multiply each term by it (and c alone is computed once
-        // in a prepared body).
+        // in a prepared body); but c (alpha x - 1) is no better than
+        // (c alpha) x - c, whose coefficients a prepared body has ready.
         if terms.len() > 1 {
             let parameter = |v: &Var| match bound.get(v) {
                 Some(&id) => self.parameter_only[id],
@@ -276,7 +281,20 @@ impl Dag {
                     common = common.with_degree(v, e);
                 }
             }
-            if !common.is_one() {
+            // Worth it where it leaves a term of the state with no parameter
+            // to multiply by: that saves the multiplication the factor costs.
+            // The vector form takes every common factor out: its polynomials
+            // share more that way (measured: its rates 98 operations per call
+            // against 100, and 163 instructions against 179, where the Euler
+            // form's rates are 79 operations against 82 with the rule above).
+            let freed = |m: &Monomial| {
+                m.factors().iter().any(|(v, _)| !parameter(v))
+                    && m.factors()
+                        .iter()
+                        .all(|(v, e)| !parameter(v) || common.degree_in(v) == *e)
+            };
+            if !common.is_one() && (self.factor_every_common || terms.iter().any(|(m, _)| freed(m)))
+            {
                 let inner: Vec<(Monomial, Coeff)> = terms
                     .into_iter()
                     .map(|(m, c)| {
@@ -471,6 +489,7 @@ impl Program {
     /// `r_ddot_y`, `g_n` and `g_n_denominator`.
     pub fn vector_rates(v: &crate::vector_form::VectorForm) -> Program {
         let mut p = Program::default();
+        p.dag.factor_every_common = true;
         let mut bound = HashMap::new();
         p.bind_aux(&v.aux, &mut bound);
         let (solved, g_n_den) = p.solve_blocks(&v.solution, &mut bound);
@@ -534,6 +553,7 @@ impl Program {
         functions: &[(&str, &Poly)],
     ) -> Program {
         let mut p = Program::default();
+        p.dag.factor_every_common = true;
         let mut bound = HashMap::new();
         p.bind_aux(&v.aux, &mut bound);
         for (name, f) in functions {
