@@ -4,7 +4,7 @@
 
 use std::fmt;
 
-use crate::simulate::{Dynamics, Options, Sample};
+use crate::simulate::{Options, Sample};
 
 /// A Jellett drift above this many times `rtol` (relative) makes a run
 /// untrusted.
@@ -217,15 +217,6 @@ impl Monitored {
             energy: sample.energy,
             jellett: sample.jellett,
             axis_norm: sample.axis_norm,
-        }
-    }
-
-    /// Those of `model` at `y`.
-    pub(crate) fn at<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Self {
-        Monitored {
-            energy: model.energy(y),
-            jellett: model.jellett(y),
-            axis_norm: model.axis_norm(y),
         }
     }
 

@@ -328,7 +328,7 @@ impl<'a, M: Dynamics + ?Sized> Recorder<'a, M> {
         events: Events,
     ) -> ControlFlag<f64, Y> {
         // The end of the valid part of this step and why it ends there.
-        let monitored = Monitored::at(self.model, y);
+        let monitored = monitored(self.model, y);
         // a rejected trial step beyond the valid region does not stop the
         // run, only an accepted state does
         self.system.clear_non_finite();
@@ -637,6 +637,15 @@ fn near_bad(a: f64, m: f64, b: f64) -> bool {
     let high = a.max(m).max(b);
     let bend = (m - 0.5 * (a + b)).abs();
     not_above(low, NEAR * (high - low + bend))
+}
+
+/// The monitored quantities of `model` at `y`.
+fn monitored<M: Dynamics + ?Sized>(model: &M, y: &[f64]) -> Monitored {
+    Monitored {
+        energy: model.energy(y),
+        jellett: model.jellett(y),
+        axis_norm: model.axis_norm(y),
+    }
 }
 
 /// The event quantities of `model` at `y`.
