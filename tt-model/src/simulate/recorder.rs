@@ -692,8 +692,8 @@ fn fill_sample<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut 
     model.quantities_at(y, &sample.euler_state, &mut sample.quantities);
 }
 
-/// Makes `sample` the state of `model` at `(t, y)`, every other field NaN
-/// (for an observer that reads only the states).
+/// Makes `sample` (a sample of `model`) its state at `(t, y)`, every other
+/// field NaN (for an observer that reads only the states).
 fn fill_state<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut Sample) {
     sample.t = t;
     sample.y.clear();
@@ -702,8 +702,9 @@ fn fill_state<M: Dynamics + ?Sized>(model: &M, t: f64, y: &[f64], sample: &mut S
     sample.g_n = f64::NAN;
     sample.g_n_denominator = f64::NAN;
     sample.energy = f64::NAN;
-    sample.jellett = model.jellett(y).map(|_| f64::NAN);
-    sample.axis_norm = model.axis_norm(y).map(|_| f64::NAN);
+    // the scratch sample has the model's Some and None already
+    sample.jellett = sample.jellett.map(|_| f64::NAN);
+    sample.axis_norm = sample.axis_norm.map(|_| f64::NAN);
     sample.quantities.clear();
     sample
         .quantities
